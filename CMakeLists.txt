@@ -1,0 +1,92 @@
+cmake_minimum_required(VERSION 3.16)
+project(terratyre VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TT_BUILD_TESTS "Build the test suite" ON)
+
+include(GNUInstallDirs)
+
+add_compile_options(-Wall -Wextra -Werror -Wshadow -Wstrict-prototypes)
+if(TT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# M_PI and friends from <math.h> under strict C11
+add_compile_definitions(_DEFAULT_SOURCE)
+
+# Gauss-Legendre tables, generated at build time
+add_executable(tt_gen_gauss tools/gen_gauss.c)
+target_link_libraries(tt_gen_gauss PRIVATE m)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/gauss_table.c
+  COMMAND tt_gen_gauss ${CMAKE_CURRENT_BINARY_DIR}/gauss_table.c
+  DEPENDS tt_gen_gauss
+  COMMENT "Generating Gauss-Legendre tables")
+
+set(TT_CORE_SOURCES
+  src/core/status.c src/core/error.c src/core/param.c src/core/terrain.c src/core/tyre.c
+  src/core/model.c src/core/roots.c src/core/contact.c src/core/pneumatic.c src/core/sinkage.c
+  ${CMAKE_CURRENT_BINARY_DIR}/gauss_table.c)
+
+# The built-in terrain library, compiled in so the tool works with no files
+set(TT_EMBEDDED_TERRAINS ${CMAKE_CURRENT_BINARY_DIR}/embedded_terrains.c)
+add_custom_command(
+  OUTPUT ${TT_EMBEDDED_TERRAINS}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${PROJECT_SOURCE_DIR}/data/terrains.toml
+          -DOUTPUT=${TT_EMBEDDED_TERRAINS} -DNAME=tt_embedded_terrains
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/data/terrains.toml ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+  COMMENT "Embedding data/terrains.toml")
+
+set(TT_IO_SOURCES src/io/config_file.c src/io/terrain_library.c ${TT_EMBEDDED_TERRAINS})
+
+# The library: core + io, as one object set for the shared and static builds
+add_library(tt_objects OBJECT ${TT_CORE_SOURCES} ${TT_IO_SOURCES})
+set_target_properties(tt_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(tt_objects PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/core ${CMAKE_CURRENT_SOURCE_DIR}/src/io)
+
+add_library(terratyre SHARED $<TARGET_OBJECTS:tt_objects>)
+add_library(terratyre_static STATIC $<TARGET_OBJECTS:tt_objects>)
+set_target_properties(terratyre PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+set_target_properties(terratyre_static PROPERTIES OUTPUT_NAME terratyre)
+foreach(lib terratyre terratyre_static)
+  target_include_directories(${lib} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(${lib} PUBLIC m)
+endforeach()
+
+add_subdirectory(src/cli)
+add_subdirectory(bench)
+
+if(TT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# Installation: headers, libraries, pkg-config and CMake package config
+install(DIRECTORY include/terratyre DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS terratyre terratyre_static EXPORT terratyreTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT terratyreTargets NAMESPACE terratyre:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/terratyre)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/terratyreConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/terratyreConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/terratyre)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/terratyreConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/terratyreConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/terratyreConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/terratyre)
+configure_file(cmake/terratyre.pc.in ${CMAKE_CURRENT_BINARY_DIR}/terratyre.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/terratyre.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

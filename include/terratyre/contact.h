@@ -1,0 +1,67 @@
+/* Contact evaluation: forces on the wheel at a given hub sinkage and slip
+ * (MODEL.md sections 4-9). */
+#ifndef TERRATYRE_CONTACT_H
+#define TERRATYRE_CONTACT_H
+
+#include <stddef.h>
+
+#include "terratyre/model.h"
+#include "terratyre/status.h"
+#include "terratyre/terrain.h"
+#include "terratyre/tyre.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct tt_contact {
+    double W;              /* vertical load carried [N], up positive */
+    double DP;             /* drawbar pull [N], forward positive */
+    double M;              /* shear torque about the axle [N m], opposes rotation */
+    double thrust;         /* gross thrust H [N] */
+    double compaction;     /* compaction (motion) resistance R_c [N] */
+    double theta_f;        /* entry angle [rad] */
+    double theta_r;        /* exit angle [rad], a magnitude */
+    double theta_m;        /* angle of maximum normal stress [rad] */
+    double r_star;         /* substitute-circle radius [m] (r when rigid) */
+    double soil_sinkage;   /* deepest point of the loaded profile [m] */
+    double contact_length; /* arc length of the loaded profile [m] */
+    double contact_area;   /* b * integral of R dtheta [m^2] */
+    double deflection;     /* tyre deflection f0 = W / k_t [m] (0 when rigid) */
+    int passes;            /* pneumatic passes evaluated (0 when rigid) */
+    int converged;         /* 1 when the pneumatic iteration met its tolerance */
+} tt_contact;
+
+/* One point of the stress distribution along the contact. */
+typedef struct tt_stress_sample {
+    double theta;      /* angle from BDC [rad], positive forward */
+    double radius;     /* loaded radius of the rim at theta [m] */
+    double depth;      /* depth of the rim below the undisturbed surface [m] */
+    double pressure;   /* normal stress on the base / plain rim [Pa] */
+    double shear;      /* shear stress on the base / plain rim [Pa] */
+    double lug_pressure; /* normal stress on the lug tips [Pa] (0 without tread) */
+    double lug_shear;    /* shear stress on the lug tips [Pa] (0 without tread) */
+} tt_stress_sample;
+
+/* Speed ratio kappa = v/(r omega) for slip i in [-1, 1] (MODEL.md 4). */
+double tt_slip_speed_ratio(double slip);
+
+/* Forces at hub sinkage z0 [m] (0 < z0 <= sinkage_limit * r) and slip
+ * [-] in [-1, 1].  On error out is untouched. */
+tt_status tt_contact_eval(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
+                          double z0, double slip, tt_contact *out, tt_error *err);
+
+/* As tt_contact_eval, and samples the stresses at count equally spaced
+ * angles from -theta_r to theta_f (count >= 2) on the final profile. */
+tt_status tt_contact_distribution(const tt_terrain *soil, const tt_tyre *tyre,
+                                  const tt_model *model, double z0, double slip, size_t count,
+                                  tt_stress_sample *samples, tt_contact *out, tt_error *err);
+
+/* Tractive efficiency DP (1 - i) r / M for driving slip; 0 where it is not
+ * defined (M <= 0 or i < 0). */
+double tt_tractive_efficiency(const tt_contact *contact, double slip, double radius);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

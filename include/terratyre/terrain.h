@@ -1,0 +1,67 @@
+/* Terrain (soil) parameters: pressure-sinkage law, Mohr-Coulomb strength,
+ * Janosi-Hanamoto shear, unloading and the Wong-Reece maximum-stress
+ * coefficients (MODEL.md section 2).  All fields are SI. */
+#ifndef TERRATYRE_TERRAIN_H
+#define TERRATYRE_TERRAIN_H
+
+#include <stddef.h>
+
+#include "terratyre/param.h"
+#include "terratyre/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum tt_pressure_law {
+    TT_LAW_BEKKER = 0,     /* p = (kc/b + kphi) z^n */
+    TT_LAW_WONG_REECE = 1, /* p = (k1 + b k2) (z/b)^n */
+    TT_LAW_REECE = 2       /* p = (c kc' + gamma b kphi') (z/b)^n */
+} tt_pressure_law;
+
+typedef struct tt_terrain {
+    tt_pressure_law law;
+    double n;          /* sinkage exponent [-], > 0 */
+    double kc;         /* Bekker cohesive modulus [N/m^(n+1)] (Bekker law) */
+    double kphi;       /* Bekker frictional modulus [N/m^(n+2)] (Bekker law) */
+    double k1;         /* Wong-Reece 1967 pressure coefficient [Pa] */
+    double k2;         /* Wong-Reece 1967 pressure coefficient [Pa/m] */
+    double kc_prime;   /* Reece cohesive modulus [-] */
+    double kphi_prime; /* Reece frictional modulus [-] */
+    double gamma;      /* soil unit weight [N/m^3] (Reece law) */
+    double c;          /* cohesion [Pa] */
+    double phi;        /* angle of internal friction [rad], in (0, pi/2) */
+    double K;          /* Janosi shear deformation modulus [m] */
+    double k0;         /* unloading slope at zero sinkage [Pa/m] */
+    double Au;         /* growth of the unloading slope with sinkage [Pa/m^2] */
+    double c1;         /* Wong-Reece maximum-stress coefficient [-] */
+    double c2;         /* Wong-Reece maximum-stress slip coefficient [-] */
+} tt_terrain;
+
+/* The numeric fields of tt_terrain with units and ranges. */
+const tt_param_info *tt_terrain_params(size_t *count);
+
+/* 1 if the law reads the field the description points at. */
+int tt_terrain_param_applies(tt_pressure_law law, const tt_param_info *info);
+
+/* Name of a law ("bekker", "wong-reece", "reece") and its inverse
+ * (returns -1 for an unknown name). */
+const char *tt_pressure_law_name(tt_pressure_law law);
+int tt_pressure_law_from_name(const char *name);
+
+/* Checks every field the law uses (finite, in range).  Fields of the other
+ * laws are ignored. */
+tt_status tt_terrain_validate(const tt_terrain *soil, tt_error *err);
+
+/* Pressure-sinkage coefficient k for a plate of width b [m]: p = k z^n
+ * [N/m^(n+2)].  Fails if k is not positive for this width. */
+tt_status tt_terrain_pressure_coefficient(const tt_terrain *soil, double width, double *k,
+                                          tt_error *err);
+
+/* Shear strength s = c + p tan(phi) [Pa] at normal pressure p [Pa]. */
+double tt_terrain_shear_strength(const tt_terrain *soil, double pressure);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,72 @@
+/* Terrain library: named terrains with the provenance of every value,
+ * read from terrain files (data/terrains.toml is the built-in one, compiled
+ * into the library) and overridable value by value. */
+#ifndef TERRATYRE_TERRAIN_LIBRARY_H
+#define TERRATYRE_TERRAIN_LIBRARY_H
+
+#include <stddef.h>
+
+#include "terratyre/config_file.h"
+#include "terratyre/terrain.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define TT_TERRAIN_PARAM_COUNT 15
+
+typedef enum tt_provenance {
+    TT_PROVENANCE_MEASURED = 0, /* given in the terrain's record, from its source */
+    TT_PROVENANCE_ASSUMED = 1,  /* a documented assumption ([assumed] or assumed = [...]) */
+    TT_PROVENANCE_OVERRIDE = 2, /* set by the user for this run */
+    TT_PROVENANCE_UNUSED = 3    /* not read by this terrain's pressure law */
+} tt_provenance;
+
+typedef struct tt_terrain_entry {
+    char name[64];
+    char source[384];          /* source of the measured values */
+    char assumed_source[384];  /* what the assumed values rest on */
+    char units[16];            /* unit system of the record in its file */
+    int has_moisture;
+    double moisture;           /* moisture content [%] (when has_moisture) */
+    tt_terrain soil;           /* SI */
+    tt_provenance provenance[TT_TERRAIN_PARAM_COUNT]; /* by tt_terrain_params() index */
+} tt_terrain_entry;
+
+typedef struct tt_terrain_library {
+    tt_terrain_entry *entries;
+    size_t count;
+} tt_terrain_library;
+
+/* The 23 built-in terrains (21 of the report's Figure 16, 2 of its Table 1). */
+tt_status tt_terrain_library_builtin(tt_terrain_library *lib, tt_error *err);
+
+/* Reads a terrain file; errors carry file:line:column. */
+tt_status tt_terrain_library_load(const char *path, tt_terrain_library *lib, tt_error *err);
+
+/* Parses terrain-file text; name labels it in messages. */
+tt_status tt_terrain_library_parse(const char *text, const char *name, tt_terrain_library *lib,
+                                   tt_error *err);
+
+void tt_terrain_library_free(tt_terrain_library *lib);
+
+/* Finds a terrain by name, ignoring case, spaces, '-' and '_'. */
+const tt_terrain_entry *tt_terrain_library_find(const tt_terrain_library *lib, const char *name);
+
+/* Sets one value, "key=value" in SI units (phi in degrees), marks it
+ * overridden and validates it. */
+tt_status tt_terrain_entry_override(tt_terrain_entry *entry, const char *assignment,
+                                    tt_error *err);
+
+/* Fills a terrain from a config table (a [[terrain]] record or a
+ * scenario's [terrain] section), taking defaults from [assumed] if given. */
+tt_status tt_terrain_entry_from_table(const tt_config *config, tt_config_table *table,
+                                      tt_config_table *assumed, tt_terrain_entry *entry,
+                                      tt_error *err);
+
+const char *tt_provenance_name(tt_provenance p);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

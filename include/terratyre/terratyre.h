@@ -1,0 +1,15 @@
+/* terratyre: off-road tyre on soft terrain.  Umbrella header. */
+#ifndef TERRATYRE_H
+#define TERRATYRE_H
+
+#include "terratyre/contact.h"
+#include "terratyre/model.h"
+#include "terratyre/param.h"
+#include "terratyre/sinkage.h"
+#include "terratyre/status.h"
+#include "terratyre/terrain.h"
+#include "terratyre/tyre.h"
+
+#define TERRATYRE_VERSION "0.1.0"
+
+#endif

@@ -1,0 +1,142 @@
+#include "terratyre/model.h"
+
+#include <stddef.h>
+#include <string.h>
+
+#include "error.h"
+
+#define FIELD(name) offsetof(tt_model, name)
+
+static const tt_param_info params[] = {
+    {"lambda", "-", FIELD(lambda), 0.0, 1.0, 0, "rear sinkage ratio for the lambda exit angle",
+     NULL, 0},
+    {"pneumatic_passes", "-", FIELD(pneumatic_passes), 0, 100, TT_PARAM_INTEGER,
+     "0: converge the pneumatic iteration; N: a fixed N passes (the report: 3)", NULL, 0},
+    {"pneumatic_tol", "-", FIELD(pneumatic_tol), 1e-15, 1e-2, 0,
+     "tolerance on the substitute radius r*, relative to r", NULL, 0},
+    {"pneumatic_max_passes", "-", FIELD(pneumatic_max_passes), 1, 200, TT_PARAM_INTEGER,
+     "most pneumatic passes when converging", NULL, 0},
+    {"nodes", "-", FIELD(nodes), 2, TT_MAX_NODES, TT_PARAM_INTEGER,
+     "Gauss-Legendre nodes per contact segment", NULL, 0},
+    {"sinkage_limit", "-", FIELD(sinkage_limit), 0.0, 1.0, TT_PARAM_LO_OPEN,
+     "largest hub sinkage as a fraction of the radius", NULL, 0},
+    {"sinkage_tol", "-", FIELD(sinkage_tol), 1e-15, 1e-2, 0,
+     "load balance: relative tolerance on W", NULL, 0},
+};
+
+const tt_param_info *tt_model_params(size_t *count)
+{
+    if (count)
+        *count = sizeof params / sizeof params[0];
+    return params;
+}
+
+tt_model tt_model_stage(tt_stage stage)
+{
+    tt_model m = {
+        .pressure = TT_PRESSURE_WONG_REECE,
+        .exit = TT_EXIT_RETURN,
+        .theta_m = TT_THETA_M_TOTAL,
+        .base_shear = TT_BASE_SHEAR_JANOSI,
+        .tread = 1,
+        .pneumatic = 1,
+        .pneumatic_passes = 0,
+        .lambda = 0.0,
+        .pneumatic_tol = 1e-9,
+        .pneumatic_max_passes = 60,
+        .nodes = 16,
+        .sinkage_limit = 0.5,
+        .sinkage_tol = 1e-10,
+    };
+    switch (stage) {
+    case TT_STAGE_FRONT:
+        m.pressure = TT_PRESSURE_BEKKER_FRONT;
+        m.exit = TT_EXIT_NONE;
+        m.tread = 0;
+        m.pneumatic = 0;
+        break;
+    case TT_STAGE_RETURN:
+        m.pressure = TT_PRESSURE_BEKKER_RETURN;
+        m.tread = 0;
+        m.pneumatic = 0;
+        break;
+    case TT_STAGE_WONG_REECE:
+        m.tread = 0;
+        m.pneumatic = 0;
+        break;
+    case TT_STAGE_TREAD:
+        m.pneumatic = 0;
+        break;
+    case TT_STAGE_PNEUMATIC:
+        break;
+    }
+    return m;
+}
+
+tt_model tt_model_default(void)
+{
+    return tt_model_stage(TT_STAGE_PNEUMATIC);
+}
+
+static const char *const stage_names[TT_STAGE_COUNT] = {"front", "return", "wong-reece", "tread",
+                                                        "full"};
+
+const char *tt_stage_name(tt_stage stage)
+{
+    return (unsigned)stage < TT_STAGE_COUNT ? stage_names[stage] : "unknown";
+}
+
+int tt_stage_from_name(const char *name)
+{
+    for (int i = 0; i < TT_STAGE_COUNT; ++i)
+        if (strcmp(stage_names[i], name) == 0)
+            return i;
+    if (strcmp(name, "pneumatic") == 0)
+        return TT_STAGE_PNEUMATIC;
+    return -1;
+}
+
+const char *tt_pressure_distribution_name(tt_pressure_distribution d)
+{
+    static const char *const names[] = {"bekker-front", "bekker-return", "wong-reece"};
+    return (unsigned)d < 3 ? names[d] : "unknown";
+}
+
+const char *tt_exit_angle_name(tt_exit_angle e)
+{
+    static const char *const names[] = {"none", "return", "lambda"};
+    return (unsigned)e < 3 ? names[e] : "unknown";
+}
+
+const char *tt_theta_m_reference_name(tt_theta_m_reference m)
+{
+    static const char *const names[] = {"total", "entry"};
+    return (unsigned)m < 2 ? names[m] : "unknown";
+}
+
+const char *tt_base_shear_name(tt_base_shear s)
+{
+    static const char *const names[] = {"janosi", "literal"};
+    return (unsigned)s < 2 ? names[s] : "unknown";
+}
+
+tt_status tt_model_validate(const tt_model *m, tt_error *err)
+{
+    if ((unsigned)m->pressure > TT_PRESSURE_WONG_REECE || (unsigned)m->exit > TT_EXIT_LAMBDA ||
+        (unsigned)m->theta_m > TT_THETA_M_ENTRY || (unsigned)m->base_shear > TT_BASE_SHEAR_LITERAL) {
+        tt_error_set(err, "model has an unknown pressure distribution, exit angle, theta_m "
+                          "reference or base shear setting");
+        return TT_ERR_INVALID;
+    }
+    if ((m->tread != 0 && m->tread != 1) || (m->pneumatic != 0 && m->pneumatic != 1)) {
+        tt_error_set(err, "tread = %d and pneumatic = %d must each be 0 or 1", m->tread,
+                     m->pneumatic);
+        return TT_ERR_INVALID;
+    }
+    for (size_t i = 0; i < sizeof params / sizeof params[0]; ++i) {
+        const tt_status s = tt_param_check(&params[i], tt_param_get(&params[i], m), err);
+        if (s != TT_OK)
+            return s;
+    }
+    return TT_OK;
+}

@@ -1,0 +1,156 @@
+/* Load-balanced sinkage (MODEL.md section 10).
+ *
+ * W(z0) is not guaranteed monotone once return and the pneumatic stage are
+ * on, so the root is bracketed from below: find a sinkage that carries less
+ * than the load, then march up with growing steps until one carries at
+ * least the load; the first such bracket holds the smallest root the march
+ * resolves.  Brent's method then closes it.  Reaching the sinkage limit
+ * without a bracket is an answer: the wheel is immobilised. */
+#include <math.h>
+#include <string.h>
+
+#include "error.h"
+#include "roots.h"
+#include "terratyre/sinkage.h"
+
+typedef struct balance {
+    const tt_terrain *soil;
+    const tt_tyre *tyre;
+    const tt_model *model;
+    double load, slip;
+    tt_contact last;
+    double last_z;
+    int evaluations;
+    tt_status failure; /* first error of an evaluation, TT_OK if none */
+    tt_error *err;
+    double max_load, max_load_sinkage;
+} balance;
+
+static double excess(double z, void *ctx)
+{
+    balance *bal = ctx;
+    tt_contact c;
+    const tt_status st = tt_contact_eval(bal->soil, bal->tyre, bal->model, z, bal->slip, &c,
+                                         bal->failure == TT_OK ? bal->err : NULL);
+    bal->evaluations++;
+    if (st < 0) {
+        if (bal->failure == TT_OK)
+            bal->failure = st;
+        return NAN;
+    }
+    bal->last = c;
+    bal->last_z = z;
+    if (c.W > bal->max_load || bal->evaluations == 1) {
+        bal->max_load = c.W;
+        bal->max_load_sinkage = z;
+    }
+    return c.W - bal->load;
+}
+
+/* Bekker's small-sinkage closed form, a starting point for any law. */
+static double closed_form_estimate(const tt_terrain *soil, const tt_tyre *tyre, double load)
+{
+    double k;
+    if (tt_terrain_pressure_coefficient(soil, tyre->width, &k, NULL) != TT_OK)
+        return 0.05 * tyre->radius;
+    const double n = soil->n;
+    const double base = 3.0 * load / ((3.0 - fmin(n, 2.9)) * tyre->width * k * sqrt(2.0 * tyre->radius));
+    return pow(base, 2.0 / (2.0 * n + 1.0));
+}
+
+tt_status tt_sinkage_solve(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
+                           double load, double slip, double guess, tt_sinkage *out,
+                           tt_error *err)
+{
+    if (!(load > 0.0) || !isfinite(load)) {
+        tt_error_set(err, "load = %g N must be a positive finite force", load);
+        return TT_ERR_INVALID;
+    }
+    if (!(guess >= 0.0) || !isfinite(guess)) {
+        tt_error_set(err, "sinkage guess = %g m must be 0 (none) or a positive length", guess);
+        return TT_ERR_INVALID;
+    }
+    balance bal;
+    memset(&bal, 0, sizeof bal);
+    bal.soil = soil;
+    bal.tyre = tyre;
+    bal.model = model;
+    bal.load = load;
+    bal.slip = slip;
+    bal.failure = TT_OK;
+    bal.err = err;
+    /* validates every input once, at the first evaluation */
+    const double z_max = model->sinkage_limit * tyre->radius;
+    const double z_floor = 1e-9 * tyre->radius;
+    const int warm = guess > 0.0;
+    double start = warm ? guess : closed_form_estimate(soil, tyre, load);
+    if (!(start > z_floor))
+        start = z_floor;
+    if (start > z_max)
+        start = z_max;
+    double ratio = warm ? 1.01 : 1.25;
+
+    /* lower end of the bracket: a sinkage that carries less than the load */
+    double z_lo = start / ratio, f_lo = excess(z_lo, &bal);
+    if (bal.failure != TT_OK)
+        return bal.failure;
+    double step = ratio * ratio;
+    while (f_lo >= 0.0) {
+        if (z_lo <= z_floor) {
+            tt_error_set(err, "load = %g N is carried at a hub sinkage below %g m; too small to "
+                              "resolve", load, z_floor);
+            return TT_ERR_DOMAIN;
+        }
+        z_lo = fmax(z_lo / step, z_floor);
+        f_lo = excess(z_lo, &bal);
+        if (bal.failure != TT_OK)
+            return bal.failure;
+        step *= step;
+    }
+    /* march up with growing steps to the first sinkage that carries it */
+    step = ratio;
+    double z_hi, f_hi;
+    for (;;) {
+        z_hi = fmin(z_lo * step, z_max);
+        f_hi = excess(z_hi, &bal);
+        if (bal.failure != TT_OK)
+            return bal.failure;
+        if (f_hi >= 0.0)
+            break;
+        if (z_hi >= z_max) {
+            memset(out, 0, sizeof *out);
+            out->z0 = z_max;
+            out->contact = bal.last;
+            out->evaluations = bal.evaluations;
+            out->max_load = bal.max_load;
+            out->max_load_sinkage = bal.max_load_sinkage;
+            tt_error_set(err,
+                         "immobilised: the terrain carries at most %.6g N within the sinkage "
+                         "limit %.4g m (load %.6g N)",
+                         bal.max_load, z_max, load);
+            return TT_IMMOBILISED;
+        }
+        z_lo = z_hi;
+        f_lo = f_hi;
+        step *= step;
+    }
+    const tt_root_result root =
+        tt_root_brent(excess, &bal, z_lo, z_hi, f_lo, f_hi, 1e-14 * tyre->radius,
+                      model->sinkage_tol * load, 200);
+    if (bal.failure != TT_OK)
+        return bal.failure;
+    if (bal.last_z != root.x)
+        excess(root.x, &bal);
+    memset(out, 0, sizeof *out);
+    out->z0 = root.x;
+    out->contact = bal.last;
+    out->evaluations = bal.evaluations;
+    out->max_load = bal.max_load;
+    out->max_load_sinkage = bal.max_load_sinkage;
+    if (!root.converged) {
+        tt_error_set(err, "load balance stopped after %d evaluations with W - load = %g N",
+                     bal.evaluations, root.fx);
+        return TT_NOT_CONVERGED;
+    }
+    return out->contact.converged ? TT_OK : TT_NOT_CONVERGED;
+}

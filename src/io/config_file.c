@@ -1,0 +1,431 @@
+#include "terratyre/config_file.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+void tt_config_error_at(tt_error *err, const tt_config *config, int line, int column,
+                        const char *fmt, ...)
+{
+    if (!err)
+        return;
+    int n = snprintf(err->message, sizeof err->message, "%s:%d:%d: ", config->path, line, column);
+    if (n < 0 || (size_t)n >= sizeof err->message)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err->message + n, sizeof err->message - (size_t)n, fmt, ap);
+    va_end(ap);
+}
+
+int tt_parse_number(const char *text, double *value, const char **why)
+{
+    const char *p = text;
+    if (*p == '+' || *p == '-')
+        ++p;
+    if (!isdigit((unsigned char)*p) && !(*p == '.' && isdigit((unsigned char)p[1]))) {
+        *why = "not a decimal number";
+        return -1;
+    }
+    for (const char *q = text; *q; ++q) {
+        if (!isdigit((unsigned char)*q) && !strchr("+-.eE", *q)) {
+            *why = "trailing characters after the number";
+            return -1;
+        }
+    }
+    errno = 0;
+    char *end = NULL;
+    const double v = strtod(text, &end);
+    if (end == text || *end != '\0') {
+        *why = "trailing characters after the number";
+        return -1;
+    }
+    if (!isfinite(v) || errno == ERANGE) {
+        *why = "not a finite number";
+        return -1;
+    }
+    *value = v;
+    return 0;
+}
+
+static int grow(void **items, size_t *capacity, size_t count, size_t size)
+{
+    if (count < *capacity)
+        return 0;
+    const size_t cap = *capacity ? 2 * *capacity : 8;
+    void *p = realloc(*items, cap * size);
+    if (!p)
+        return -1;
+    *items = p;
+    *capacity = cap;
+    return 0;
+}
+
+static tt_config_table *add_table(tt_config *c, const char *name, int is_array, int line)
+{
+    if (grow((void **)&c->tables, &c->capacity, c->count, sizeof *c->tables) != 0)
+        return NULL;
+    tt_config_table *t = &c->tables[c->count++];
+    memset(t, 0, sizeof *t);
+    snprintf(t->name, sizeof t->name, "%s", name);
+    t->is_array = is_array;
+    t->line = line;
+    return t;
+}
+
+static int is_bare(int ch)
+{
+    return isalnum(ch) || ch == '_' || ch == '-' || ch == '.';
+}
+
+typedef struct cursor {
+    const char *line_start, *p;
+    int line;
+} cursor;
+
+static int col(const cursor *cur, const char *at)
+{
+    return (int)(at - cur->line_start) + 1;
+}
+
+static const char *skip_blank(const char *p)
+{
+    while (*p == ' ' || *p == '\t')
+        ++p;
+    return p;
+}
+
+static int at_line_end(const char *p)
+{
+    p = skip_blank(p);
+    return *p == '\0' || *p == '\n' || *p == '#' || (*p == '\r' && p[1] == '\n');
+}
+
+/* A quoted string starting at *pp (at the quote); appends it to buf. */
+static int read_string(tt_config *c, const cursor *cur, const char **pp, char *buf, size_t size,
+                       size_t *len, tt_error *err)
+{
+    const char *p = *pp + 1;
+    for (;;) {
+        char ch = *p;
+        if (ch == '\0' || ch == '\n') {
+            tt_config_error_at(err, c, cur->line, col(cur, *pp), "unterminated string");
+            return -1;
+        }
+        if (ch == '"')
+            break;
+        if (ch == '\\') {
+            const char e = p[1];
+            ch = e == 'n' ? '\n' : e == 't' ? '\t' : e == '"' ? '"' : e == '\\' ? '\\' : 0;
+            if (!ch) {
+                tt_config_error_at(err, c, cur->line, col(cur, p),
+                                   "unknown escape '\\%c' (allowed: \\\" \\\\ \\n \\t)", e ? e : ' ');
+                return -1;
+            }
+            ++p;
+        }
+        if (*len + 2 >= size) {
+            tt_config_error_at(err, c, cur->line, col(cur, *pp), "string longer than %zu characters",
+                               size - 2);
+            return -1;
+        }
+        buf[(*len)++] = ch;
+        ++p;
+    }
+    buf[*len] = '\0';
+    *pp = p + 1;
+    return 0;
+}
+
+static int parse_value(tt_config *c, const cursor *cur, const char *p, tt_config_entry *e,
+                       tt_error *err)
+{
+    char buf[1024];
+    size_t len = 0;
+    e->text = NULL;
+    if (*p == '"') {
+        if (read_string(c, cur, &p, buf, sizeof buf, &len, err) != 0)
+            return -1;
+        e->type = TT_VALUE_STRING;
+    } else if (*p == '[') {
+        e->type = TT_VALUE_LIST;
+        p = skip_blank(p + 1);
+        while (*p != ']') {
+            if (*p != '"') {
+                tt_config_error_at(err, c, cur->line, col(cur, p),
+                                   "expected a \"quoted string\" or ']' in the list");
+                return -1;
+            }
+            if (read_string(c, cur, &p, buf, sizeof buf, &len, err) != 0)
+                return -1;
+            ++len; /* keep the separating NUL */
+            e->list_count++;
+            p = skip_blank(p);
+            if (*p == ',')
+                p = skip_blank(p + 1);
+            else if (*p != ']') {
+                tt_config_error_at(err, c, cur->line, col(cur, p), "expected ',' or ']' in the list");
+                return -1;
+            }
+        }
+        ++p;
+        buf[len] = '\0';
+    } else {
+        const char *start = p;
+        while (*p && !isspace((unsigned char)*p) && *p != '#')
+            ++p;
+        len = (size_t)(p - start);
+        if (len == 0 || len >= sizeof buf) {
+            tt_config_error_at(err, c, cur->line, col(cur, start), "missing value after '='");
+            return -1;
+        }
+        memcpy(buf, start, len);
+        buf[len] = '\0';
+        if (strcmp(buf, "true") == 0 || strcmp(buf, "false") == 0) {
+            e->type = TT_VALUE_BOOL;
+            e->number = buf[0] == 't';
+        } else {
+            const char *why = NULL;
+            if (tt_parse_number(buf, &e->number, &why) != 0) {
+                tt_config_error_at(err, c, cur->line, col(cur, start),
+                                   "%s = %s: %s (expected a number, a \"quoted string\", "
+                                   "true/false or a [list])",
+                                   e->key, buf, why);
+                return -1;
+            }
+            e->type = TT_VALUE_NUMBER;
+        }
+        len = 0;
+    }
+    if (!at_line_end(p)) {
+        tt_config_error_at(err, c, cur->line, col(cur, skip_blank(p)),
+                           "unexpected text after the value of %s", e->key);
+        return -1;
+    }
+    if (e->type == TT_VALUE_STRING || e->type == TT_VALUE_LIST) {
+        e->text = malloc(len + 1);
+        if (!e->text) {
+            tt_config_error_at(err, c, cur->line, 1, "out of memory");
+            return -1;
+        }
+        memcpy(e->text, buf, len + 1);
+    }
+    return 0;
+}
+
+static int parse_header(tt_config *c, const cursor *cur, const char *p, tt_config_table **table,
+                        tt_error *err)
+{
+    const int is_array = p[1] == '[';
+    const char *name = p + (is_array ? 2 : 1);
+    const char *q = name;
+    while (is_bare((unsigned char)*q))
+        ++q;
+    const size_t len = (size_t)(q - name);
+    if (len == 0 || len >= sizeof((*table)->name) || *q != ']' || (is_array && q[1] != ']')) {
+        tt_config_error_at(err, c, cur->line, col(cur, p),
+                           "malformed section header (expected [name] or [[name]])");
+        return -1;
+    }
+    char buf[64];
+    memcpy(buf, name, len);
+    buf[len] = '\0';
+    if (!at_line_end(q + (is_array ? 2 : 1))) {
+        tt_config_error_at(err, c, cur->line, col(cur, q), "unexpected text after the section header");
+        return -1;
+    }
+    for (size_t i = 0; i < c->count; ++i) {
+        if (strcmp(c->tables[i].name, buf) != 0)
+            continue;
+        if (!is_array || !c->tables[i].is_array) {
+            tt_config_error_at(err, c, cur->line, col(cur, p),
+                               "section [%s] is already defined at line %d", buf, c->tables[i].line);
+            return -1;
+        }
+    }
+    *table = add_table(c, buf, is_array, cur->line);
+    if (!*table) {
+        tt_config_error_at(err, c, cur->line, 1, "out of memory");
+        return -1;
+    }
+    return 0;
+}
+
+static int parse_entry(tt_config *c, const cursor *cur, const char *p, tt_config_table *t,
+                       tt_error *err)
+{
+    const char *key = p;
+    while (is_bare((unsigned char)*p))
+        ++p;
+    const size_t len = (size_t)(p - key);
+    if (len == 0) {
+        tt_config_error_at(err, c, cur->line, col(cur, key),
+                           "expected 'key = value', a [section] or a comment");
+        return -1;
+    }
+    if (len >= sizeof t->entries[0].key) {
+        tt_config_error_at(err, c, cur->line, col(cur, key), "key is too long");
+        return -1;
+    }
+    p = skip_blank(p);
+    if (*p != '=') {
+        tt_config_error_at(err, c, cur->line, col(cur, p), "expected '=' after the key %.*s",
+                           (int)len, key);
+        return -1;
+    }
+    tt_config_entry e;
+    memset(&e, 0, sizeof e);
+    memcpy(e.key, key, len);
+    e.line = cur->line;
+    e.column = col(cur, key);
+    for (size_t i = 0; i < t->count; ++i) {
+        if (strcmp(t->entries[i].key, e.key) == 0) {
+            tt_config_error_at(err, c, cur->line, e.column, "duplicate key %s (first set at line %d)",
+                               e.key, t->entries[i].line);
+            return -1;
+        }
+    }
+    if (parse_value(c, cur, skip_blank(p + 1), &e, err) != 0)
+        return -1;
+    if (grow((void **)&t->entries, &t->capacity, t->count, sizeof *t->entries) != 0) {
+        free(e.text);
+        tt_config_error_at(err, c, cur->line, 1, "out of memory");
+        return -1;
+    }
+    t->entries[t->count++] = e;
+    return 0;
+}
+
+tt_status tt_config_parse(const char *text, const char *path, tt_config *out, tt_error *err)
+{
+    tt_config c;
+    memset(&c, 0, sizeof c);
+    snprintf(c.path, sizeof c.path, "%s", path);
+    tt_config_table *table = add_table(&c, "", 0, 1);
+    if (!table) {
+        tt_config_error_at(err, &c, 1, 1, "out of memory");
+        return TT_ERR_INVALID;
+    }
+    cursor cur = {text, text, 1};
+    while (*cur.line_start) {
+        const char *p = skip_blank(cur.line_start);
+        int rc = 0;
+        if (!at_line_end(p)) {
+            if (*p == '[') {
+                rc = parse_header(&c, &cur, p, &table, err);
+            } else {
+                /* tables may move when a later header grows the array */
+                rc = parse_entry(&c, &cur, p, &c.tables[c.count - 1], err);
+            }
+        }
+        if (rc != 0) {
+            tt_config_free(&c);
+            return TT_ERR_INVALID;
+        }
+        const char *nl = strchr(cur.line_start, '\n');
+        if (!nl)
+            break;
+        cur.line_start = nl + 1;
+        cur.line++;
+    }
+    (void)table;
+    *out = c;
+    return TT_OK;
+}
+
+tt_status tt_read_text_file(const char *path, char **text, tt_error *err)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        if (err)
+            snprintf(err->message, sizeof err->message, "%s: cannot open: %s", path, strerror(errno));
+        return TT_ERR_INVALID;
+    }
+    size_t size = 0, cap = 4096;
+    char *buf = malloc(cap);
+    size_t got;
+    while (buf && (got = fread(buf + size, 1, cap - size - 1, f)) > 0) {
+        size += got;
+        if (size + 1 >= cap) {
+            char *p = cap < (64u << 20) ? realloc(buf, cap * 2) : NULL;
+            if (!p) {
+                free(buf);
+                buf = NULL;
+                break;
+            }
+            buf = p;
+            cap *= 2;
+        }
+    }
+    const int failed = ferror(f);
+    fclose(f);
+    if (!buf || failed) {
+        free(buf);
+        if (err)
+            snprintf(err->message, sizeof err->message, "%s: cannot read (or larger than 64 MiB)",
+                     path);
+        return TT_ERR_INVALID;
+    }
+    buf[size] = '\0';
+    if (strlen(buf) != size) {
+        free(buf);
+        if (err)
+            snprintf(err->message, sizeof err->message, "%s: contains a NUL byte; not a text file",
+                     path);
+        return TT_ERR_INVALID;
+    }
+    *text = buf;
+    return TT_OK;
+}
+
+tt_status tt_config_load(const char *path, tt_config *out, tt_error *err)
+{
+    char *text;
+    tt_status st = tt_read_text_file(path, &text, err);
+    if (st != TT_OK)
+        return st;
+    st = tt_config_parse(text, path, out, err);
+    free(text);
+    return st;
+}
+
+void tt_config_free(tt_config *config)
+{
+    for (size_t i = 0; i < config->count; ++i) {
+        for (size_t j = 0; j < config->tables[i].count; ++j)
+            free(config->tables[i].entries[j].text);
+        free(config->tables[i].entries);
+    }
+    free(config->tables);
+    memset(config, 0, sizeof *config);
+}
+
+tt_config_entry *tt_config_take(tt_config_table *table, const char *key)
+{
+    for (size_t i = 0; i < table->count; ++i) {
+        if (strcmp(table->entries[i].key, key) == 0) {
+            table->entries[i].used = 1;
+            return &table->entries[i];
+        }
+    }
+    return NULL;
+}
+
+tt_status tt_config_check_used(const tt_config *config, const tt_config_table *table,
+                               tt_error *err)
+{
+    for (size_t i = 0; i < table->count; ++i) {
+        const tt_config_entry *e = &table->entries[i];
+        if (!e->used) {
+            tt_config_error_at(err, config, e->line, e->column, "unknown key %s in %s%s%s", e->key,
+                               table->name[0] ? "[" : "the top level", table->name,
+                               table->name[0] ? "]" : "");
+            return TT_ERR_INVALID;
+        }
+    }
+    return TT_OK;
+}

@@ -111,36 +111,47 @@ static void point_eval(const tt_shape *s, double theta, point *pt)
     pt->z = depth_base(s, pt->R, cs);
     pt->z_lug = depth_lug(s, pt->R, cs);
 
+    /* On the rigid wheel the lug depth is the base depth times (r+t)/r, so
+     * every distribution gives p_lug = p ((r+t)/r)^n: one power, not two. */
+    const int lug_separate = s->tread && s->deformed;
+    pt->p_lug = 0.0;
     switch (s->model->pressure) {
     case TT_PRESSURE_BEKKER_FRONT:
         pt->p = pressure_at_depth(s, pt->z);
-        pt->p_lug = pressure_at_depth(s, pt->z_lug);
+        if (lug_separate)
+            pt->p_lug = pressure_at_depth(s, pt->z_lug);
         break;
     case TT_PRESSURE_BEKKER_RETURN:
         if (theta >= 0.0) {
             pt->p = pressure_at_depth(s, pt->z);
-            pt->p_lug = pressure_at_depth(s, pt->z_lug);
+            if (lug_separate)
+                pt->p_lug = pressure_at_depth(s, pt->z_lug);
         } else {
             pt->p = unloading(pt->z, s->ret_zu, s->ret_zx, s->ret_pu);
-            pt->p_lug = unloading(pt->z_lug, s->ret_zu_lug, s->ret_zx_lug, s->ret_pu_lug);
+            if (lug_separate)
+                pt->p_lug = unloading(pt->z_lug, s->ret_zu_lug, s->ret_zx_lug, s->ret_pu_lug);
         }
         break;
     case TT_PRESSURE_WONG_REECE:
         if (theta >= s->theta_m) {
             pt->p = pressure_at_depth(s, pt->z);
-            pt->p_lug = pressure_at_depth(s, pt->z_lug);
+            if (lug_separate)
+                pt->p_lug = pressure_at_depth(s, pt->z_lug);
         } else {
             /* equivalent angle: maps [-theta_r, theta_m] onto [theta_f, theta_m] */
             const double span = s->theta_m + s->theta_r;
             const double te =
                 s->theta_f - (theta + s->theta_r) / span * (s->theta_f - s->theta_m);
             const double ce = cos(te);
-            const double Re = ray_radius(s, sin(te), ce);
+            const double Re = s->deformed ? ray_radius(s, sin(te), ce) : s->r;
             pt->p = pressure_at_depth(s, depth_base(s, Re, ce));
-            pt->p_lug = pressure_at_depth(s, depth_lug(s, Re, ce));
+            if (lug_separate)
+                pt->p_lug = pressure_at_depth(s, depth_lug(s, Re, ce));
         }
         break;
     }
+    if (s->tread && !s->deformed)
+        pt->p_lug = pt->p * s->lug_pressure_factor;
 
     const double arc = slip_arc(s, theta, sn);
     const double sign = (s->locked || arc < 0.0) ? -1.0 : 1.0;
@@ -157,7 +168,7 @@ static void point_eval(const tt_shape *s, double theta, point *pt)
         pt->cross = rubber - soil;
         pt->tau_lug = sign * (rubber < soil ? rubber : soil);
     } else {
-        pt->p_lug = pt->tau_lug = pt->cross = 0.0;
+        pt->tau_lug = pt->cross = 0.0;
     }
 }
 
@@ -345,7 +356,7 @@ static void integrate_range(const tt_shape *s, const segment *g, double u0, doub
     for (int i = 0; i < found; ++i) {
         const double lo = brackets[i][0], hi = brackets[i][1];
         cuts[n++] = tt_root_brent(cross_at, &ctx, lo, hi, cross_at(lo, &ctx), cross_at(hi, &ctx),
-                                  1e-15, 0.0, 60)
+                                  1e-10, 0.0, 60)
                         .x;
     }
     sort_small(cuts + 1, found);
@@ -495,6 +506,7 @@ static tt_status shape_setup(const tt_terrain *soil, const tt_tyre *tyre, const 
     s->t = model->tread ? tyre->lug_height : 0.0;
     s->a = tyre->lug_fraction;
     s->mu = tyre->lug_friction;
+    s->lug_pressure_factor = pow((s->r + s->t) / s->r, s->n);
     s->locked = slip <= -1.0;
     s->kappa = s->locked ? INFINITY : tt_slip_speed_ratio(slip);
     s->z0 = z0;

@@ -1,0 +1,101 @@
+/* Command-line front end: shared option handling for every subcommand. */
+#ifndef TT_CLI_H
+#define TT_CLI_H
+
+#include <stdio.h>
+
+#include "terratyre/terratyre.h"
+#include "terratyre/terrain_library.h"
+
+#define CLI_MAX_LIST 64
+
+enum { EXIT_OK = 0, EXIT_MODEL = 1, EXIT_USAGE = 2 };
+
+/* Everything the common options set.  Subcommands read what they need. */
+typedef struct cli {
+    const char *command;
+    tt_terrain_library lib;
+    tt_terrain_entry terrains[CLI_MAX_LIST]; /* selected, with overrides applied */
+    int terrain_count;
+    tt_tyre tyre;
+    tt_model models[TT_STAGE_COUNT]; /* one per selected stage */
+    const char *model_labels[TT_STAGE_COUNT];
+    int model_count;
+    const char *output;  /* -o FILE, NULL for stdout */
+    int csv;             /* --csv */
+    int help;
+} cli;
+
+/* A subcommand's own option: returns 1 if it took the option, 0 if not
+ * its, -1 on a bad value (message already printed). */
+typedef int (*cli_option_fn)(void *ctx, const char *name, const char *value);
+
+typedef struct cli_spec {
+    const char *usage;         /* full --help text */
+    int multi_terrain;         /* --terrain accepts a list and "all" */
+    int multi_stage;           /* --stage accepts a list */
+    const char *value_options; /* space-separated own options that take a value */
+    cli_option_fn option;
+    void *ctx;
+} cli_spec;
+
+/* Parses argv after the subcommand.  Returns EXIT_OK, or EXIT_USAGE after
+ * printing the reason. */
+int cli_parse(cli *c, int argc, char **argv, const cli_spec *spec);
+void cli_free(cli *c);
+
+/* Strict number from an option value; prints the error. */
+int cli_number(const char *option, const char *text, double lo, double hi, double *out);
+
+/* Comma-separated numbers ("100,500,1e3"); returns the count or -1. */
+int cli_number_list(const char *option, const char *text, double lo, double hi, double *out,
+                    int max);
+
+/* Output that is complete or absent: written to FILE.partial, renamed on
+ * success, removed on failure. */
+typedef struct cli_output {
+    FILE *f;
+    char final_path[1024], temp_path[1040];
+} cli_output;
+
+int cli_output_open(cli_output *o, const char *path);
+int cli_output_close(cli_output *o, int success);
+
+/* The commented CSV header: tool, command, units, terrain, tyre, model. */
+void cli_write_header(FILE *f, const cli *c, const char *what);
+
+/* "terratyre: " + message on stderr. */
+void cli_error(const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 1, 2)))
+#endif
+    ;
+
+/* One-line description of a model's settings. */
+void cli_model_summary(const tt_model *m, char *buf, size_t size);
+
+/* Progress on stderr only when it is a terminal. */
+void cli_progress(const char *label, long done, long total);
+
+int cmd_terrains(int argc, char **argv);
+int cmd_contact(int argc, char **argv);
+int cmd_sinkage(int argc, char **argv);
+int cmd_sweep(int argc, char **argv);
+int cmd_distribution(int argc, char **argv);
+
+
+
+/* The result table shared by contact, sinkage and sweep. */
+typedef struct cli_row {
+    const char *terrain, *stage, *status;
+    double load, slip, z0;
+    const tt_contact *contact;
+    int evaluations;
+    double max_load;
+} cli_row;
+
+void cli_write_columns(FILE *f);
+void cli_write_row(FILE *f, const cli_row *row, double radius);
+/* Human-readable block of one result. */
+void cli_print_result(FILE *f, const cli_row *row, double radius);
+#endif

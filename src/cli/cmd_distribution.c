@@ -1,0 +1,140 @@
+/* terratyre distribution: stresses along the contact. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "common_help.h"
+
+#define MAX_POINTS 10001
+#define MAX_SLIPS 32
+
+static const char usage[] =
+    "usage: terratyre distribution (--sinkage Z | --load W) [--slip I,...] [--points N]\n"
+    "                              [--terrain NAMES] [options] [-o FILE]\n"
+    "\n"
+    "Normal and shear stress at N equally spaced angles from the exit to the entry angle\n"
+    "(default 181) on the final loaded profile, for each terrain and slip listed: the\n"
+    "data of the report's Figures 1, 4, 5 and 6.  With --load the sinkage is load-balanced\n"
+    "at each slip.\n"
+    "\n"
+    "  --sinkage Z           hub sinkage [m]\n"
+    "  --load W              vertical load [N] (solve the sinkage at each slip)\n"
+    "  --slip I,...          slips (default 0)\n"
+    "  --points N            samples per distribution, 2..10001\n"
+    "\n" CLI_TERRAIN_HELP CLI_MODEL_HELP
+    "  -o FILE               write to FILE (complete or not at all; default stdout)\n";
+
+typedef struct options {
+    double value, slips[MAX_SLIPS];
+    int has_value, by_load, slip_count;
+    double points;
+} options;
+
+static int own_option(void *ctx, const char *name, const char *value)
+{
+    options *o = ctx;
+    if (strcmp(name, "--sinkage") == 0 || strcmp(name, "--load") == 0) {
+        if (o->has_value) {
+            cli_error("give either --sinkage or --load, once");
+            return -1;
+        }
+        o->has_value = 1;
+        o->by_load = strcmp(name, "--load") == 0;
+        return cli_number(name, value, o->by_load ? 1e-6 : 1e-12, o->by_load ? 1e9 : 100.0,
+                          &o->value) == 0 ? 1 : -1;
+    }
+    if (strcmp(name, "--slip") == 0) {
+        o->slip_count = cli_number_list(name, value, -1.0, 1.0, o->slips, MAX_SLIPS);
+        return o->slip_count > 0 ? 1 : -1;
+    }
+    if (strcmp(name, "--points") == 0) {
+        if (cli_number(name, value, 2, MAX_POINTS, &o->points) != 0)
+            return -1;
+        if (o->points != floor(o->points)) {
+            cli_error("--points %s must be a whole number", value);
+            return -1;
+        }
+        return 1;
+    }
+    return 0;
+}
+
+int cmd_distribution(int argc, char **argv)
+{
+    options o;
+    memset(&o, 0, sizeof o);
+    o.points = 181;
+    cli c;
+    memset(&c, 0, sizeof c);
+    c.command = "distribution";
+    const cli_spec spec = {usage, 1, 0, "--sinkage --load --slip --points", own_option, &o};
+    int rc = cli_parse(&c, argc, argv, &spec);
+    tt_stress_sample *samples = NULL;
+    if (rc != EXIT_OK || c.help)
+        goto done;
+    if (!o.has_value) {
+        cli_error("distribution needs --sinkage Z or --load W; see --help");
+        rc = EXIT_USAGE;
+        goto done;
+    }
+    if (o.slip_count == 0)
+        o.slip_count = 1;
+    const size_t n = (size_t)o.points;
+    samples = malloc(n * sizeof *samples);
+    cli_output out;
+    if (!samples || cli_output_open(&out, c.output) != 0) {
+        rc = EXIT_USAGE;
+        goto done;
+    }
+    cli_write_header(out.f, &c, "stress distribution along the contact");
+    fputs("# columns: terrain, slip [-], hub sinkage z0 [m], W [N], theta [deg] (from BDC, "
+          "positive forward), loaded radius [m], depth [m], normal stress on the base/rim [Pa], "
+          "shear stress on the base/rim [Pa], normal stress on the lug tips [Pa], shear stress "
+          "on the lug tips [Pa], theta_f [deg], theta_r [deg], theta_m [deg]\n"
+          "terrain,slip,z0_m,W_N,theta_deg,radius_m,depth_m,pressure_Pa,shear_Pa,lug_pressure_Pa,"
+          "lug_shear_Pa,theta_f_deg,theta_r_deg,theta_m_deg\n",
+          out.f);
+    int ok = 1;
+    for (int t = 0; t < c.terrain_count && ok; ++t) {
+        for (int k = 0; k < o.slip_count && ok; ++k) {
+            const double slip = o.slips[k];
+            double z0 = o.value;
+            tt_error err;
+            tt_status st = TT_OK;
+            if (o.by_load) {
+                tt_sinkage sink;
+                st = tt_sinkage_solve(&c.terrains[t].soil, &c.tyre, &c.models[0], o.value, slip,
+                                      0.0, &sink, &err);
+                if (st == TT_IMMOBILISED)
+                    cli_error("%s at slip %g: %s; showing the stresses at the sinkage limit",
+                              c.terrains[t].name, slip, err.message);
+                z0 = sink.z0;
+            }
+            tt_contact res;
+            if (st >= 0)
+                st = tt_contact_distribution(&c.terrains[t].soil, &c.tyre, &c.models[0], z0, slip,
+                                             n, samples, &res, &err);
+            if (st < 0) {
+                cli_error("%s at slip %g: %s", c.terrains[t].name, slip, err.message);
+                ok = 0;
+                rc = st == TT_ERR_NONFINITE ? EXIT_MODEL : EXIT_USAGE;
+                break;
+            }
+            const double deg = 180.0 / M_PI;
+            for (size_t i = 0; i < n; ++i) {
+                const tt_stress_sample *s = &samples[i];
+                fprintf(out.f, "\"%s\",%.6g,%.10g,%.10g,%.8g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.8g,%.8g,%.8g\n",
+                        c.terrains[t].name, slip, z0, res.W, s->theta * deg, s->radius, s->depth,
+                        s->pressure, s->shear, s->lug_pressure, s->lug_shear, res.theta_f * deg,
+                        res.theta_r * deg, res.theta_m * deg);
+            }
+        }
+    }
+    if (cli_output_close(&out, ok) != 0 && ok)
+        rc = EXIT_USAGE;
+done:
+    free(samples);
+    cli_free(&c);
+    return rc;
+}

@@ -1,0 +1,177 @@
+/* terratyre sweep: slip sweeps over terrains, loads or sinkages and stages. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "common_help.h"
+
+#define MAX_SLIPS 2001
+#define MAX_VALUES 32
+#define QUARTER_CAR_WEIGHT ((500.0 + 60.0) * 9.81)
+
+static const char usage[] =
+    "usage: terratyre sweep [--terrain NAMES|all] [--load W,...|--sinkage Z,...]\n"
+    "                       [--slip FROM:TO:STEP|I,I,...] [--stage S,...] [-o FILE]\n"
+    "\n"
+    "A CSV table of forces against slip: one row per terrain x stage x load (or sinkage)\n"
+    "x slip.  With --load (default: the report's quarter car, 5493.6 N) every row solves\n"
+    "the load balance (the report's iterative model: sinkage against slip); with\n"
+    "--sinkage the hub sinkage is held (the report's Figures 2 and 3).  A terrain that\n"
+    "cannot carry the load within the sinkage limit gives rows with status immobilised,\n"
+    "the forces at the limit and the largest load carried.\n"
+    "\n"
+    "  --terrain NAMES       comma-separated terrain names, or all (default LETE sand)\n"
+    "  --load W,...          vertical loads [N]\n"
+    "  --sinkage Z,...       hub sinkages [m] instead of loads\n"
+    "  --slip FROM:TO:STEP   slip range (default 0:0.9:0.01, 91 slips), or a list\n"
+    "  --stage S,...         several stages overlay: e.g. front,return (Figures 2, 3)\n"
+    "\n" CLI_TERRAIN_HELP CLI_MODEL_HELP
+    "  -o FILE               write to FILE (complete or not at all; default stdout)\n";
+
+typedef struct options {
+    double values[MAX_VALUES];
+    int value_count, by_sinkage;
+    double slips[MAX_SLIPS];
+    int slip_count;
+} options;
+
+static int parse_slips(options *o, const char *text)
+{
+    if (strchr(text, ':')) {
+        char buf[128];
+        snprintf(buf, sizeof buf, "%s", text);
+        char *b = strchr(buf, ':'), *cpos = b ? strchr(b + 1, ':') : NULL;
+        if (!b || !cpos) {
+            cli_error("--slip '%s' must be FROM:TO:STEP or a comma-separated list", text);
+            return -1;
+        }
+        *b = *cpos = '\0';
+        double from, to, step;
+        if (cli_number("--slip FROM", buf, -1.0, 1.0, &from) || cli_number("--slip TO", b + 1, -1.0, 1.0, &to) ||
+            cli_number("--slip STEP", cpos + 1, 1e-6, 2.0, &step))
+            return -1;
+        if (to < from) {
+            cli_error("--slip %s: TO must not be below FROM", text);
+            return -1;
+        }
+        const double count = floor((to - from) / step + 1e-9) + 1.0;
+        if (count > MAX_SLIPS) {
+            cli_error("--slip %s gives %.0f slips; at most %d", text, count, MAX_SLIPS);
+            return -1;
+        }
+        o->slip_count = (int)count;
+        for (int i = 0; i < o->slip_count; ++i)
+            o->slips[i] = fmin(to, from + i * step);
+        return 0;
+    }
+    o->slip_count = cli_number_list("--slip", text, -1.0, 1.0, o->slips, MAX_SLIPS);
+    return o->slip_count > 0 ? 0 : -1;
+}
+
+static int own_option(void *ctx, const char *name, const char *value)
+{
+    options *o = ctx;
+    if (strcmp(name, "--load") == 0 || strcmp(name, "--sinkage") == 0) {
+        const int sink = strcmp(name, "--sinkage") == 0;
+        if (o->value_count > 0) {
+            cli_error("give either --load or --sinkage, once");
+            return -1;
+        }
+        o->by_sinkage = sink;
+        o->value_count = cli_number_list(name, value, sink ? 1e-12 : 1e-6, sink ? 100.0 : 1e9,
+                                         o->values, MAX_VALUES);
+        return o->value_count > 0 ? 1 : -1;
+    }
+    if (strcmp(name, "--slip") == 0)
+        return parse_slips(o, value) == 0 ? 1 : -1;
+    return 0;
+}
+
+int cmd_sweep(int argc, char **argv)
+{
+    options *o = calloc(1, sizeof *o);
+    cli *c = calloc(1, sizeof *c);
+    if (!o || !c) {
+        free(o);
+        free(c);
+        cli_error("out of memory");
+        return EXIT_MODEL;
+    }
+    c->command = "sweep";
+    const cli_spec spec = {usage, 1, 1, "--load --sinkage --slip", own_option, o};
+    int rc = cli_parse(c, argc, argv, &spec);
+    if (rc != EXIT_OK || c->help)
+        goto done;
+    if (o->value_count == 0) {
+        o->values[0] = QUARTER_CAR_WEIGHT;
+        o->value_count = 1;
+    }
+    if (o->slip_count == 0)
+        parse_slips(o, "0:0.9:0.01");
+    if (o->by_sinkage)
+        for (int i = 0; i < o->value_count; ++i)
+            if (!(o->values[i] <= c->tyre.radius)) {
+                cli_error("--sinkage %g m is deeper than the tyre radius %g m", o->values[i],
+                          c->tyre.radius);
+                rc = EXIT_USAGE;
+                goto done;
+            }
+    cli_output out;
+    if (cli_output_open(&out, c->output) != 0) {
+        rc = EXIT_USAGE;
+        goto done;
+    }
+    cli_write_header(out.f, c, o->by_sinkage ? "slip sweep at given hub sinkage"
+                                             : "slip sweep at given load (load-balanced sinkage)");
+    cli_write_columns(out.f);
+    const long total = (long)c->terrain_count * c->model_count * o->value_count * o->slip_count;
+    long done = 0;
+    int ok = 1;
+    for (int t = 0; t < c->terrain_count && ok; ++t) {
+        for (int m = 0; m < c->model_count && ok; ++m) {
+            for (int v = 0; v < o->value_count && ok; ++v) {
+                double guess = 0.0;
+                for (int k = 0; k < o->slip_count && ok; ++k) {
+                    const double slip = o->slips[k];
+                    tt_error err;
+                    cli_row row = {c->terrains[t].name, c->model_labels[m], "ok", o->values[v],
+                                   slip, o->values[v], NULL, 1, 0.0};
+                    tt_status st;
+                    tt_contact contact;
+                    tt_sinkage sink;
+                    if (o->by_sinkage) {
+                        st = tt_contact_eval(&c->terrains[t].soil, &c->tyre, &c->models[m],
+                                             o->values[v], slip, &contact, &err);
+                        row.contact = &contact;
+                        row.load = contact.W;
+                        row.max_load = contact.W;
+                    } else {
+                        st = tt_sinkage_solve(&c->terrains[t].soil, &c->tyre, &c->models[m],
+                                              o->values[v], slip, guess, &sink, &err);
+                        row.contact = &sink.contact;
+                        row.z0 = sink.z0;
+                        row.evaluations = sink.evaluations;
+                        row.max_load = sink.max_load;
+                        guess = st == TT_OK ? sink.z0 : 0.0; /* warm start along the sweep */
+                    }
+                    if (st < 0) {
+                        cli_error("%s at slip %g: %s", c->terrains[t].name, slip, err.message);
+                        ok = 0;
+                        break;
+                    }
+                    row.status = st == TT_OK ? "ok" : st == TT_IMMOBILISED ? "immobilised" : "not-converged";
+                    cli_write_row(out.f, &row, c->tyre.radius);
+                    cli_progress("sweep", ++done, total);
+                }
+            }
+        }
+    }
+    if (cli_output_close(&out, ok) != 0 || !ok)
+        rc = ok ? EXIT_USAGE : EXIT_MODEL;
+done:
+    cli_free(c);
+    free(c);
+    free(o);
+    return rc;
+}

@@ -1,0 +1,47 @@
+/* terratyre: the command-line tool. */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+
+static const char usage[] =
+    "terratyre " TERRATYRE_VERSION " - off-road tyre on soft terrain (terramechanics)\n"
+    "\n"
+    "usage: terratyre COMMAND [options]    (terratyre COMMAND --help for its options)\n"
+    "\n"
+    "commands:\n"
+    "  terrains      list the terrain library with the provenance of every value\n"
+    "  contact       forces at a given hub sinkage and slip\n"
+    "  sinkage       the hub sinkage that carries a load at a slip (load balance)\n"
+    "  sweep         slip sweeps over terrains, loads or sinkages and model stages (CSV)\n"
+    "  distribution  normal and shear stress along the contact (CSV)\n"
+    "\n"
+    "exit status: 0 ok, 1 the model could not answer (immobilised, not converged),\n"
+    "             2 usage or input error\n";
+
+int main(int argc, char **argv)
+{
+    if (argc < 2 || strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 ||
+        strcmp(argv[1], "help") == 0) {
+        fputs(usage, argc < 2 ? stderr : stdout);
+        return argc < 2 ? EXIT_USAGE : EXIT_OK;
+    }
+    if (strcmp(argv[1], "--version") == 0) {
+        puts("terratyre " TERRATYRE_VERSION);
+        return EXIT_OK;
+    }
+    static const struct {
+        const char *name;
+        int (*run)(int, char **);
+    } commands[] = {{"terrains", cmd_terrains},
+                    {"contact", cmd_contact},
+                    {"sinkage", cmd_sinkage},
+                    {"sweep", cmd_sweep},
+                    {"distribution", cmd_distribution}};
+    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; ++i)
+        if (strcmp(argv[1], commands[i].name) == 0)
+            return commands[i].run(argc - 2, argv + 2);
+    cli_error("unknown command '%s' (commands: terrains, contact, sinkage, sweep, distribution)",
+              argv[1]);
+    return EXIT_USAGE;
+}

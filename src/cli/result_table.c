@@ -1,0 +1,59 @@
+#include <math.h>
+
+#include "cli.h"
+
+#define DEG (180.0 / M_PI)
+
+void cli_write_columns(FILE *f)
+{
+    fputs("# columns: terrain, stage, load [N] (target; W when sinkage is given), slip [-], "
+          "status, hub sinkage z0 [m], soil sinkage [m], W [N], DP [N], M [N m], thrust [N], "
+          "compaction resistance [N], tractive efficiency [-], theta_f [deg], theta_r [deg], "
+          "theta_m [deg], r* [m], tyre deflection [m], contact length [m], contact area [m^2], "
+          "pneumatic passes, contact evaluations, largest load within the sinkage limit [N]\n",
+          f);
+    fputs("terrain,stage,load_N,slip,status,z0_m,soil_sinkage_m,W_N,DP_N,M_Nm,thrust_N,"
+          "compaction_N,efficiency,theta_f_deg,theta_r_deg,theta_m_deg,r_star_m,deflection_m,"
+          "contact_length_m,contact_area_m2,passes,evaluations,max_load_N\n",
+          f);
+}
+
+void cli_write_row(FILE *f, const cli_row *row, double radius)
+{
+    const tt_contact *c = row->contact;
+    fprintf(f,
+            "\"%s\",%s,%.10g,%.10g,%s,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.6g,%.8g,%.8g,"
+            "%.8g,%.10g,%.6g,%.8g,%.8g,%d,%d,%.10g\n",
+            row->terrain, row->stage, row->load, row->slip, row->status, row->z0,
+            c->soil_sinkage, c->W, c->DP, c->M, c->thrust, c->compaction,
+            tt_tractive_efficiency(c, row->slip, radius), c->theta_f * DEG, c->theta_r * DEG,
+            c->theta_m * DEG, c->r_star, c->deflection, c->contact_length, c->contact_area,
+            c->passes, row->evaluations, row->max_load);
+}
+
+void cli_print_result(FILE *f, const cli_row *row, double radius)
+{
+    const tt_contact *c = row->contact;
+    fprintf(f, "terrain            %s (stage %s)\n", row->terrain, row->stage);
+    fprintf(f, "status             %s\n", row->status);
+    fprintf(f, "slip               %.6g\n", row->slip);
+    fprintf(f, "hub sinkage z0     %.6g m\n", row->z0);
+    fprintf(f, "soil sinkage       %.6g m\n", c->soil_sinkage);
+    fprintf(f, "vertical load W    %.6g N\n", c->W);
+    fprintf(f, "drawbar pull DP    %.6g N\n", c->DP);
+    fprintf(f, "shear torque M     %.6g N m\n", c->M);
+    fprintf(f, "gross thrust       %.6g N\n", c->thrust);
+    fprintf(f, "compaction resist. %.6g N\n", c->compaction);
+    fprintf(f, "tractive eff.      %.4g\n", tt_tractive_efficiency(c, row->slip, radius));
+    fprintf(f, "entry angle        %.4f deg\n", c->theta_f * DEG);
+    fprintf(f, "exit angle         %.4f deg\n", c->theta_r * DEG);
+    fprintf(f, "max-stress angle   %.4f deg\n", c->theta_m * DEG);
+    fprintf(f, "contact length     %.6g m, area %.6g m^2\n", c->contact_length, c->contact_area);
+    if (c->passes > 0)
+        fprintf(f, "pneumatic          r* = %.6g m, deflection %.6g m, %d passes, %s\n", c->r_star,
+                c->deflection, c->passes, c->converged ? "converged" : "NOT converged");
+    if (row->evaluations > 1)
+        fprintf(f, "load balance       %d contact evaluations\n", row->evaluations);
+    if (row->max_load > 0.0 && row->status[0] == 'i')
+        fprintf(f, "largest load       %.6g N within the sinkage limit\n", row->max_load);
+}

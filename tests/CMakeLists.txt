@@ -1,1 +1,17 @@
+find_library(CMOCKA_LIBRARY cmocka REQUIRED)
+find_path(CMOCKA_INCLUDE_DIR cmocka.h REQUIRED)
 
+foreach(name test_terrain_library test_contact test_sinkage)
+  add_executable(${name} ${name}.c)
+  target_include_directories(${name} PRIVATE ${CMOCKA_INCLUDE_DIR})
+  target_link_libraries(${name} PRIVATE terratyre_static ${CMOCKA_LIBRARY} m)
+  add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endforeach()
+
+# Independent reference: SciPy through Debian's system python3
+add_test(NAME scipy_reference
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scipy_reference.py $<TARGET_FILE:terratyre_cli>)
+# The command line as a user drives it
+add_test(NAME cli_end_to_end
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_end_to_end.sh $<TARGET_FILE:terratyre_cli>
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -5,7 +5,7 @@
  * the return distribution, theta_m, the zero of the shear displacement when
  * braking, and where the lug shear switches between rubber friction and soil
  * strength).  Each piece gets a Gauss-Legendre rule; at the ends where the
- * pressure vanishes like (distance)^n the nodes are graded as s^GRADING,
+ * pressure vanishes like (distance)^n the nodes are graded as u^beta,
  * which turns the endpoint singularity into a smooth integrand. */
 #include <math.h>
 #include <string.h>
@@ -18,7 +18,6 @@
 #include "quadrature.h"
 #include "roots.h"
 
-#define GRADING 3
 #define MAX_CROSSINGS 4
 
 typedef struct point {
@@ -197,7 +196,7 @@ static void add_resultants(tt_resultants *acc, const tt_resultants *part)
 }
 
 /* A segment of the contact, parametrised by u in [0, 1]: linearly, or
- * graded as u^GRADING toward an end where the pressure vanishes like a
+ * graded as u^beta toward an end where the pressure vanishes like a
  * power (its integrand is then smooth in u).  Cuts inside a segment are
  * made in u, so a piece next to such an end keeps the grading. */
 typedef enum map_kind { MAP_LINEAR, MAP_GRADED_LO, MAP_GRADED_HI } map_kind;
@@ -207,24 +206,27 @@ typedef struct segment {
     map_kind kind;
 } segment;
 
-static double segment_theta(const segment *g, double u, double *dtheta_du)
+static double segment_theta(const tt_shape *s, const segment *g, double u, double *dtheta_du)
 {
     const double h = g->b - g->a;
     if (g->kind == MAP_LINEAR) {
         *dtheta_du = h;
         return g->a + h * u;
     }
-    const double u2 = u * u;
-    *dtheta_du = GRADING * h * u2;
-    return g->kind == MAP_GRADED_LO ? g->a + h * u2 * u : g->b - h * u2 * u;
+    double ub1 = u * u; /* u^(beta-1), beta = 3 or 4 */
+    if (s->grading == 4)
+        ub1 *= u;
+    *dtheta_du = s->grading * h * ub1;
+    const double ub = ub1 * u;
+    return g->kind == MAP_GRADED_LO ? g->a + h * ub : g->b - h * ub;
 }
 
-static double segment_u(const segment *g, double theta)
+static double segment_u(const tt_shape *s, const segment *g, double theta)
 {
     const double t = (theta - g->a) / (g->b - g->a);
     if (g->kind == MAP_LINEAR)
         return t;
-    return cbrt(g->kind == MAP_GRADED_LO ? t : 1.0 - t);
+    return pow(g->kind == MAP_GRADED_LO ? t : 1.0 - t, 1.0 / s->grading);
 }
 
 /* Sign of the lug-shear branch indicator at u, for crossing detection.  At
@@ -235,7 +237,7 @@ static double cross_sample(const tt_shape *s, const segment *g, double u)
         u = 1e-4;
     double dtheta;
     point pt;
-    point_eval(s, segment_theta(g, u, &dtheta), &pt);
+    point_eval(s, segment_theta(s, g, u, &dtheta), &pt);
     return pt.cross;
 }
 
@@ -269,7 +271,7 @@ static int integrate_piece(const tt_shape *s, const segment *g, double u0, doubl
     for (int i = 0; i < nodes; ++i) {
         const double u = u0 + du * x[i];
         double dtheta;
-        const double theta = segment_theta(g, u, &dtheta);
+        const double theta = segment_theta(s, g, u, &dtheta);
         point pt;
         point_eval(s, theta, &pt);
         accumulate(s, &pt, w[i] * du * dtheta, acc);
@@ -437,7 +439,7 @@ void tt_shape_integrate(const tt_shape *s, tt_resultants *out)
         cuts[n++] = 0.0;
         for (int i = 0; i < nrev; ++i)
             if (reversals[i] > seg[k].a && reversals[i] < seg[k].b)
-                cuts[n++] = segment_u(&seg[k], reversals[i]);
+                cuts[n++] = segment_u(s, &seg[k], reversals[i]);
         sort_small(cuts + 1, n - 1);
         cuts[n++] = 1.0;
         for (int i = 0; i + 1 < n; ++i)
@@ -507,6 +509,10 @@ static tt_status shape_setup(const tt_terrain *soil, const tt_tyre *tyre, const 
     s->a = tyre->lug_fraction;
     s->mu = tyre->lug_friction;
     s->lug_pressure_factor = pow((s->r + s->t) / s->r, s->n);
+    /* node grading u^beta at an edge where p ~ x^n: the integrand then
+     * behaves like u^(beta (n+1) - 1); beta = 4 keeps that smooth for the
+     * small exponents of the clays */
+    s->grading = s->n < 0.45 ? 4 : 3;
     s->locked = slip <= -1.0;
     s->kappa = s->locked ? INFINITY : tt_slip_speed_ratio(slip);
     s->z0 = z0;

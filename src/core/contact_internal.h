@@ -12,6 +12,7 @@ typedef struct tt_shape {
     double k;              /* pressure coefficient, p = k z^n */
     double n, c, tan_phi, K;
     double r, t, b, a, mu;
+    int grading;                /* node grading exponent at power-law edges */
     double lug_pressure_factor; /* ((r+t)/r)^n: p_lug / p on the rigid wheel */
     double kappa;          /* speed ratio v / (r omega) */
     int locked;            /* slip -1: shear fully developed, negative */

@@ -44,7 +44,7 @@ tt_model tt_model_stage(tt_stage stage)
         .lambda = 0.0,
         .pneumatic_tol = 1e-9,
         .pneumatic_max_passes = 60,
-        .nodes = 16,
+        .nodes = 20,
         .sinkage_limit = 0.5,
         .sinkage_tol = 1e-10,
     };

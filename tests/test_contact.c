@@ -1,0 +1,309 @@
+/* Contact model: closed-form limit, MODEL.md section 13 invariants,
+ * quadrature convergence, input validation. */
+#include <stdio.h>
+
+#include "test_support.h"
+
+/* Bekker's closed form for a rigid wheel (MODEL.md 13) */
+static double bekker_closed_form(const tt_terrain *s, const tt_tyre *t, double W)
+{
+    const double D = 2.0 * t->radius;
+    return pow(3.0 * W / ((3.0 - s->n) * (s->kc + t->width * s->kphi) * sqrt(D)),
+               2.0 / (2.0 * s->n + 1.0));
+}
+
+static void sinkage_approaches_bekker_closed_form(void **state)
+{
+    (void)state;
+    tt_terrain_library lib = test_library();
+    /* Bekker's (3 - n)/3 factor stands for the exact small-angle integral
+     * I(n) below; the sinkage it gives is within 4 % of the exact one for
+     * about 0.75 <= n <= 1.2 (equal at n = 1), so these are the library's
+     * terrains where the 4 % check applies (North Gower, n = 0.73, is at 4.1 %) */
+    const char *names[] = {"Dry sand", "Sandy loam 3", "LETE sand", "Upland sandy loam",
+                           "Grenville loam"};
+    tt_tyre tyre = tt_tyre_default();
+    tt_model model = tt_model_stage(TT_STAGE_FRONT);
+    double worst = 0.0;
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; ++i) {
+        tt_terrain soil = *test_terrain(&lib, names[i]);
+        assert_true(soil.n >= 0.5);
+        soil.c = 0.0; /* shear excluded from the load balance */
+        soil.phi = 1e-12;
+        for (double ratio = 0.01; ratio <= 0.0601; ratio += 0.01) {
+            /* the load that the closed form says sinks the wheel to ratio * r */
+            const double z = ratio * tyre.radius;
+            const tt_terrain *s = &soil;
+            const double W = (3.0 - s->n) * (s->kc + tyre.width * s->kphi) *
+                             sqrt(2.0 * tyre.radius) * pow(z, (2.0 * s->n + 1.0) / 2.0) / 3.0;
+            assert_double_equal(bekker_closed_form(s, &tyre, W), z, 1e-12);
+            tt_sinkage out;
+            tt_error err;
+            assert_int_equal(tt_sinkage_solve(&soil, &tyre, &model, W, 0.0, 0.0, &out, &err), TT_OK);
+            const double e = fabs(out.z0 - z) / z;
+            worst = fmax(worst, e);
+            if (!(e < 0.04)) {
+                print_error("%s z0/r %.2f: solved %.6g m, closed form %.6g m\n", names[i], ratio, out.z0, z);
+                fail();
+            }
+        }
+    }
+    printf("  closed form: worst relative sinkage difference %.3g%% (z0/r <= 0.06, 5 terrains)\n",
+           100.0 * worst);
+    tt_terrain_library_free(&lib);
+}
+
+/* The small-sinkage limit of the rigid front-only wheel without shear, in
+ * closed form for every n: with cos(t) - cos(tf) ~ (tf^2 - t^2)/2,
+ * W = b k sqrt(D) z0^(n + 1/2) I(n), I(n) = sqrt(pi) Gamma(n+1) / (2 Gamma(n+3/2)). */
+static void sinkage_approaches_the_exact_small_angle_limit(void **state)
+{
+    (void)state;
+    tt_terrain_library lib = test_library();
+    tt_tyre tyre = tt_tyre_default();
+    tt_model model = tt_model_stage(TT_STAGE_FRONT);
+    double worst = 0.0;
+    for (size_t i = 0; i < lib.count; ++i) {
+        tt_terrain soil = lib.entries[i].soil;
+        soil.c = 0.0;
+        soil.phi = 1e-12;
+        double k;
+        assert_int_equal(tt_terrain_pressure_coefficient(&soil, tyre.width, &k, NULL), TT_OK);
+        const double n = soil.n;
+        const double I = sqrt(M_PI) * tgamma(n + 1.0) / (2.0 * tgamma(n + 1.5));
+        const double z = 1e-3 * tyre.radius;
+        const double W = tyre.width * k * sqrt(2.0 * tyre.radius) * pow(z, n + 0.5) * I;
+        tt_sinkage out;
+        assert_int_equal(tt_sinkage_solve(&soil, &tyre, &model, W, 0.0, 0.0, &out, NULL), TT_OK);
+        const double e = fabs(out.z0 - z) / z;
+        worst = fmax(worst, e);
+        assert_true(e < 2e-3);
+    }
+    printf("  small-angle limit: worst relative sinkage difference %.3g (z0/r = 1e-3, all 23 terrains)\n", worst);
+    tt_terrain_library_free(&lib);
+}
+
+static void pressure_continuous_and_zero_at_the_ends(void **state)
+{
+    (void)state;
+    tt_terrain_library lib = test_library();
+    tt_tyre tyre = tt_tyre_default();
+    enum { N = 40001 };
+    static tt_stress_sample samples[N];
+    const char *names[] = {"LETE sand", "Heavy clay 2", "Snow 1", "Compact sand"};
+    for (size_t k = 0; k < sizeof names / sizeof names[0]; ++k) {
+        for (int stage = TT_STAGE_WONG_REECE; stage <= TT_STAGE_PNEUMATIC; ++stage) {
+            tt_model model = tt_model_stage((tt_stage)stage);
+            tt_contact c;
+            assert_int_equal(tt_contact_distribution(test_terrain(&lib, names[k]), &tyre, &model,
+                                                     0.06, 0.3, N, samples, &c, NULL), TT_OK);
+            double pmax = 0.0;
+            for (int i = 0; i < N; ++i)
+                pmax = fmax(pmax, samples[i].pressure);
+            assert_true(pmax > 0.0);
+            assert_double_equal(samples[0].pressure, 0.0, 1e-9 * pmax);
+            assert_double_equal(samples[N - 1].pressure, 0.0, 1e-9 * pmax);
+            /* across theta_m the step between neighbours is as small as anywhere smooth */
+            for (int i = 1; i < N; ++i) {
+                if (samples[i - 1].theta <= c.theta_m && samples[i].theta > c.theta_m) {
+                    const double jump = fabs(samples[i].pressure - samples[i - 1].pressure);
+                    assert_true(jump < 1e-3 * pmax);
+                    /* and the maximum sits at theta_m */
+                    assert_true(samples[i - 1].pressure > 0.999 * pmax || samples[i].pressure > 0.999 * pmax);
+                }
+            }
+        }
+    }
+    tt_terrain_library_free(&lib);
+}
+
+static void compare(const tt_contact *a, const tt_contact *b, double tol)
+{
+    const double scale = fabs(b->W) + fabs(b->DP) + 1.0;
+    assert_double_equal(a->W, b->W, tol * scale);
+    assert_double_equal(a->DP, b->DP, tol * scale);
+    assert_double_equal(a->M, b->M, tol * scale * 0.4);
+}
+
+static void tread_limits_equal_the_plain_rim(void **state)
+{
+    (void)state;
+    tt_terrain_library lib = test_library();
+    for (int pneumatic = 0; pneumatic <= 1; ++pneumatic) {
+        tt_model plain = tt_model_stage(pneumatic ? TT_STAGE_PNEUMATIC : TT_STAGE_TREAD);
+        plain.tread = 0;
+        tt_model treaded = plain;
+        treaded.tread = 1;
+        for (size_t i = 0; i < lib.count; ++i) {
+            tt_terrain soil = lib.entries[i].soil;
+            for (double slip = -0.5; slip <= 0.91; slip += 0.35) {
+                tt_contact a, b;
+                /* a = 0: no lugs */
+                tt_tyre tyre = tt_tyre_default();
+                tyre.lug_fraction = 0.0;
+                assert_int_equal(tt_contact_eval(&soil, &tyre, &treaded, 0.05, slip, &a, NULL), TT_OK);
+                assert_int_equal(tt_contact_eval(&soil, &tyre, &plain, 0.05, slip, &b, NULL), TT_OK);
+                compare(&a, &b, 1e-9); /* equal up to quadrature cuts */
+                /* t = 0, a > 0, mu large; cohesionless so rubber never binds */
+                tyre = tt_tyre_default();
+                tyre.lug_height = 0.0;
+                tyre.lug_friction = 10.0;
+                soil.c = 0.0;
+                assert_int_equal(tt_contact_eval(&soil, &tyre, &treaded, 0.05, slip, &a, NULL), TT_OK);
+                assert_int_equal(tt_contact_eval(&soil, &tyre, &plain, 0.05, slip, &b, NULL), TT_OK);
+                compare(&a, &b, 1e-9); /* equal up to quadrature cuts */
+                soil.c = lib.entries[i].soil.c;
+            }
+        }
+    }
+    tt_terrain_library_free(&lib);
+}
+
+static void stiff_tyre_is_rigid_and_stiff_soil_has_no_return(void **state)
+{
+    (void)state;
+    tt_terrain_library lib = test_library();
+    tt_tyre tyre = tt_tyre_default();
+    const tt_model rigid = tt_model_stage(TT_STAGE_TREAD);
+    const tt_model pneumatic = tt_model_stage(TT_STAGE_PNEUMATIC);
+    for (size_t i = 0; i < lib.count; ++i) {
+        const tt_terrain *soil = &lib.entries[i].soil;
+        tt_contact r, p1, p2;
+        assert_int_equal(tt_contact_eval(soil, &tyre, &rigid, 0.06, 0.2, &r, NULL), TT_OK);
+        double previous = INFINITY;
+        for (double kt = 1e8; kt <= 1e20; kt *= 1e4) {
+            tyre.stiffness = kt;
+            assert_int_equal(tt_contact_eval(soil, &tyre, &pneumatic, 0.06, 0.2, &p1, NULL), TT_OK);
+            const double d = fabs(p1.W - r.W) / fabs(r.W);
+            assert_true(d <= previous); /* approaches the rigid answer monotonically */
+            previous = d;
+        }
+        assert_true(previous < 1e-6);
+        tyre = tt_tyre_default();
+        /* Au -> infinity: the soil springs back to the BDC depth, theta_r -> 0 */
+        tt_terrain stiff = *soil;
+        double last = INFINITY;
+        for (double Au = 1e6; Au <= 1e22; Au *= 1e4) {
+            stiff.Au = Au;
+            assert_int_equal(tt_contact_eval(&stiff, &tyre, &rigid, 0.06, 0.2, &p2, NULL), TT_OK);
+            assert_true(p2.theta_r <= last);
+            last = p2.theta_r;
+        }
+        assert_true(last < 1e-4);
+    }
+    tt_terrain_library_free(&lib);
+}
+
+typedef struct quantity {
+    const char *name;
+    double (*get)(const tt_contact *);
+} quantity;
+
+static double get_W(const tt_contact *c) { return c->W; }
+static double get_DP(const tt_contact *c) { return c->DP; }
+static double get_M(const tt_contact *c) { return c->M / 0.4; }
+static double get_H(const tt_contact *c) { return c->thrust; }
+static double get_Rc(const tt_contact *c) { return c->compaction; }
+static double get_rstar(const tt_contact *c) { return c->r_star; }
+static double get_soil(const tt_contact *c) { return c->soil_sinkage; }
+static double get_length(const tt_contact *c) { return c->contact_length; }
+static double get_area(const tt_contact *c) { return c->contact_area; }
+
+static void quadrature_converged(void **state)
+{
+    (void)state;
+    tt_terrain_library lib = test_library();
+    const tt_tyre tyre = tt_tyre_default();
+    const quantity q[] = {{"W", get_W},           {"DP", get_DP},         {"M/r", get_M},
+                          {"thrust", get_H},      {"compaction", get_Rc}, {"r*", get_rstar},
+                          {"soil sinkage", get_soil}, {"length", get_length}, {"area", get_area}};
+    double worst = 0.0;
+    char where[256] = "";
+    long cases = 0;
+    for (int stage = 0; stage < TT_STAGE_COUNT; ++stage) {
+        for (size_t i = 0; i < lib.count; ++i) {
+            for (double z = 0.005; z <= 0.2 + 1e-12; z += 0.0325) {
+                for (int k = -9; k <= 9; ++k) {
+                    const double slip = 0.1 * k;
+                    tt_model m = tt_model_stage((tt_stage)stage);
+                    tt_contact a, b;
+                    assert_true(tt_contact_eval(&lib.entries[i].soil, &tyre, &m, z, slip, &a, NULL) >= 0);
+                    m.nodes *= 2;
+                    assert_true(tt_contact_eval(&lib.entries[i].soil, &tyre, &m, z, slip, &b, NULL) >= 0);
+                    /* forces relative to the size of the force system (a force that
+                     * crosses zero has no relative error of its own) */
+                    const double force = fabs(b.W) + fabs(b.DP) + fabs(b.M) / tyre.radius;
+                    for (size_t j = 0; j < sizeof q / sizeof q[0]; ++j) {
+                        const double floor = j < 5 ? 1e-3 * force + 1e-9 : 1e-12;
+                        const double e = rel_diff(q[j].get(&a), q[j].get(&b), floor);
+                        if (e > worst) {
+                            worst = e;
+                            snprintf(where, sizeof where, "%s, stage %s, %s, z0 %.4g m, slip %.1f",
+                                     q[j].name, tt_stage_name((tt_stage)stage), lib.entries[i].name, z, slip);
+                        }
+                    }
+                    ++cases;
+                }
+            }
+        }
+    }
+    printf("  convergence: %ld cases, worst relative change on doubling the nodes %.3g (%s)\n",
+           cases, worst, where);
+    assert_true(worst < 1e-6);
+    tt_terrain_library_free(&lib);
+}
+
+static void rejects_bad_input_with_a_message(void **state)
+{
+    (void)state;
+    tt_terrain_library lib = test_library();
+    const tt_terrain good = *test_terrain(&lib, "LETE sand");
+    const tt_tyre tyre = tt_tyre_default();
+    const tt_model model = tt_model_default();
+    tt_contact out;
+    memset(&out, 0x5a, sizeof out);
+    const tt_contact untouched = out;
+    tt_error err;
+    assert_int_equal(tt_contact_eval(&good, &tyre, &model, 0.0, 0.1, &out, &err), TT_ERR_DOMAIN);
+    assert_non_null(strstr(err.message, "z0 = 0 m"));
+    assert_int_equal(tt_contact_eval(&good, &tyre, &model, NAN, 0.1, &out, &err), TT_ERR_DOMAIN);
+    assert_int_equal(tt_contact_eval(&good, &tyre, &model, 0.5, 0.1, &out, &err), TT_ERR_DOMAIN);
+    assert_int_equal(tt_contact_eval(&good, &tyre, &model, 0.05, 1.5, &out, &err), TT_ERR_DOMAIN);
+    assert_non_null(strstr(err.message, "slip = 1.5"));
+    assert_int_equal(tt_contact_eval(&good, &tyre, &model, 0.05, NAN, &out, &err), TT_ERR_DOMAIN);
+    tt_terrain bad = good;
+    bad.phi = M_PI / 2;
+    assert_int_equal(tt_contact_eval(&bad, &tyre, &model, 0.05, 0.1, &out, &err), TT_ERR_INVALID);
+    assert_non_null(strstr(err.message, "phi = 90 deg"));
+    bad = good;
+    bad.n = -1;
+    assert_int_equal(tt_contact_eval(&bad, &tyre, &model, 0.05, 0.1, &out, &err), TT_ERR_INVALID);
+    assert_non_null(strstr(err.message, "n = -1"));
+    bad = good;
+    bad.K = INFINITY;
+    assert_int_equal(tt_contact_eval(&bad, &tyre, &model, 0.05, 0.1, &out, &err), TT_ERR_INVALID);
+    tt_tyre t2 = tyre;
+    t2.width = -0.3;
+    assert_int_equal(tt_contact_eval(&good, &t2, &model, 0.05, 0.1, &out, &err), TT_ERR_INVALID);
+    assert_non_null(strstr(err.message, "width = -0.3 m"));
+    tt_model m2 = model;
+    m2.nodes = 1000;
+    assert_int_equal(tt_contact_eval(&good, &tyre, &m2, 0.05, 0.1, &out, &err), TT_ERR_INVALID);
+    assert_non_null(strstr(err.message, "nodes = 1000"));
+    assert_memory_equal(&out, &untouched, sizeof out);
+    tt_terrain_library_free(&lib);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(sinkage_approaches_bekker_closed_form),
+        cmocka_unit_test(sinkage_approaches_the_exact_small_angle_limit),
+        cmocka_unit_test(pressure_continuous_and_zero_at_the_ends),
+        cmocka_unit_test(tread_limits_equal_the_plain_rim),
+        cmocka_unit_test(stiff_tyre_is_rigid_and_stiff_soil_has_no_return),
+        cmocka_unit_test(quadrature_converged),
+        cmocka_unit_test(rejects_bad_input_with_a_message),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,162 @@
+/* Terrain files: the built-in library, unit conversion, provenance, and the
+ * rejection of malformed files with file:line:column. */
+#include <stdio.h>
+
+#include "test_support.h"
+
+static void builtin_has_the_reports_terrains(void **state)
+{
+    (void)state;
+    tt_terrain_library lib = test_library();
+    assert_int_equal(lib.count, 23);
+    const char *names[] = {"Dry sand", "Sandy loam 6", "Heavy clay 2", "LETE sand", "Grenville loam",
+                           "Snow 3", "Compact sand", "Loose sand"};
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; ++i)
+        assert_non_null(tt_terrain_library_find(&lib, names[i]));
+    /* name matching ignores case, spaces, '-' and '_' */
+    assert_ptr_equal(tt_terrain_library_find(&lib, "lete-SAND"), tt_terrain_library_find(&lib, "LETE sand"));
+    assert_null(tt_terrain_library_find(&lib, "moon dust"));
+    /* kN/m^(n+2) in the file -> N/m^(n+2) */
+    const tt_terrain *lete = test_terrain(&lib, "LETE sand");
+    assert_double_equal(lete->kphi, 5301e3, 1e-6);
+    assert_double_equal(lete->phi, 31.1 * M_PI / 180.0, 1e-15);
+    tt_terrain_library_free(&lib);
+}
+
+static void table1_sands_convert_from_imperial(void **state)
+{
+    (void)state;
+    tt_terrain_library lib = test_library();
+    const tt_terrain *s = test_terrain(&lib, "Compact sand");
+    const double psi = 4.4482216152605 / (0.0254 * 0.0254); /* Pa per lb/in^2 */
+    assert_int_equal(s->law, TT_LAW_WONG_REECE);
+    assert_double_equal(s->k1, 20.0 * psi, 1e-6);
+    assert_double_equal(s->k2, 2.5 * psi / 0.0254, 1e-6);
+    assert_double_equal(s->c, 0.10 * psi, 1e-9);
+    assert_double_equal(s->gamma, 0.0575 * psi / 0.0254, 1e-6);
+    assert_double_equal(s->K, 1.5 * 0.0254, 1e-15);
+    assert_double_equal(s->n, 0.4706, 0);
+    /* MODEL.md 2: read this way a 2006 lb wheel sinks inches, not past its radius */
+    tt_tyre tyre = tt_tyre_default();
+    tt_model model = tt_model_stage(TT_STAGE_WONG_REECE);
+    model.exit = TT_EXIT_NONE;
+    tt_sinkage out;
+    assert_int_equal(tt_sinkage_solve(s, &tyre, &model, 2006 * 4.4482216152605, 0.0, 0.0, &out, NULL), TT_OK);
+    assert_true(out.z0 > 0.01 && out.z0 < 0.2);
+    tt_terrain_library_free(&lib);
+}
+
+static void provenance_is_tracked(void **state)
+{
+    (void)state;
+    tt_terrain_library lib = test_library();
+    size_t count;
+    const tt_param_info *p = tt_terrain_params(&count);
+    const size_t K = (size_t)(tt_param_find(p, count, "K") - p);
+    const size_t n = (size_t)(tt_param_find(p, count, "n") - p);
+    const size_t kc = (size_t)(tt_param_find(p, count, "kc") - p);
+    const tt_terrain_entry *dry = tt_terrain_library_find(&lib, "Dry sand");
+    const tt_terrain_entry *compact = tt_terrain_library_find(&lib, "Compact sand");
+    assert_int_equal(dry->provenance[K], TT_PROVENANCE_ASSUMED);
+    assert_int_equal(dry->provenance[n], TT_PROVENANCE_MEASURED);
+    assert_int_equal(compact->provenance[K], TT_PROVENANCE_MEASURED);
+    assert_int_equal(compact->provenance[kc], TT_PROVENANCE_UNUSED);
+    tt_terrain_entry e = *dry;
+    tt_error err;
+    assert_int_equal(tt_terrain_entry_override(&e, "K=0.02", &err), TT_OK);
+    assert_double_equal(e.soil.K, 0.02, 0);
+    assert_int_equal(e.provenance[K], TT_PROVENANCE_OVERRIDE);
+    assert_int_equal(tt_terrain_entry_override(&e, "phi=95", &err), TT_ERR_INVALID);
+    assert_non_null(strstr(err.message, "phi = 95 deg"));
+    assert_int_equal(tt_terrain_entry_override(&e, "K=0.0x", &err), TT_ERR_INVALID);
+    assert_int_equal(tt_terrain_entry_override(&e, "k1=5", &err), TT_ERR_INVALID);
+    assert_int_equal(tt_terrain_entry_override(&e, "zeta=5", &err), TT_ERR_INVALID);
+    tt_terrain_library_free(&lib);
+}
+
+#define GOOD_HEAD "[assumed]\nunits = \"kN-kPa\"\nK = 0.05\nk0 = 0\nAu = 503000\nc1 = 0.43\nc2 = 0.32\n"
+#define GOOD_RECORD "[[terrain]]\nname = \"T\"\nunits = \"kN-kPa\"\nn = 0.8\nkc = 1\nkphi = 100\nc = 1\n"
+
+/* Each bad file must fail with "file:line:column:" and the words given. */
+static void rejects_bad_files(void **state)
+{
+    (void)state;
+    static const struct {
+        const char *text, *where, *words;
+    } cases[] = {
+        {GOOD_HEAD GOOD_RECORD "phi = 30\n", NULL, NULL},
+        {GOOD_HEAD GOOD_RECORD "phi = 30\nfoo = 1\n", "t.toml:16:1:", "unknown key foo"},
+        {GOOD_HEAD GOOD_RECORD "phi = 30\nn = 0.7\n", "t.toml:16:1:", "duplicate key n"},
+        {GOOD_HEAD "[[terrain]]\nname = \"T\"\nunits = \"kN-kPa\"\nn = 0.79x\n", "t.toml:11:5:", "trailing"},
+        {GOOD_HEAD "[[terrain]]\nname = \"T\"\nunits = \"kN-kPa\"\nn = nan\n", "t.toml:11:5:", "not a decimal number"},
+        {GOOD_HEAD "[[terrain]]\nname = \"T\"\nunits = \"kN-kPa\"\nn = inf\n", "t.toml:11:5:", "not a decimal number"},
+        {GOOD_HEAD "[[terrain]]\nname = \"T\"\nunits = \"kN-kPa\"\nn = 1e999\n", "t.toml:11:5:", "finite"},
+        {GOOD_HEAD "[[terrain]]\nname = \"T\"\nunits = \"kN-kPa\"\nn = 0\nkc = 1\nkphi = 1\nc = 1\nphi = 30\n", "t.toml:11:1:", "n = 0"},
+        {GOOD_HEAD GOOD_RECORD "phi = 90\n", "t.toml:15:1:", "phi = 90 deg"},
+        {GOOD_HEAD GOOD_RECORD "phi = 0\n", "t.toml:15:1:", "phi = 0 deg"},
+        {GOOD_HEAD GOOD_RECORD "phi = 30\nK = 0\n", "t.toml:16:1:", "K = 0"},
+        {GOOD_HEAD GOOD_RECORD "phi = -5\n", "t.toml:15:1:", "outside"},
+        {GOOD_HEAD GOOD_RECORD, "t.toml:8:1:", "no value for phi"},
+        {GOOD_RECORD "phi = 30\n", "t.toml:1:1:", "no value for K"},
+        {GOOD_HEAD GOOD_RECORD "phi = 30\n" GOOD_RECORD "phi = 30\n", "t.toml:16:1:", "defined twice"},
+        {GOOD_HEAD GOOD_RECORD "phi = 30\nk1 = 3\n", "t.toml:16:1:", "not read by the bekker"},
+        {GOOD_HEAD "[[terrain]]\nname = \"T\"\nunits = \"furlongs\"\n", "t.toml:10:1:", "not a known unit system"},
+        {GOOD_HEAD "[[terrain]]\nname = \"T\n", "t.toml:9:8:", "unterminated string"},
+        {GOOD_HEAD "[terrains]\n", "t.toml:8:1:", "unknown section"},
+        {GOOD_HEAD "[assumed]\n", "t.toml:8:1:", "already defined"},
+        {GOOD_HEAD "[[terrain]\n", "t.toml:8:1:", "malformed section header"},
+        {GOOD_HEAD "just words\n", "t.toml:8:6:", "expected '='"},
+        {GOOD_HEAD GOOD_RECORD "phi = 30 31\n", "t.toml:15:10:", "unexpected text"},
+        {GOOD_HEAD GOOD_RECORD "phi = 30\nassumed = [\"Q\"]\n", "t.toml:16:1:", "not a value of this terrain"},
+        {GOOD_HEAD, "t.toml:1:1:", "no [[terrain]] records"},
+        {"", "t.toml:1:1:", "no [[terrain]] records"},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
+        tt_terrain_library lib;
+        tt_error err = {""};
+        const tt_status st = tt_terrain_library_parse(cases[i].text, "t.toml", &lib, &err);
+        if (!cases[i].where) {
+            assert_int_equal(st, TT_OK);
+            tt_terrain_library_free(&lib);
+            continue;
+        }
+        if (st == TT_OK || strncmp(err.message, cases[i].where, strlen(cases[i].where)) != 0 ||
+            !strstr(err.message, cases[i].words)) {
+            print_error("case %zu: status %d, message '%s', wanted '%s' ... '%s'\n", i, st,
+                        err.message, cases[i].where, cases[i].words);
+            fail();
+        }
+    }
+}
+
+static void loads_a_file_from_disk(void **state)
+{
+    (void)state;
+    const char *path = "test_terrain_file.toml";
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fputs(GOOD_HEAD GOOD_RECORD "phi = 30\nmoisture = 12\nassumed = [\"c\"]\n", f);
+    fclose(f);
+    tt_terrain_library lib;
+    tt_error err;
+    assert_int_equal(tt_terrain_library_load(path, &lib, &err), TT_OK);
+    assert_int_equal(lib.count, 1);
+    assert_double_equal(lib.entries[0].soil.kphi, 1e5, 1e-9);
+    assert_true(lib.entries[0].has_moisture);
+    tt_terrain_library_free(&lib);
+    remove(path);
+    assert_int_equal(tt_terrain_library_load("no/such/file.toml", &lib, &err), TT_ERR_INVALID);
+    assert_non_null(strstr(err.message, "no/such/file.toml: cannot open"));
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(builtin_has_the_reports_terrains),
+        cmocka_unit_test(table1_sands_convert_from_imperial),
+        cmocka_unit_test(provenance_is_tracked),
+        cmocka_unit_test(rejects_bad_files),
+        cmocka_unit_test(loads_a_file_from_disk),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,1 +1,3 @@
-
+add_executable(terratyre_bench bench.c)
+set_target_properties(terratyre_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_libraries(terratyre_bench PRIVATE terratyre_static)

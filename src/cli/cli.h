@@ -96,6 +96,13 @@ typedef struct cli_row {
 
 void cli_write_columns(FILE *f);
 void cli_write_row(FILE *f, const cli_row *row, double radius);
+/* One result to -o or stdout, as CSV (--csv) or a readable block; returns
+ * the exit status for st. */
+int cli_emit_result(const cli *c, const cli_row *row, const char *what, tt_status st);
+
+/* "ok", "immobilised" or "not-converged". */
+const char *cli_status_word(tt_status st);
+
 /* Human-readable block of one result. */
 void cli_print_result(FILE *f, const cli_row *row, double radius);
 #endif

@@ -59,21 +59,9 @@ int cmd_contact(int argc, char **argv)
         cli_free(&c);
         return st == TT_ERR_NONFINITE ? EXIT_MODEL : EXIT_USAGE;
     }
-    cli_output out;
-    if (cli_output_open(&out, c.output) != 0) {
-        cli_free(&c);
-        return EXIT_USAGE;
-    }
-    const cli_row row = {c.terrains[0].name, c.model_labels[0], st == TT_OK ? "ok" : "not-converged",
-                         res.W, o.slip, o.sinkage, &res, 1, res.W};
-    if (c.csv) {
-        cli_write_header(out.f, &c, "forces at a given hub sinkage");
-        cli_write_columns(out.f);
-        cli_write_row(out.f, &row, c.tyre.radius);
-    } else {
-        cli_print_result(out.f, &row, c.tyre.radius);
-    }
-    rc = cli_output_close(&out, 1) == 0 ? (st == TT_OK ? EXIT_OK : EXIT_MODEL) : EXIT_USAGE;
+    const cli_row row = {c.terrains[0].name, c.model_labels[0], cli_status_word(st), res.W,
+                         o.slip, o.sinkage, &res, 1, res.W};
+    rc = cli_emit_result(&c, &row, "forces at a given hub sinkage", st);
     cli_free(&c);
     return rc;
 }

@@ -59,24 +59,11 @@ int cmd_sinkage(int argc, char **argv)
         cli_free(&c);
         return st == TT_ERR_NONFINITE ? EXIT_MODEL : EXIT_USAGE;
     }
-    cli_output out;
-    if (cli_output_open(&out, c.output) != 0) {
-        cli_free(&c);
-        return EXIT_USAGE;
-    }
-    const char *status = st == TT_OK ? "ok" : st == TT_IMMOBILISED ? "immobilised" : "not-converged";
-    const cli_row row = {c.terrains[0].name, c.model_labels[0], status, o.load, o.slip,
-                         res.z0, &res.contact, res.evaluations, res.max_load};
-    if (c.csv) {
-        cli_write_header(out.f, &c, "load-balanced sinkage");
-        cli_write_columns(out.f);
-        cli_write_row(out.f, &row, c.tyre.radius);
-    } else {
-        cli_print_result(out.f, &row, c.tyre.radius);
-    }
+    const cli_row row = {c.terrains[0].name, c.model_labels[0], cli_status_word(st), o.load,
+                         o.slip, res.z0, &res.contact, res.evaluations, res.max_load};
     if (st != TT_OK)
         cli_error("%s", err.message);
-    rc = cli_output_close(&out, 1) == 0 ? (st == TT_OK ? EXIT_OK : EXIT_MODEL) : EXIT_USAGE;
+    rc = cli_emit_result(&c, &row, "load-balanced sinkage", st);
     cli_free(&c);
     return rc;
 }

@@ -160,7 +160,7 @@ int cmd_sweep(int argc, char **argv)
                         ok = 0;
                         break;
                     }
-                    row.status = st == TT_OK ? "ok" : st == TT_IMMOBILISED ? "immobilised" : "not-converged";
+                    row.status = cli_status_word(st);
                     cli_write_row(out.f, &row, c->tyre.radius);
                     cli_progress("sweep", ++done, total);
                 }

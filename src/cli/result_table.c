@@ -57,3 +57,25 @@ void cli_print_result(FILE *f, const cli_row *row, double radius)
     if (row->max_load > 0.0 && row->status[0] == 'i')
         fprintf(f, "largest load       %.6g N within the sinkage limit\n", row->max_load);
 }
+
+int cli_emit_result(const cli *c, const cli_row *row, const char *what, tt_status st)
+{
+    cli_output out;
+    if (cli_output_open(&out, c->output) != 0)
+        return EXIT_USAGE;
+    if (c->csv) {
+        cli_write_header(out.f, c, what);
+        cli_write_columns(out.f);
+        cli_write_row(out.f, row, c->tyre.radius);
+    } else {
+        cli_print_result(out.f, row, c->tyre.radius);
+    }
+    if (cli_output_close(&out, 1) != 0)
+        return EXIT_USAGE;
+    return st == TT_OK ? EXIT_OK : EXIT_MODEL;
+}
+
+const char *cli_status_word(tt_status st)
+{
+    return st == TT_OK ? "ok" : st == TT_IMMOBILISED ? "immobilised" : "not-converged";
+}

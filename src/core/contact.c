@@ -9,9 +9,6 @@
  * which turns the endpoint singularity into a smooth integrand. */
 #include <math.h>
 #include <string.h>
-#ifdef TT_DEBUG_CROSS
-#include <stdio.h>
-#endif
 
 #include "contact_internal.h"
 #include "error.h"
@@ -349,9 +346,6 @@ static void integrate_range(const tt_shape *s, const segment *g, double u0, doub
         return;
     }
     crossing_ctx ctx = {s, g};
-#ifdef TT_DEBUG_CROSS
-    fprintf(stderr, "seg [%g,%g] kind %d u[%g,%g] found %d: [%g,%g]\n", g->a, g->b, g->kind, u0, u1, found, brackets[0][0], brackets[0][1]);
-#endif
     double cuts[MAX_CROSSINGS + 2];
     int n = 0;
     cuts[n++] = u0;

@@ -332,7 +332,6 @@ tt_status tt_config_parse(const char *text, const char *path, tt_config *out, tt
         cur.line_start = nl + 1;
         cur.line++;
     }
-    (void)table;
     *out = c;
     return TT_OK;
 }

@@ -253,6 +253,31 @@ static void quadrature_converged(void **state)
     tt_terrain_library_free(&lib);
 }
 
+/* A warm start reaches the same substitute circle in fewer passes. */
+static void pneumatic_warm_start_agrees(void **state)
+{
+    (void)state;
+    tt_terrain_library lib = test_library();
+    const tt_tyre tyre = tt_tyre_default();
+    const tt_model model = tt_model_default();
+    long cold_passes = 0, warm_passes = 0;
+    for (size_t i = 0; i < lib.count; ++i) {
+        for (double slip = -0.6; slip <= 0.9; slip += 0.3) {
+            tt_contact cold, warm;
+            assert_int_equal(tt_contact_eval(&lib.entries[i].soil, &tyre, &model, 0.05, slip, &cold, NULL), TT_OK);
+            assert_int_equal(tt_contact_eval_warm(&lib.entries[i].soil, &tyre, &model, 0.05, slip,
+                                                  1.001 * cold.r_star, &warm, NULL), TT_OK);
+            assert_double_equal(warm.r_star, cold.r_star, 2e-9 * tyre.radius);
+            assert_double_equal(warm.W, cold.W, 1e-7 * fabs(cold.W));
+            cold_passes += cold.passes;
+            warm_passes += warm.passes;
+        }
+    }
+    printf("  warm start: %ld passes against %ld cold\n", warm_passes, cold_passes);
+    assert_true(warm_passes < cold_passes);
+    tt_terrain_library_free(&lib);
+}
+
 static void rejects_bad_input_with_a_message(void **state)
 {
     (void)state;
@@ -303,6 +328,7 @@ int main(void)
         cmocka_unit_test(tread_limits_equal_the_plain_rim),
         cmocka_unit_test(stiff_tyre_is_rigid_and_stiff_soil_has_no_return),
         cmocka_unit_test(quadrature_converged),
+        cmocka_unit_test(pneumatic_warm_start_agrees),
         cmocka_unit_test(rejects_bad_input_with_a_message),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

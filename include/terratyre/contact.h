@@ -51,6 +51,13 @@ double tt_slip_speed_ratio(double slip);
 tt_status tt_contact_eval(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
                           double z0, double slip, tt_contact *out, tt_error *err);
 
+/* As tt_contact_eval, with a warm start for the pneumatic iteration:
+ * r_star_guess [m] is a previous answer's r_star (0: none).  The result is
+ * the same to the iteration's tolerance; it takes fewer passes. */
+tt_status tt_contact_eval_warm(const tt_terrain *soil, const tt_tyre *tyre,
+                               const tt_model *model, double z0, double slip,
+                               double r_star_guess, tt_contact *out, tt_error *err);
+
 /* As tt_contact_eval, and samples the stresses at count equally spaced
  * angles from -theta_r to theta_f (count >= 2) on the final profile. */
 tt_status tt_contact_distribution(const tt_terrain *soil, const tt_tyre *tyre,

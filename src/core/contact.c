@@ -542,17 +542,25 @@ static tt_status shape_setup(const tt_terrain *soil, const tt_tyre *tyre, const 
 }
 
 static tt_status evaluate(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
-                          double z0, double slip, tt_shape *s, tt_contact *out, tt_error *err)
+                          double z0, double slip, double r_star_guess, tt_shape *s,
+                          tt_contact *out, tt_error *err)
 {
+    if (!(r_star_guess >= 0.0) || !isfinite(r_star_guess)) {
+        tt_error_set(err, "r* guess = %g m must be 0 (none) or a finite radius", r_star_guess);
+        return TT_ERR_INVALID;
+    }
     tt_status st = shape_setup(soil, tyre, model, z0, slip, s, err);
     if (st != TT_OK)
         return st;
     tt_resultants res;
-    tt_shape_integrate(s, &res);
     int passes = 0, converged = 1;
-    if (model->pneumatic) {
-        const tt_resultants rigid = res;
-        st = tt_pneumatic_solve(s, tyre->stiffness, &rigid, &res, &passes, &converged);
+    if (model->pneumatic)
+        st = tt_pneumatic_solve(s, tyre->stiffness, r_star_guess, &res, &passes, &converged);
+    else
+        tt_shape_integrate(s, &res);
+    if (st < 0) {
+        tt_error_set(err, "the pneumatic iteration lost its bracket at z0 = %g m, slip = %g", z0, slip);
+        return st;
     }
     tt_contact c;
     c.W = s->b * res.W;
@@ -585,7 +593,15 @@ tt_status tt_contact_eval(const tt_terrain *soil, const tt_tyre *tyre, const tt_
                           double z0, double slip, tt_contact *out, tt_error *err)
 {
     tt_shape s;
-    return evaluate(soil, tyre, model, z0, slip, &s, out, err);
+    return evaluate(soil, tyre, model, z0, slip, 0.0, &s, out, err);
+}
+
+tt_status tt_contact_eval_warm(const tt_terrain *soil, const tt_tyre *tyre,
+                               const tt_model *model, double z0, double slip,
+                               double r_star_guess, tt_contact *out, tt_error *err)
+{
+    tt_shape s;
+    return evaluate(soil, tyre, model, z0, slip, r_star_guess, &s, out, err);
 }
 
 tt_status tt_contact_distribution(const tt_terrain *soil, const tt_tyre *tyre,
@@ -598,7 +614,7 @@ tt_status tt_contact_distribution(const tt_terrain *soil, const tt_tyre *tyre,
     }
     tt_shape s;
     tt_contact c;
-    const tt_status st = evaluate(soil, tyre, model, z0, slip, &s, &c, err);
+    const tt_status st = evaluate(soil, tyre, model, z0, slip, 0.0, &s, &c, err);
     if (st < 0)
         return st;
     for (size_t i = 0; i < count; ++i) {

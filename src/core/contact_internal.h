@@ -42,10 +42,11 @@ void tt_shape_update_return(tt_shape *s);
 /* Integrates the stresses over the contact of the current profile. */
 void tt_shape_integrate(const tt_shape *s, tt_resultants *out);
 
-/* Pneumatic stage: iterates the substitute circle from the rigid solution
- * (rigid holds its resultants on entry).  Leaves s on the final profile. */
-tt_status tt_pneumatic_solve(tt_shape *s, double stiffness, const tt_resultants *rigid,
-                             tt_resultants *out, int *passes, int *converged);
+/* Pneumatic stage: iterates the substitute circle from a warm start
+ * guess = r* [m] (> r), or from the rigid wheel (guess 0).  Leaves s on the
+ * final profile. */
+tt_status tt_pneumatic_solve(tt_shape *s, double stiffness, double guess, tt_resultants *out,
+                             int *passes, int *converged);
 
 /* Geometry of the final profile for the contact report. */
 void tt_shape_profile_metrics(const tt_shape *s, double *soil_sinkage, double *contact_length);

@@ -74,16 +74,32 @@ static double residual(double x, void *ctx)
     return substitute_radius(fp, fp->s->b * fp->last.W) - x;
 }
 
-tt_status tt_pneumatic_solve(tt_shape *s, double stiffness, const tt_resultants *rigid,
-                             tt_resultants *out, int *passes, int *converged)
+static int opposite(double a, double b)
 {
-    fixed_point fp = {.s = s, .stiffness = stiffness, .last = *rigid, .last_x = s->r, .passes = 0};
+    return (a <= 0.0 && b >= 0.0) || (a >= 0.0 && b <= 0.0);
+}
+
+tt_status tt_pneumatic_solve(tt_shape *s, double stiffness, double guess, tt_resultants *out,
+                             int *passes, int *converged)
+{
+    fixed_point fp = {.s = s, .stiffness = stiffness, .last_x = s->r, .passes = 0};
     const tt_model *m = s->model;
     const double tol = m->pneumatic_tol * s->r;
-    const double g0 = substitute_radius(&fp, s->b * rigid->W);
+
+    /* x0 and F(x0): a warm start's residual, or the rigid wheel's (r, G(r) - r) */
+    double x0 = guess, f0 = 0.0;
+    const int warm = m->pneumatic_passes == 0 && guess > s->r;
+    if (warm) {
+        f0 = residual(x0, &fp);
+    } else {
+        tt_shape_integrate(s, &fp.last); /* the rigid pass */
+        x0 = s->r;
+        f0 = substitute_radius(&fp, s->b * fp.last.W) - s->r;
+    }
+    const tt_resultants at_x0 = fp.last;
 
     if (m->pneumatic_passes > 0) { /* the report's loop: a fixed number of substitutions */
-        double x = g0;
+        double x = x0 + f0;
         for (int i = 0; i < m->pneumatic_passes; ++i) {
             pass_at(&fp, x);
             x = substitute_radius(&fp, s->b * fp.last.W);
@@ -93,18 +109,45 @@ tt_status tt_pneumatic_solve(tt_shape *s, double stiffness, const tt_resultants 
         *converged = fabs(x - fp.last_x) <= tol;
         return TT_OK;
     }
-
-    if (g0 - s->r <= tol) { /* too little load to deflect the tyre */
-        *out = *rigid;
-        *passes = 0;
+    if (fabs(f0) <= tol) { /* x0 is the answer (on the rigid wheel: too little load to deflect) */
+        if (!warm)
+            set_circle(s, s->r);
+        *out = at_x0;
+        *passes = fp.passes;
         *converged = 1;
+        if (warm && fp.last_x != x0)
+            pass_at(&fp, x0);
         return TT_OK;
     }
-    const double f_hi = residual(g0, &fp);
-    tt_root_result root = {g0, f_hi, 0, 1};
-    if (f_hi < 0.0)
-        root = tt_root_brent(residual, &fp, s->r, g0, g0 - s->r, f_hi, tol, 0.0,
-                             m->pneumatic_max_passes - 1);
+    /* G is decreasing, so x0 and G(x0) = x0 + F(x0) bracket the root */
+    double x1 = fmax(s->r, x0 + f0);
+    double f1 = residual(x1, &fp);
+    tt_root_result root = {x1, f1, 0, 1};
+    if (fabs(f1) > tol) {
+        /* G is not monotone when braking shear lifts a flatter profile: widen
+         * the bracket.  F(r) >= 0 always, and F < 0 for large r* (W is
+         * bounded), so the search ends. */
+        double x = x1, f = f1;
+        while (!opposite(f0, f) && fp.passes < m->pneumatic_max_passes) {
+            x0 = x;
+            f0 = f;
+            x = f > 0.0 ? 2.0 * x + f : s->r + 0.5 * (x - s->r);
+            f = residual(x, &fp);
+        }
+        x1 = x;
+        f1 = f;
+        if (!opposite(f0, f1)) {
+            *out = fp.last;
+            *passes = fp.passes;
+            *converged = 0;
+            return TT_NOT_CONVERGED;
+        }
+        const double lo = fmin(x0, x1), hi = fmax(x0, x1);
+        /* F' = G' - 1 <= -1, so |F(x)| <= tol already puts x within tol of
+         * the root: a residual test, not only a bracket width */
+        root = tt_root_brent(residual, &fp, lo, hi, lo == x0 ? f0 : f1, lo == x0 ? f1 : f0, tol,
+                             tol, m->pneumatic_max_passes - fp.passes);
+    }
     if (fp.last_x != root.x)
         pass_at(&fp, root.x);
     *out = fp.last;

@@ -30,8 +30,10 @@ static double excess(double z, void *ctx)
 {
     balance *bal = ctx;
     tt_contact c;
-    const tt_status st = tt_contact_eval(bal->soil, bal->tyre, bal->model, z, bal->slip, &c,
-                                         bal->failure == TT_OK ? bal->err : NULL);
+    /* neighbouring sinkages have neighbouring substitute circles */
+    const double guess = bal->evaluations > 0 && bal->last.r_star > bal->tyre->radius ? bal->last.r_star : 0.0;
+    const tt_status st = tt_contact_eval_warm(bal->soil, bal->tyre, bal->model, z, bal->slip, guess,
+                                              &c, bal->failure == TT_OK ? bal->err : NULL);
     bal->evaluations++;
     if (st < 0) {
         if (bal->failure == TT_OK)

@@ -32,7 +32,7 @@ add_custom_command(
 
 set(TT_CORE_SOURCES
   src/core/status.c src/core/error.c src/core/param.c src/core/terrain.c src/core/tyre.c
-  src/core/model.c src/core/roots.c src/core/contact.c src/core/pneumatic.c src/core/sinkage.c
+  src/core/model.c src/core/roots.c src/core/contact.c src/core/pneumatic.c src/core/sinkage.c src/core/quarter_car.c
   ${CMAKE_CURRENT_BINARY_DIR}/gauss_table.c)
 
 # The built-in terrain library, compiled in so the tool works with no files

@@ -5,6 +5,7 @@
 #include "terratyre/contact.h"
 #include "terratyre/model.h"
 #include "terratyre/param.h"
+#include "terratyre/quarter_car.h"
 #include "terratyre/sinkage.h"
 #include "terratyre/status.h"
 #include "terratyre/terrain.h"

@@ -1,0 +1,146 @@
+/* Quarter car on the tyre model (MODEL.md section 11): coupled vertical
+ * (wheel and body masses, suspension spring and damper, soil reaction) and
+ * horizontal (vehicle speed with drag, wheel spin with applied torque)
+ * dynamics.  The car description is const; the state is the caller's; a
+ * step allocates nothing.  Vertical positions are measured downwards. */
+#ifndef TERRATYRE_QUARTER_CAR_H
+#define TERRATYRE_QUARTER_CAR_H
+
+#include <stddef.h>
+
+#include "terratyre/contact.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct tt_vehicle {
+    double body_mass;        /* quarter-car body M_q [kg] */
+    double wheel_mass;       /* wheel M_w [kg] */
+    double spring;           /* suspension stiffness K_z [N/m] */
+    double damper;           /* suspension damping C_z [N s/m] */
+    double inertia;          /* wheel spin inertia I [kg m^2] */
+    double air_density;      /* rho_air [kg/m^3] */
+    double frontal_area;     /* A [m^2] */
+    double drag_coefficient; /* C_d [-] */
+    double gravity;          /* g [m/s^2] */
+    double slip_speed;       /* regularisation speed of the slip near standstill [m/s] */
+} tt_vehicle;
+
+/* The report's Figure 17 and section 3.5.1: 500 kg, 60 kg, 30 kN/m,
+ * 2.5 kN s/m, 1 kg m^2, 1.225 kg/m^3, 0.7 m^2, 0.4, 9.81 m/s^2; slip_speed
+ * 0.01 m/s. */
+tt_vehicle tt_vehicle_default(void);
+const tt_param_info *tt_vehicle_params(size_t *count);
+tt_status tt_vehicle_validate(const tt_vehicle *vehicle, tt_error *err);
+
+typedef enum tt_torque_kind {
+    TT_TORQUE_CONSTANT = 0, /* T = value */
+    TT_TORQUE_RAMP = 1,     /* T = value + rate t, capped at limit */
+    TT_TORQUE_SERIES = 2,   /* piecewise linear through (times, torques), held outside */
+    TT_TORQUE_TRACTION = 3  /* PI on slip: T = kp e + ki integral(e), e = target - slip, in [0, limit] */
+} tt_torque_kind;
+
+typedef struct tt_torque_input {
+    tt_torque_kind kind;
+    double value;          /* constant torque, or the ramp's start [N m] */
+    double rate;           /* ramp slope [N m/s] */
+    double limit;          /* ramp cap / controller's largest torque [N m] */
+    const double *times;   /* series: ascending times [s] (caller-owned) */
+    const double *torques; /* series: torques [N m] */
+    size_t count;          /* series length, >= 1 */
+    double target_slip;    /* controller target [-] */
+    double kp;             /* controller proportional gain [N m] per unit slip */
+    double ki;             /* controller integral gain [N m/s] per unit slip */
+} tt_torque_input;
+
+typedef enum tt_qc_mode {
+    TT_QC_COUPLED = 0,   /* the full model */
+    TT_QC_VERTICAL = 1,  /* vertical loop only: slip 0, no forward motion */
+    TT_QC_HORIZONTAL = 2 /* horizontal loop only: F_x = gain * slip, M_y = F_x r */
+} tt_qc_mode;
+
+typedef enum tt_wheel_torque {
+    TT_WHEEL_TORQUE_SHEAR = 0, /* M_y = the shear torque M (default) */
+    TT_WHEEL_TORQUE_FX_R = 1   /* M_y = F_x r, the report's eq. 33 */
+} tt_wheel_torque;
+
+typedef struct tt_quarter_car {
+    const tt_terrain *soil;
+    const tt_tyre *tyre;
+    const tt_model *model;
+    tt_vehicle vehicle;
+    tt_torque_input torque;
+    tt_qc_mode mode;
+    tt_wheel_torque wheel_torque;
+    double horizontal_gain;    /* TT_QC_HORIZONTAL: F_x per unit slip [N] */
+    double horizontal_sinkage; /* TT_QC_HORIZONTAL: the fixed hub sinkage reported [m] */
+} tt_quarter_car;
+
+/* State vector components. */
+enum {
+    TT_QC_X = 0,        /* distance travelled [m] */
+    TT_QC_V,            /* forward speed [m/s] */
+    TT_QC_OMEGA,        /* wheel angular speed [rad/s] */
+    TT_QC_XW,           /* wheel hub position, down, = hub sinkage [m] */
+    TT_QC_VW,           /* its rate [m/s] */
+    TT_QC_XQ,           /* body position, down [m] */
+    TT_QC_VQ,           /* its rate [m/s] */
+    TT_QC_SLIP_INTEGRAL,/* integral of the controller's slip error [s] */
+    TT_QC_W_TORQUE,     /* work of the applied torque [J] */
+    TT_QC_W_GRAVITY,    /* work of gravity [J] */
+    TT_QC_E_DRAG,       /* energy lost to drag [J] */
+    TT_QC_E_DAMPER,     /* energy lost in the damper [J] */
+    TT_QC_E_SOIL,       /* energy lost to the soil, M_y omega - F_x v + F_z x_w' [J] */
+    TT_QC_STATES
+};
+
+typedef struct tt_qc_state {
+    double t;                 /* time [s] */
+    double y[TT_QC_STATES];
+    double r_star;            /* warm start of the pneumatic iteration [m] */
+    long evaluations;         /* force evaluations so far */
+} tt_qc_state;
+
+/* Forces and derived values at a state. */
+typedef struct tt_qc_output {
+    double t, x, v, omega, slip;
+    double hub_sinkage, soil_sinkage, body_position;
+    double Fz, Fx, My, torque;   /* [N], [N], [N m], [N m] */
+    double theta_f, theta_r;     /* [rad] */
+    double efficiency;           /* DP v / (M omega) [-] */
+    double kinetic, spring;      /* energies [J] */
+    int in_contact;
+} tt_qc_output;
+
+tt_status tt_quarter_car_validate(const tt_quarter_car *qc, tt_error *err);
+
+/* State at t = 0: speed v0 [m/s], wheel speed omega0 [rad/s], both masses at
+ * zero with the spring at its free length (the report's initial values). */
+void tt_qc_init(tt_qc_state *state, double v0, double omega0);
+
+/* Slip [-] from speed and wheel speed, regularised near standstill. */
+double tt_qc_slip(const tt_quarter_car *qc, double v, double omega);
+
+/* The applied torque at time t [N m] for the state. */
+double tt_qc_torque(const tt_quarter_car *qc, double t, const double *y);
+
+/* One fixed step of dt [s] (classical Runge-Kutta 4).  Returns TT_OK;
+ * TT_IMMOBILISED when the hub sinkage passes the limit (the state is the
+ * step's end); TT_ERR_NONFINITE with the state left at the last good one. */
+tt_status tt_qc_step(const tt_quarter_car *qc, tt_qc_state *state, double dt, tt_error *err);
+
+/* Advances to t_end with the adaptive Dormand-Prince 5(4) method under
+ * relative and absolute tolerances; *h is the step size to try and is
+ * updated.  Statuses as tt_qc_step. */
+tt_status tt_qc_advance(const tt_quarter_car *qc, tt_qc_state *state, double t_end, double rtol,
+                        double atol, double *h, tt_error *err);
+
+/* Forces and outputs at the current state. */
+tt_status tt_qc_output_at(const tt_quarter_car *qc, const tt_qc_state *state, tt_qc_output *out,
+                          tt_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

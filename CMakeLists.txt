@@ -45,7 +45,7 @@ add_custom_command(
   DEPENDS ${PROJECT_SOURCE_DIR}/data/terrains.toml ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
   COMMENT "Embedding data/terrains.toml")
 
-set(TT_IO_SOURCES src/io/config_file.c src/io/terrain_library.c ${TT_EMBEDDED_TERRAINS})
+set(TT_IO_SOURCES src/io/config_file.c src/io/terrain_library.c src/io/scenario_file.c ${TT_EMBEDDED_TERRAINS})
 
 # The library: core + io, as one object set for the shared and static builds
 add_library(tt_objects OBJECT ${TT_CORE_SOURCES} ${TT_IO_SOURCES})

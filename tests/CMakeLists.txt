@@ -1,7 +1,7 @@
 find_library(CMOCKA_LIBRARY cmocka REQUIRED)
 find_path(CMOCKA_INCLUDE_DIR cmocka.h REQUIRED)
 
-foreach(name test_terrain_library test_contact test_sinkage)
+foreach(name test_terrain_library test_contact test_sinkage test_quarter_car)
   add_executable(${name} ${name}.c)
   target_include_directories(${name} PRIVATE ${CMOCKA_INCLUDE_DIR})
   target_link_libraries(${name} PRIVATE terratyre_static ${CMOCKA_LIBRARY} m)
@@ -15,3 +15,7 @@ add_test(NAME scipy_reference
 add_test(NAME cli_end_to_end
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_end_to_end.sh $<TARGET_FILE:terratyre_cli>
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME scipy_quarter_car
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scipy_quarter_car.py $<TARGET_FILE:terratyre_cli>)
+add_test(NAME examples
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples.sh $<TARGET_FILE:terratyre_cli> ${PROJECT_SOURCE_DIR}/examples)

@@ -72,5 +72,41 @@ else
     fail=$((fail + 1)); echo "FAIL: a failed sweep left a file"
 fi
 
+# simulate: the default scenario, bad scenarios, immobilisation
+check "simulate help" 0 "usage: terratyre simulate" -- "$tt" simulate --help
+check "simulate default" 0 "end time reached" -- "$tt" simulate --end 0.5 -o "$tmp/sim.csv"
+check "simulate immobilised" 1 "immobilised at t = 0\.[0-9]+ s" -- "$tt" simulate --terrain "Sandy loam 6" -o "$tmp/imm.csv"
+if grep -q "^# status: immobilised" "$tmp/imm.csv" && ! grep -qi nan "$tmp/imm.csv"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: immobilised CSV lacks its status line"; fi
+check "simulate bad terrain" 2 "unknown terrain 'mud'" -- "$tt" simulate --terrain mud
+check "simulate bad end" 2 "--end 'x' is not a decimal number" -- "$tt" simulate --end x
+check "simulate bad mode" 2 "--mode 'sideways'" -- "$tt" simulate --mode sideways
+check "simulate missing file" 2 "cannot open" -- "$tt" simulate "$tmp/none.toml"
+printf '[vehicle]\nbody_mass = -5\n' >"$tmp/s1.toml"
+check "scenario range" 2 "s1.toml:2:1: body_mass = -5 kg is outside" -- "$tt" simulate "$tmp/s1.toml"
+printf '[vehicle]\nbody_mas = 5\n' >"$tmp/s2.toml"
+check "scenario unknown key" 2 "s2.toml:2:1: unknown key body_mas in \[vehicle\]" -- "$tt" simulate "$tmp/s2.toml"
+printf '[torque]\nkind = "warp"\n' >"$tmp/s3.toml"
+check "scenario bad choice" 2 "s3.toml:2:1: kind must be one of" -- "$tt" simulate "$tmp/s3.toml"
+printf '[run]\nend_time = 1e999\n' >"$tmp/s4.toml"
+check "scenario inf" 2 "s4.toml:2:12: .*not a finite number" -- "$tt" simulate "$tmp/s4.toml"
+printf '[torque]\nkind = "series"\nfile = "t.csv"\n' >"$tmp/s5.toml"
+printf '0,0\n1,5\n1,7\n' >"$tmp/t.csv"
+check "series not increasing" 2 "t.csv:3: time 1 s does not increase" -- "$tt" simulate "$tmp/s5.toml"
+printf '[terrain]\nname = "LETE sand"\nphi = 95\n' >"$tmp/s6.toml"
+check "scenario terrain override" 2 "s6.toml:3:1: phi = 95 deg" -- "$tt" simulate "$tmp/s6.toml"
+
+# every library terrain with the default vehicle ends with a stated status, never NaN
+while IFS= read -r name; do
+    "$tt" simulate --terrain "$name" --end 1.5 -o "$tmp/t.csv" 2>"$tmp/err"
+    rc=$?
+    if { [ "$rc" -eq 0 ] && grep -q "^# status: end time reached" "$tmp/t.csv"; } ||
+       { [ "$rc" -eq 1 ] && grep -q "^# status: immobilised" "$tmp/t.csv"; } &&
+       ! grep -qi nan "$tmp/t.csv"; then
+        pass=$((pass + 1))
+    else
+        fail=$((fail + 1)); echo "FAIL: simulate on $name (exit $rc)"; cat "$tmp/err"
+    fi
+done < <("$tt" terrains --csv | grep -v '^#' | tail -n +2 | cut -d'"' -f2)
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

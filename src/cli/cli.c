@@ -456,7 +456,8 @@ void cli_model_summary(const tt_model *m, char *buf, size_t size)
 
 void cli_write_header(FILE *f, const cli *c, const char *what)
 {
-    fprintf(f, "# terratyre %s %s: %s\n", TERRATYRE_VERSION, c->command, what);
+    if (what)
+        fprintf(f, "# terratyre %s %s: %s\n", TERRATYRE_VERSION, c->command, what);
     size_t count;
     const tt_param_info *tp = tt_terrain_params(&count);
     for (int k = 0; k < c->terrain_count; ++k) {

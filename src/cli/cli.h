@@ -82,6 +82,7 @@ int cmd_contact(int argc, char **argv);
 int cmd_sinkage(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
 int cmd_distribution(int argc, char **argv);
+int cmd_simulate(int argc, char **argv);
 
 
 

@@ -15,6 +15,7 @@ static const char usage[] =
     "  sinkage       the hub sinkage that carries a load at a slip (load balance)\n"
     "  sweep         slip sweeps over terrains, loads or sinkages and model stages (CSV)\n"
     "  distribution  normal and shear stress along the contact (CSV)\n"
+    "  simulate      the quarter car over time: a scenario file or the report's set-up (CSV)\n"
     "\n"
     "exit status: 0 ok, 1 the model could not answer (immobilised, not converged),\n"
     "             2 usage or input error\n";
@@ -37,11 +38,12 @@ int main(int argc, char **argv)
                     {"contact", cmd_contact},
                     {"sinkage", cmd_sinkage},
                     {"sweep", cmd_sweep},
-                    {"distribution", cmd_distribution}};
+                    {"distribution", cmd_distribution},
+                    {"simulate", cmd_simulate}};
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; ++i)
         if (strcmp(argv[1], commands[i].name) == 0)
             return commands[i].run(argc - 2, argv + 2);
-    cli_error("unknown command '%s' (commands: terrains, contact, sinkage, sweep, distribution)",
+    cli_error("unknown command '%s' (commands: terrains, contact, sinkage, sweep, distribution, simulate)",
               argv[1]);
     return EXIT_USAGE;
 }

@@ -1,0 +1,68 @@
+/* Scenario files: a quarter-car run in the terrain files' format (strict
+ * TOML subset).  Sections, all optional (the built-in default is the
+ * report's set-up: LETE sand, Figure 17 vehicle, v0 = 1 m/s,
+ * omega0 = 2.5 rad/s, constant 1000 N m, 10 s):
+ *   [terrain]  name = "LETE sand" plus overrides (SI, phi in deg), or a
+ *              whole inline record with units = ... as in a terrain file
+ *   [tyre]     radius, width, lug_height, lug_fraction, lug_friction, stiffness
+ *   [model]    stage, pressure, exit, theta_m, tread, base_shear, pneumatic,
+ *              wheel_torque ("shear" | "fx-r"), and the numeric settings
+ *   [vehicle]  body_mass, wheel_mass, spring, damper, inertia, air_density,
+ *              frontal_area, drag_coefficient, gravity, slip_speed
+ *   [initial]  speed [m/s], omega [rad/s]
+ *   [torque]   kind = "constant" | "ramp" | "series" | "traction";
+ *              value, rate, limit, file (CSV t,T), target_slip, kp, ki
+ *   [run]      end_time, output_interval, integrator ("rk4" | "adaptive"),
+ *              step, rtol, atol, mode ("coupled" | "vertical" |
+ *              "horizontal"), horizontal_gain, horizontal_sinkage */
+#ifndef TERRATYRE_SCENARIO_H
+#define TERRATYRE_SCENARIO_H
+
+#include "terratyre/quarter_car.h"
+#include "terratyre/terrain_library.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct tt_scenario {
+    char source[256];          /* file name, or "built-in default" */
+    tt_terrain_entry terrain;
+    tt_tyre tyre;
+    tt_model model;
+    char stage[16];
+    tt_vehicle vehicle;
+    tt_torque_input torque;    /* series arrays owned by the scenario */
+    tt_qc_mode mode;
+    tt_wheel_torque wheel_torque;
+    double horizontal_gain;    /* [N] */
+    double horizontal_sinkage; /* [m] */
+    double speed0;             /* [m/s] */
+    double omega0;             /* [rad/s] */
+    double end_time;           /* [s] */
+    double output_interval;    /* [s] */
+    int adaptive;              /* 0: RK4 with step; 1: Dormand-Prince with rtol, atol */
+    double step;               /* [s] */
+    double rtol, atol;         /* [-], [state units] */
+} tt_scenario;
+
+tt_status tt_scenario_default(tt_scenario *sc, tt_error *err);
+tt_status tt_scenario_load(const char *path, tt_scenario *sc, tt_error *err);
+void tt_scenario_free(tt_scenario *sc);
+
+/* Numeric run settings (end_time, step, ...) with ranges, for overrides. */
+const tt_param_info *tt_scenario_run_params(size_t *count);
+
+/* The quarter car the scenario describes (points into sc). */
+void tt_scenario_quarter_car(const tt_scenario *sc, tt_quarter_car *qc);
+
+/* Reads a torque series CSV (t [s], T [N m] per line, # comments) into
+ * arrays owned by sc; errors name file:line. */
+tt_status tt_scenario_load_series(tt_scenario *sc, const char *path, tt_error *err);
+
+tt_status tt_scenario_validate(const tt_scenario *sc, tt_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,272 @@
+/* terratyre simulate: the quarter car over time. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "cli.h"
+#include "terratyre/scenario.h"
+
+static const char usage[] =
+    "usage: terratyre simulate [SCENARIO.toml] [options] [-o FILE]\n"
+    "\n"
+    "Runs the quarter car of a scenario file, or the built-in default (the report's set-up:\n"
+    "LETE sand, Figure 17 vehicle, v0 = 1 m/s, omega0 = 2.5 rad/s, constant 1000 N m, 10 s,\n"
+    "RK4 with 1 ms steps), and writes its time history as CSV.  A summary goes to stderr.\n"
+    "The run ends at the end time, or earlier when the wheel is immobilised (hub sinkage\n"
+    "past the limit) or the state stops being finite; the CSV's last line says which.\n"
+    "\n"
+    "overrides of the scenario:\n"
+    "  --terrain NAME        a library terrain instead of the scenario's\n"
+    "  --set KEY=VALUE       override one terrain value (SI, phi in degrees)\n"
+    "  --stage NAME          front | return | wong-reece | tread | full\n"
+    "  --torque T            constant applied torque [N m]\n"
+    "  --ramp T0:RATE        torque T0 + RATE t [N m, N m/s] (capped at 1e4 N m)\n"
+    "  --end T               end time [s]\n"
+    "  --dt DT               fixed step [s] (rk4)\n"
+    "  --output-interval S   time between CSV rows [s]\n"
+    "  --integrator NAME     rk4 | adaptive (Dormand-Prince 5(4), --rtol, --atol)\n"
+    "  --mode NAME           coupled | vertical (the vertical loop alone) |\n"
+    "                        horizontal (F_x = horizontal_gain * slip, fixed sinkage)\n"
+    "  -o FILE               write to FILE (default stdout)\n"
+    "\n"
+    "exit status: 0 end time reached, 1 immobilised or non-finite state, 2 bad input\n";
+
+static int apply_run_param(tt_scenario *sc, const char *option, const char *key, const char *value)
+{
+    size_t n;
+    const tt_param_info *p = tt_scenario_run_params(&n);
+    const tt_param_info *info = tt_param_find(p, n, key);
+    double v;
+    if (cli_number(option, value, info->lo, info->hi, &v) != 0)
+        return -1;
+    tt_param_set(info, sc, v);
+    return 0;
+}
+
+static int parse_args(int argc, char **argv, tt_scenario *sc, const char **output)
+{
+    int i = 0;
+    tt_error err;
+    tt_status st;
+    if (argc > 0 && argv[0][0] != '-') {
+        st = tt_scenario_load(argv[0], sc, &err);
+        i = 1;
+    } else {
+        st = tt_scenario_default(sc, &err);
+    }
+    if (st != TT_OK) {
+        cli_error("%s", err.message);
+        return -1;
+    }
+    for (; i < argc; ++i) {
+        const char *opt = argv[i];
+        if (strcmp(opt, "--help") == 0 || strcmp(opt, "-h") == 0) {
+            fputs(usage, stdout);
+            return 1;
+        }
+        if (i + 1 >= argc) {
+            cli_error("simulate: '%s' needs a value or is unknown (see terratyre simulate --help)", opt);
+            return -1;
+        }
+        const char *val = argv[++i];
+        int rc = 0;
+        if (strcmp(opt, "--terrain") == 0) {
+            tt_terrain_library lib;
+            if (tt_terrain_library_builtin(&lib, &err) != TT_OK)
+                return cli_error("%s", err.message), -1;
+            const tt_terrain_entry *e = tt_terrain_library_find(&lib, val);
+            if (e)
+                sc->terrain = *e;
+            tt_terrain_library_free(&lib);
+            if (!e)
+                return cli_error("unknown terrain '%s'; run 'terratyre terrains' for the names", val), -1;
+        } else if (strcmp(opt, "--set") == 0) {
+            if (tt_terrain_entry_override(&sc->terrain, val, &err) != TT_OK)
+                return cli_error("--set: %s", err.message), -1;
+        } else if (strcmp(opt, "--stage") == 0) {
+            const int stage = tt_stage_from_name(val);
+            if (stage < 0)
+                return cli_error("--stage '%s' is not one of: front, return, wong-reece, tread, full", val), -1;
+            sc->model = tt_model_stage((tt_stage)stage);
+            snprintf(sc->stage, sizeof sc->stage, "%s", tt_stage_name((tt_stage)stage));
+        } else if (strcmp(opt, "--torque") == 0) {
+            rc = cli_number(opt, val, -1e7, 1e7, &sc->torque.value);
+            sc->torque.kind = TT_TORQUE_CONSTANT;
+        } else if (strcmp(opt, "--ramp") == 0) {
+            char buf[128];
+            snprintf(buf, sizeof buf, "%s", val);
+            char *colon = strchr(buf, ':');
+            if (!colon)
+                return cli_error("--ramp '%s' must be T0:RATE", val), -1;
+            *colon = '\0';
+            rc = cli_number("--ramp T0", buf, -1e7, 1e7, &sc->torque.value);
+            if (rc == 0)
+                rc = cli_number("--ramp RATE", colon + 1, -1e7, 1e7, &sc->torque.rate);
+            sc->torque.kind = TT_TORQUE_RAMP;
+        } else if (strcmp(opt, "--end") == 0) {
+            rc = apply_run_param(sc, opt, "end_time", val);
+        } else if (strcmp(opt, "--dt") == 0) {
+            rc = apply_run_param(sc, opt, "step", val);
+        } else if (strcmp(opt, "--output-interval") == 0) {
+            rc = apply_run_param(sc, opt, "output_interval", val);
+        } else if (strcmp(opt, "--rtol") == 0) {
+            rc = apply_run_param(sc, opt, "rtol", val);
+        } else if (strcmp(opt, "--atol") == 0) {
+            rc = apply_run_param(sc, opt, "atol", val);
+        } else if (strcmp(opt, "--integrator") == 0) {
+            if (strcmp(val, "rk4") != 0 && strcmp(val, "adaptive") != 0)
+                return cli_error("--integrator '%s' must be rk4 or adaptive", val), -1;
+            sc->adaptive = strcmp(val, "adaptive") == 0;
+        } else if (strcmp(opt, "--mode") == 0) {
+            static const char *const modes[] = {"coupled", "vertical", "horizontal"};
+            int found = -1;
+            for (int k = 0; k < 3; ++k)
+                if (strcmp(val, modes[k]) == 0)
+                    found = k;
+            if (found < 0)
+                return cli_error("--mode '%s' must be coupled, vertical or horizontal", val), -1;
+            sc->mode = (tt_qc_mode)found;
+        } else if (strcmp(opt, "-o") == 0 || strcmp(opt, "--output") == 0) {
+            *output = val;
+        } else {
+            return cli_error("simulate: unknown option '%s' (see terratyre simulate --help)", opt), -1;
+        }
+        if (rc != 0)
+            return -1;
+    }
+    if (tt_scenario_validate(sc, &err) != TT_OK) {
+        cli_error("%s", err.message);
+        return -1;
+    }
+    return 0;
+}
+
+static void write_header(FILE *f, const tt_scenario *sc)
+{
+    static const char *const modes[] = {"coupled", "vertical loop only", "horizontal loop only"};
+    static const char *const kinds[] = {"constant", "ramp", "series", "traction control"};
+    fprintf(f, "# terratyre %s simulate: quarter-car time history\n", TERRATYRE_VERSION);
+    fprintf(f, "# scenario: %s; mode %s\n", sc->source, modes[sc->mode]);
+    cli c;
+    memset(&c, 0, sizeof c);
+    c.command = "simulate";
+    c.terrains[0] = sc->terrain;
+    c.terrain_count = 1;
+    c.tyre = sc->tyre;
+    c.models[0] = sc->model;
+    c.model_labels[0] = sc->stage;
+    c.model_count = 1;
+    cli_write_header(f, &c, NULL);
+    const tt_vehicle *v = &sc->vehicle;
+    fprintf(f, "# vehicle: body_mass=%g kg wheel_mass=%g kg spring=%g N/m damper=%g N s/m inertia=%g kg m^2 "
+               "air_density=%g kg/m^3 frontal_area=%g m^2 drag_coefficient=%g gravity=%g m/s^2; "
+               "wheel torque %s\n",
+            v->body_mass, v->wheel_mass, v->spring, v->damper, v->inertia, v->air_density,
+            v->frontal_area, v->drag_coefficient, v->gravity,
+            sc->wheel_torque == TT_WHEEL_TORQUE_SHEAR ? "M (shear torque)" : "F_x r (report eq. 33)");
+    fprintf(f, "# torque: %s value=%g N m rate=%g N m/s limit=%g N m", kinds[sc->torque.kind],
+            sc->torque.value, sc->torque.rate, sc->torque.limit);
+    if (sc->torque.kind == TT_TORQUE_SERIES)
+        fprintf(f, " (%zu points)", sc->torque.count);
+    if (sc->torque.kind == TT_TORQUE_TRACTION)
+        fprintf(f, " target_slip=%g kp=%g ki=%g", sc->torque.target_slip, sc->torque.kp, sc->torque.ki);
+    fprintf(f, "\n# run: v0=%g m/s omega0=%g rad/s end_time=%g s output_interval=%g s integrator=%s",
+            sc->speed0, sc->omega0, sc->end_time, sc->output_interval, sc->adaptive ? "adaptive" : "rk4");
+    if (sc->adaptive)
+        fprintf(f, " rtol=%g atol=%g\n", sc->rtol, sc->atol);
+    else
+        fprintf(f, " step=%g s\n", sc->step);
+    fputs("# columns: t [s], x [m], v [m/s], omega [rad/s], slip [-], hub sinkage [m], soil sinkage [m], "
+          "body position (down) [m], F_z [N], F_x [N], M_y [N m], applied torque [N m], theta_f [deg], "
+          "theta_r [deg], tractive efficiency [-], work of torque [J], work of gravity [J], kinetic "
+          "energy [J], spring energy [J], drag loss [J], damper loss [J], soil loss [J]\n"
+          "t_s,x_m,v_mps,omega_radps,slip,hub_sinkage_m,soil_sinkage_m,body_position_m,Fz_N,Fx_N,My_Nm,"
+          "torque_Nm,theta_f_deg,theta_r_deg,efficiency,W_torque_J,W_gravity_J,kinetic_J,spring_J,"
+          "E_drag_J,E_damper_J,E_soil_J\n",
+          f);
+}
+
+static void write_row(FILE *f, const tt_qc_state *s, const tt_qc_output *o)
+{
+    const double deg = 180.0 / M_PI;
+    fprintf(f, "%.10g,%.10g,%.10g,%.10g,%.8g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.8g,%.8g,%.6g,"
+               "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n",
+            o->t, o->x, o->v, o->omega, o->slip, o->hub_sinkage, o->soil_sinkage, o->body_position,
+            o->Fz, o->Fx, o->My, o->torque, o->theta_f * deg, o->theta_r * deg, o->efficiency,
+            s->y[TT_QC_W_TORQUE], s->y[TT_QC_W_GRAVITY], o->kinetic, o->spring, s->y[TT_QC_E_DRAG],
+            s->y[TT_QC_E_DAMPER], s->y[TT_QC_E_SOIL]);
+}
+
+int cmd_simulate(int argc, char **argv)
+{
+    tt_scenario sc;
+    const char *output = NULL;
+    const int parsed = parse_args(argc, argv, &sc, &output);
+    if (parsed != 0) {
+        tt_scenario_free(&sc);
+        return parsed > 0 ? EXIT_OK : EXIT_USAGE;
+    }
+    tt_quarter_car qc;
+    tt_scenario_quarter_car(&sc, &qc);
+    cli_output out;
+    if (cli_output_open(&out, output) != 0) {
+        tt_scenario_free(&sc);
+        return EXIT_USAGE;
+    }
+    write_header(out.f, &sc);
+    tt_qc_state state, last_good;
+    tt_qc_init(&state, sc.speed0, sc.omega0);
+    tt_qc_output o;
+    tt_error err;
+    tt_status st = tt_qc_output_at(&qc, &state, &o, &err);
+    if (st == TT_OK)
+        write_row(out.f, &state, &o);
+    const long rows = (long)floor(sc.end_time / sc.output_interval + 1e-9);
+    const long sub = (long)ceil(sc.output_interval / sc.step - 1e-9); /* RK4 steps per row */
+    const double dt = sc.output_interval / sub;
+    double h = sc.step;
+    clock_t c0 = clock();
+    for (long k = 1; k <= rows && st == TT_OK; ++k) {
+        last_good = state;
+        const double t_row = k * sc.output_interval;
+        if (sc.adaptive) {
+            st = tt_qc_advance(&qc, &state, t_row, sc.rtol, sc.atol, &h, &err);
+        } else {
+            for (long j = 1; j <= sub && st == TT_OK; ++j) {
+                st = tt_qc_step(&qc, &state, dt, &err);
+                state.t = (k - 1) * sc.output_interval + j * dt; /* t0 + n h: no drift */
+            }
+        }
+        if (st == TT_OK || st == TT_IMMOBILISED) {
+            tt_status so = tt_qc_output_at(&qc, &state, &o, st == TT_OK ? &err : NULL);
+            if (so == TT_OK)
+                write_row(out.f, &state, &o);
+            else if (st == TT_OK)
+                st = so;
+        }
+        cli_progress("simulate", k, rows);
+    }
+    const double wall = (double)(clock() - c0) / CLOCKS_PER_SEC;
+    const char *status = st == TT_OK ? "end time reached" : st == TT_IMMOBILISED ? "immobilised" : "non-finite state";
+    if (st == TT_OK)
+        fprintf(out.f, "# status: end time reached at t = %g s\n", state.t);
+    else if (st == TT_IMMOBILISED)
+        fprintf(out.f, "# status: %s\n", err.message);
+    else
+        fprintf(out.f, "# status: error: %s; last good state at t = %g s is the last row\n", err.message,
+                last_good.t);
+    const int written = cli_output_close(&out, 1) == 0;
+    const tt_qc_state *fin = st < 0 ? &last_good : &state;
+    fprintf(stderr,
+            "terratyre simulate: %s; t = %.4g s, speed %.4g m/s, wheel %.4g rad/s, hub sinkage %.4g m, "
+            "body %.4g m; %ld force evaluations, wall %.3g s (%.0fx real time)\n",
+            status, fin->t, fin->y[TT_QC_V], fin->y[TT_QC_OMEGA], fin->y[TT_QC_XW], fin->y[TT_QC_XQ],
+            fin->evaluations, wall, wall > 0 ? fin->t / wall : INFINITY);
+    if (st != TT_OK)
+        cli_error("%s", err.message);
+    tt_scenario_free(&sc);
+    if (!written)
+        return EXIT_USAGE;
+    return st == TT_OK ? EXIT_OK : EXIT_MODEL;
+}

@@ -1,0 +1,465 @@
+#include "terratyre/scenario.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define FIELD(name) offsetof(tt_scenario, name)
+
+static const tt_param_info run_params[] = {
+    {"end_time", "s", FIELD(end_time), 0.0, 1e6, TT_PARAM_LO_OPEN, "simulated time", NULL, 0},
+    {"output_interval", "s", FIELD(output_interval), 0.0, 1e6, TT_PARAM_LO_OPEN, "time between CSV rows", NULL, 0},
+    {"step", "s", FIELD(step), 1e-7, 1.0, 0, "fixed step (rk4), first step (adaptive)", NULL, 0},
+    {"rtol", "-", FIELD(rtol), 1e-14, 1e-1, 0, "adaptive: relative tolerance", NULL, 0},
+    {"atol", "-", FIELD(atol), 1e-16, 1.0, 0, "adaptive: absolute tolerance (state units)", NULL, 0},
+    {"horizontal_gain", "N", FIELD(horizontal_gain), 0.0, 1e9, 0, "horizontal mode: F_x per unit slip", NULL, 0},
+    {"horizontal_sinkage", "m", FIELD(horizontal_sinkage), 0.0, 10.0, 0, "horizontal mode: fixed hub sinkage", NULL, 0},
+};
+
+static const tt_param_info initial_params[] = {
+    {"speed", "m/s", FIELD(speed0), 0.0, 1e3, 0, "initial forward speed", NULL, 0},
+    {"omega", "rad/s", FIELD(omega0), 0.0, 1e4, 0, "initial wheel speed", NULL, 0},
+};
+
+#define TFIELD(name) offsetof(tt_torque_input, name)
+static const tt_param_info torque_params[] = {
+    {"value", "N m", TFIELD(value), -1e7, 1e7, 0, "constant torque, or the ramp's start", NULL, 0},
+    {"rate", "N m/s", TFIELD(rate), -1e7, 1e7, 0, "ramp slope", NULL, 0},
+    {"limit", "N m", TFIELD(limit), 0.0, 1e7, TT_PARAM_LO_OPEN, "ramp cap / controller's largest torque", NULL, 0},
+    {"target_slip", "-", TFIELD(target_slip), -1.0, 1.0, TT_PARAM_LO_OPEN | TT_PARAM_HI_OPEN, "controller target slip", NULL, 0},
+    {"kp", "N m", TFIELD(kp), 0.0, 1e9, 0, "controller proportional gain per unit slip", NULL, 0},
+    {"ki", "N m/s", TFIELD(ki), 0.0, 1e9, 0, "controller integral gain per unit slip", NULL, 0},
+};
+
+const tt_param_info *tt_scenario_run_params(size_t *count)
+{
+    if (count)
+        *count = sizeof run_params / sizeof run_params[0];
+    return run_params;
+}
+
+tt_status tt_scenario_default(tt_scenario *sc, tt_error *err)
+{
+    memset(sc, 0, sizeof *sc);
+    snprintf(sc->source, sizeof sc->source, "built-in default (the report's set-up)");
+    tt_terrain_library lib;
+    tt_status st = tt_terrain_library_builtin(&lib, err);
+    if (st != TT_OK)
+        return st;
+    sc->terrain = *tt_terrain_library_find(&lib, "LETE sand");
+    tt_terrain_library_free(&lib);
+    sc->tyre = tt_tyre_default();
+    sc->model = tt_model_default();
+    snprintf(sc->stage, sizeof sc->stage, "full");
+    sc->vehicle = tt_vehicle_default();
+    sc->torque.kind = TT_TORQUE_CONSTANT;
+    sc->torque.value = 1000.0; /* the report's Figure 17: T = 1000 */
+    sc->torque.limit = 1e4;
+    sc->torque.target_slip = 0.2;
+    sc->torque.kp = 2000.0;
+    sc->torque.ki = 20000.0;
+    sc->mode = TT_QC_COUPLED;
+    sc->wheel_torque = TT_WHEEL_TORQUE_SHEAR;
+    sc->horizontal_gain = 10e3;
+    sc->horizontal_sinkage = 0.02;
+    sc->speed0 = 1.0;
+    sc->omega0 = 2.5;
+    sc->end_time = 10.0;
+    sc->output_interval = 0.01;
+    sc->adaptive = 0;
+    sc->step = 1e-3;
+    sc->rtol = 1e-8;
+    sc->atol = 1e-10;
+    return TT_OK;
+}
+
+void tt_scenario_free(tt_scenario *sc)
+{
+    free((void *)sc->torque.times);
+    free((void *)sc->torque.torques);
+    sc->torque.times = sc->torque.torques = NULL;
+    sc->torque.count = 0;
+}
+
+/* every numeric key of table that a description names */
+static tt_status apply_params(const tt_config *config, tt_config_table *table,
+                              const tt_param_info *params, size_t count, void *object,
+                              tt_error *err)
+{
+    for (size_t i = 0; i < count; ++i) {
+        tt_config_entry *e = tt_config_take(table, params[i].key);
+        if (!e)
+            continue;
+        if (e->type != TT_VALUE_NUMBER) {
+            tt_config_error_at(err, config, e->line, e->column, "%s must be a number (%s)",
+                               params[i].key, params[i].unit);
+            return TT_ERR_INVALID;
+        }
+        const double si = tt_param_from_shown(&params[i], e->number);
+        tt_error why;
+        if (tt_param_check(&params[i], si, &why) != TT_OK) {
+            tt_config_error_at(err, config, e->line, e->column, "%s", why.message);
+            return TT_ERR_INVALID;
+        }
+        tt_param_set(&params[i], object, si);
+    }
+    return TT_OK;
+}
+
+/* a string key that must be one of names[]; *out untouched when absent */
+static tt_status take_choice(const tt_config *config, tt_config_table *table, const char *key,
+                             const char *const *names, int count, int *out, tt_error *err)
+{
+    tt_config_entry *e = tt_config_take(table, key);
+    if (!e)
+        return TT_OK;
+    if (e->type == TT_VALUE_STRING)
+        for (int i = 0; i < count; ++i)
+            if (strcmp(e->text, names[i]) == 0) {
+                *out = i;
+                return TT_OK;
+            }
+    char list[256] = "";
+    for (int i = 0; i < count; ++i) {
+        strcat(list, i ? ", \"" : "\"");
+        strcat(list, names[i]);
+        strcat(list, "\"");
+    }
+    tt_config_error_at(err, config, e->line, e->column, "%s must be one of %s", key, list);
+    return TT_ERR_INVALID;
+}
+
+static tt_status take_bool(const tt_config *config, tt_config_table *table, const char *key,
+                           int *out, tt_error *err)
+{
+    tt_config_entry *e = tt_config_take(table, key);
+    if (!e)
+        return TT_OK;
+    if (e->type != TT_VALUE_BOOL) {
+        tt_config_error_at(err, config, e->line, e->column, "%s must be true or false", key);
+        return TT_ERR_INVALID;
+    }
+    *out = (int)e->number;
+    return TT_OK;
+}
+
+static tt_status read_terrain(const tt_config *config, tt_config_table *t, tt_scenario *sc,
+                              tt_error *err)
+{
+    if (tt_config_take(t, "units")) /* a whole inline record */
+        return tt_terrain_entry_from_table(config, t, NULL, &sc->terrain, err);
+    tt_config_entry *name = tt_config_take(t, "name");
+    if (name) {
+        tt_terrain_library lib;
+        tt_status st = tt_terrain_library_builtin(&lib, err);
+        if (st != TT_OK)
+            return st;
+        const tt_terrain_entry *e =
+            name->type == TT_VALUE_STRING ? tt_terrain_library_find(&lib, name->text) : NULL;
+        if (e)
+            sc->terrain = *e;
+        tt_terrain_library_free(&lib);
+        if (!e) {
+            tt_config_error_at(err, config, name->line, name->column,
+                               "name must be a library terrain (run 'terratyre terrains')");
+            return TT_ERR_INVALID;
+        }
+    }
+    /* the other keys override single values, SI with phi in degrees */
+    for (size_t i = 0; i < t->count; ++i) {
+        tt_config_entry *e = &t->entries[i];
+        if (e->used)
+            continue;
+        e->used = 1;
+        if (e->type != TT_VALUE_NUMBER) {
+            tt_config_error_at(err, config, e->line, e->column, "%s must be a number", e->key);
+            return TT_ERR_INVALID;
+        }
+        char assignment[128];
+        snprintf(assignment, sizeof assignment, "%s=%.17g", e->key, e->number);
+        tt_error why;
+        if (tt_terrain_entry_override(&sc->terrain, assignment, &why) != TT_OK) {
+            tt_config_error_at(err, config, e->line, e->column, "%s", why.message);
+            return TT_ERR_INVALID;
+        }
+    }
+    return TT_OK;
+}
+
+static tt_status read_model(const tt_config *config, tt_config_table *t, tt_scenario *sc,
+                            tt_error *err)
+{
+    static const char *const stages[] = {"front", "return", "wong-reece", "tread", "full"};
+    static const char *const pressures[] = {"bekker-front", "bekker-return", "wong-reece"};
+    static const char *const exits[] = {"none", "return", "lambda"};
+    static const char *const refs[] = {"total", "entry"};
+    static const char *const shears[] = {"janosi", "literal"};
+    static const char *const wheel[] = {"shear", "fx-r"};
+    int stage = -1;
+    tt_status st = take_choice(config, t, "stage", stages, 5, &stage, err);
+    if (st != TT_OK)
+        return st;
+    if (stage >= 0) {
+        sc->model = tt_model_stage((tt_stage)stage);
+        snprintf(sc->stage, sizeof sc->stage, "%s", stages[stage]);
+    }
+    int v[6] = {(int)sc->model.pressure, (int)sc->model.exit, (int)sc->model.theta_m,
+                (int)sc->model.base_shear, (int)sc->wheel_torque, 0};
+    if ((st = take_choice(config, t, "pressure", pressures, 3, &v[0], err)) != TT_OK ||
+        (st = take_choice(config, t, "exit", exits, 3, &v[1], err)) != TT_OK ||
+        (st = take_choice(config, t, "theta_m", refs, 2, &v[2], err)) != TT_OK ||
+        (st = take_choice(config, t, "base_shear", shears, 2, &v[3], err)) != TT_OK ||
+        (st = take_choice(config, t, "wheel_torque", wheel, 2, &v[4], err)) != TT_OK ||
+        (st = take_bool(config, t, "tread", &sc->model.tread, err)) != TT_OK ||
+        (st = take_bool(config, t, "pneumatic", &sc->model.pneumatic, err)) != TT_OK)
+        return st;
+    sc->model.pressure = (tt_pressure_distribution)v[0];
+    sc->model.exit = (tt_exit_angle)v[1];
+    sc->model.theta_m = (tt_theta_m_reference)v[2];
+    sc->model.base_shear = (tt_base_shear)v[3];
+    sc->wheel_torque = (tt_wheel_torque)v[4];
+    size_t count;
+    const tt_param_info *p = tt_model_params(&count);
+    return apply_params(config, t, p, count, &sc->model, err);
+}
+
+static tt_status read_torque(const tt_config *config, tt_config_table *t, tt_scenario *sc,
+                             tt_error *err)
+{
+    static const char *const kinds[] = {"constant", "ramp", "series", "traction"};
+    int kind = (int)sc->torque.kind;
+    tt_status st = take_choice(config, t, "kind", kinds, 4, &kind, err);
+    if (st != TT_OK)
+        return st;
+    sc->torque.kind = (tt_torque_kind)kind;
+    st = apply_params(config, t, torque_params, sizeof torque_params / sizeof torque_params[0],
+                      &sc->torque, err);
+    if (st != TT_OK)
+        return st;
+    tt_config_entry *file = tt_config_take(t, "file");
+    if (file) {
+        if (file->type != TT_VALUE_STRING) {
+            tt_config_error_at(err, config, file->line, file->column, "file must be a \"path\"");
+            return TT_ERR_INVALID;
+        }
+        /* relative to the scenario file's folder */
+        char path[1024];
+        const char *slash = strrchr(config->path, '/');
+        if (file->text[0] != '/' && slash)
+            snprintf(path, sizeof path, "%.*s/%s", (int)(slash - config->path), config->path, file->text);
+        else
+            snprintf(path, sizeof path, "%s", file->text);
+        st = tt_scenario_load_series(sc, path, err);
+        if (st != TT_OK)
+            return st;
+    }
+    if (sc->torque.kind == TT_TORQUE_SERIES && sc->torque.count == 0) {
+        tt_config_error_at(err, config, t->line, 1, "kind = \"series\" needs file = \"torque.csv\"");
+        return TT_ERR_INVALID;
+    }
+    return TT_OK;
+}
+
+static tt_status read_run(const tt_config *config, tt_config_table *t, tt_scenario *sc,
+                          tt_error *err)
+{
+    static const char *const integrators[] = {"rk4", "adaptive"};
+    static const char *const modes[] = {"coupled", "vertical", "horizontal"};
+    int mode = (int)sc->mode;
+    tt_status st = take_choice(config, t, "integrator", integrators, 2, &sc->adaptive, err);
+    if (st == TT_OK)
+        st = take_choice(config, t, "mode", modes, 3, &mode, err);
+    if (st != TT_OK)
+        return st;
+    sc->mode = (tt_qc_mode)mode;
+    return apply_params(config, t, run_params, sizeof run_params / sizeof run_params[0], sc, err);
+}
+
+tt_status tt_scenario_load(const char *path, tt_scenario *sc, tt_error *err)
+{
+    tt_status st = tt_scenario_default(sc, err);
+    if (st != TT_OK)
+        return st;
+    snprintf(sc->source, sizeof sc->source, "%s", path);
+    tt_config config;
+    st = tt_config_load(path, &config, err);
+    if (st != TT_OK)
+        return st;
+    for (size_t i = 0; i < config.count && st == TT_OK; ++i) {
+        tt_config_table *t = &config.tables[i];
+        size_t n;
+        const tt_param_info *p;
+        if (t->is_array) {
+            tt_config_error_at(err, &config, t->line, 1, "[[%s]] is not a scenario section", t->name);
+            st = TT_ERR_INVALID;
+        } else if (strcmp(t->name, "terrain") == 0) {
+            st = read_terrain(&config, t, sc, err);
+        } else if (strcmp(t->name, "tyre") == 0) {
+            p = tt_tyre_params(&n);
+            st = apply_params(&config, t, p, n, &sc->tyre, err);
+        } else if (strcmp(t->name, "model") == 0) {
+            st = read_model(&config, t, sc, err);
+        } else if (strcmp(t->name, "vehicle") == 0) {
+            p = tt_vehicle_params(&n);
+            st = apply_params(&config, t, p, n, &sc->vehicle, err);
+        } else if (strcmp(t->name, "initial") == 0) {
+            st = apply_params(&config, t, initial_params, 2, sc, err);
+        } else if (strcmp(t->name, "torque") == 0) {
+            st = read_torque(&config, t, sc, err);
+        } else if (strcmp(t->name, "run") == 0) {
+            st = read_run(&config, t, sc, err);
+        } else if (t->name[0]) {
+            tt_config_error_at(err, &config, t->line, 1,
+                               "unknown section [%s] (allowed: terrain, tyre, model, vehicle, "
+                               "initial, torque, run)", t->name);
+            st = TT_ERR_INVALID;
+        }
+        if (st == TT_OK)
+            st = tt_config_check_used(&config, t, err);
+    }
+    tt_config_free(&config);
+    if (st == TT_OK)
+        st = tt_scenario_validate(sc, err);
+    if (st != TT_OK)
+        tt_scenario_free(sc);
+    return st;
+}
+
+tt_status tt_scenario_load_series(tt_scenario *sc, const char *path, tt_error *err)
+{
+    char *text;
+    tt_status st = tt_read_text_file(path, &text, err);
+    if (st != TT_OK)
+        return st;
+    size_t cap = 0, n = 0;
+    double *ts = NULL, *vs = NULL;
+    int line = 0, header_seen = 0;
+    char *next = text;
+    while (next) {
+        char *row = next;
+        char *nl = strchr(row, '\n');
+        if (nl)
+            *nl = '\0';
+        next = nl ? nl + 1 : NULL;
+        ++line;
+        char *hash = strchr(row, '#');
+        if (hash)
+            *hash = '\0';
+        char *cr = strchr(row, '\r');
+        if (cr)
+            *cr = '\0';
+        char *p = row;
+        while (*p == ' ' || *p == '\t')
+            ++p;
+        if (!*p)
+            continue;
+        char *comma = strchr(p, ',');
+        if (!comma) {
+            if (err)
+                snprintf(err->message, sizeof err->message, "%s:%d: expected 't,T' (time [s], torque [N m])", path, line);
+            st = TT_ERR_INVALID;
+            break;
+        }
+        *comma = '\0';
+        char *a = p, *b = comma + 1;
+        while (*b == ' ' || *b == '\t')
+            ++b;
+        for (char *e = a + strlen(a); e > a && (e[-1] == ' ' || e[-1] == '\t'); --e)
+            e[-1] = '\0';
+        for (char *e = b + strlen(b); e > b && (e[-1] == ' ' || e[-1] == '\t'); --e)
+            e[-1] = '\0';
+        double t, v;
+        const char *why;
+        if (tt_parse_number(a, &t, &why) != 0 || tt_parse_number(b, &v, &why) != 0) {
+            if (n == 0 && !header_seen && !strchr("0123456789+-.", a[0])) {
+                header_seen = 1; /* a header row such as "t,T" */
+                continue;
+            }
+            if (err)
+                snprintf(err->message, sizeof err->message, "%s:%d: '%s,%s' is not two numbers (%s)", path, line, a, b, why);
+            st = TT_ERR_INVALID;
+            break;
+        }
+        if (n > 0 && !(t > ts[n - 1])) {
+            if (err)
+                snprintf(err->message, sizeof err->message, "%s:%d: time %g s does not increase (previous %g s)", path, line, t, ts[n - 1]);
+            st = TT_ERR_INVALID;
+            break;
+        }
+        if (n == cap) {
+            cap = cap ? 2 * cap : 64;
+            double *nt = realloc(ts, cap * sizeof *ts), *nv = nt ? realloc(vs, cap * sizeof *vs) : NULL;
+            if (!nt || !nv) {
+                free(nt ? nt : ts);
+                free(vs);
+                free(text);
+                if (err)
+                    snprintf(err->message, sizeof err->message, "%s: out of memory", path);
+                return TT_ERR_INVALID;
+            }
+            ts = nt;
+            vs = nv;
+        }
+        ts[n] = t;
+        vs[n] = v;
+        ++n;
+    }
+    free(text);
+    if (st == TT_OK && n == 0) {
+        if (err)
+            snprintf(err->message, sizeof err->message, "%s: no (time, torque) rows", path);
+        st = TT_ERR_INVALID;
+    }
+    if (st != TT_OK) {
+        free(ts);
+        free(vs);
+        return st;
+    }
+    tt_scenario_free(sc);
+    sc->torque.times = ts;
+    sc->torque.torques = vs;
+    sc->torque.count = n;
+    sc->torque.kind = TT_TORQUE_SERIES;
+    return TT_OK;
+}
+
+void tt_scenario_quarter_car(const tt_scenario *sc, tt_quarter_car *qc)
+{
+    memset(qc, 0, sizeof *qc);
+    qc->soil = &sc->terrain.soil;
+    qc->tyre = &sc->tyre;
+    qc->model = &sc->model;
+    qc->vehicle = sc->vehicle;
+    qc->torque = sc->torque;
+    qc->mode = sc->mode;
+    qc->wheel_torque = sc->wheel_torque;
+    qc->horizontal_gain = sc->horizontal_gain;
+    qc->horizontal_sinkage = sc->horizontal_sinkage;
+}
+
+tt_status tt_scenario_validate(const tt_scenario *sc, tt_error *err)
+{
+    tt_quarter_car qc;
+    tt_scenario_quarter_car(sc, &qc);
+    tt_status st = tt_quarter_car_validate(&qc, err);
+    if (st != TT_OK)
+        return st;
+    double k;
+    st = tt_terrain_pressure_coefficient(&sc->terrain.soil, sc->tyre.width, &k, err);
+    if (st != TT_OK)
+        return st;
+    if (sc->output_interval > sc->end_time) {
+        if (err)
+            snprintf(err->message, sizeof err->message,
+                     "output_interval = %g s is longer than end_time = %g s", sc->output_interval, sc->end_time);
+        return TT_ERR_INVALID;
+    }
+    if (!sc->adaptive && sc->step > sc->output_interval) {
+        if (err)
+            snprintf(err->message, sizeof err->message,
+                     "step = %g s is longer than output_interval = %g s", sc->step, sc->output_interval);
+        return TT_ERR_INVALID;
+    }
+    return TT_OK;
+}

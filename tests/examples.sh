@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Every example scenario runs to its end time and writes a complete CSV.
+set -u
+tt=$1
+dir=$2
+pass=0
+fail=0
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+for f in "$dir"/*.toml; do
+    if "$tt" simulate "$f" -o "$out/run.csv" 2>"$out/err" && grep -q "^# status: end time reached" "$out/run.csv" &&
+       ! grep -qi nan "$out/run.csv"; then
+        pass=$((pass + 1))
+        echo "ok: $(basename "$f"): $(cat "$out/err")"
+    else
+        fail=$((fail + 1))
+        echo "FAIL: $(basename "$f")"; cat "$out/err"
+    fi
+done
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ] && [ "$pass" -gt 0 ]

@@ -1,0 +1,227 @@
+/* Quarter car: the vertical loop settles on the load-balanced sinkage, the
+ * coupled run converges in the step size and agrees with the adaptive
+ * integrator, the energy books close, constant torque with drag reaches
+ * the steady state of a direct solve, weak terrain immobilises. */
+#include <stdio.h>
+
+#include "terratyre/scenario.h"
+#include "test_support.h"
+
+static tt_quarter_car car_on(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model)
+{
+    tt_quarter_car qc;
+    memset(&qc, 0, sizeof qc);
+    qc.soil = soil;
+    qc.tyre = tyre;
+    qc.model = model;
+    qc.vehicle = tt_vehicle_default();
+    qc.torque.kind = TT_TORQUE_CONSTANT;
+    qc.torque.value = 1000.0;
+    qc.torque.limit = 1e4;
+    return qc;
+}
+
+static tt_status run_rk4(const tt_quarter_car *qc, tt_qc_state *s, double end, double dt)
+{
+    const long n = (long)llround(end / dt);
+    for (long k = 1; k <= n; ++k) {
+        const tt_status st = tt_qc_step(qc, s, dt, NULL);
+        s->t = k * dt;
+        if (st != TT_OK)
+            return st;
+    }
+    return TT_OK;
+}
+
+static void vertical_loop_settles_on_the_load_balance(void **state)
+{
+    (void)state;
+    tt_terrain_library lib = test_library();
+    const tt_tyre tyre = tt_tyre_default();
+    const tt_model model = tt_model_default();
+    const char *names[] = {"LETE sand", "Dry sand", "Sandy loam 1", "Grenville loam", "Compact sand"};
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; ++i) {
+        tt_quarter_car qc = car_on(test_terrain(&lib, names[i]), &tyre, &model);
+        qc.mode = TT_QC_VERTICAL;
+        tt_qc_state s;
+        tt_qc_init(&s, 1.0, 2.5);
+        double peaks[3] = {0}, prev = 0.0, prev2 = 0.0;
+        int npeaks = 0;
+        for (long k = 1; k <= 10000; ++k) {
+            assert_int_equal(tt_qc_step(&qc, &s, 1e-3, NULL), TT_OK);
+            s.t = k * 1e-3;
+            const double xw = s.y[TT_QC_XW];
+            if (k > 2 && prev > prev2 && prev >= xw && npeaks < 3)
+                peaks[npeaks++] = prev;
+            prev2 = prev;
+            prev = xw;
+        }
+        const double weight = (qc.vehicle.body_mass + qc.vehicle.wheel_mass) * qc.vehicle.gravity;
+        tt_sinkage balance;
+        assert_int_equal(tt_sinkage_solve(qc.soil, &tyre, &model, weight, 0.0, 0.0, &balance, NULL), TT_OK);
+        const double e = fabs(s.y[TT_QC_XW] - balance.z0) / balance.z0;
+        printf("  vertical loop, %-14s settled %.7f m, load balance %.7f m (rel %.1e); first peaks %.5f %.5f %.5f m\n",
+               names[i], s.y[TT_QC_XW], balance.z0, e, peaks[0], peaks[1], peaks[2]);
+        assert_true(e < 1e-4);
+        /* a damped oscillation: it overshoots, and each peak is lower */
+        assert_int_equal(npeaks, 3);
+        assert_true(peaks[0] > balance.z0);
+        assert_true(peaks[0] > peaks[1] && peaks[1] > peaks[2]);
+    }
+    tt_terrain_library_free(&lib);
+}
+
+static void coupled_run_converges_and_closes_its_energy_books(void **state)
+{
+    (void)state;
+    tt_scenario sc;
+    assert_int_equal(tt_scenario_default(&sc, NULL), TT_OK);
+    tt_quarter_car qc;
+    tt_scenario_quarter_car(&sc, &qc);
+    tt_qc_state a, b, c;
+    tt_qc_init(&a, sc.speed0, sc.omega0);
+    b = c = a;
+    assert_int_equal(run_rk4(&qc, &a, sc.end_time, 1e-3), TT_OK);
+    assert_int_equal(run_rk4(&qc, &b, sc.end_time, 5e-4), TT_OK);
+    double h = 1e-4;
+    assert_int_equal(tt_qc_advance(&qc, &c, sc.end_time, 1e-9, 1e-12, &h, NULL), TT_OK);
+    const int idx[] = {TT_QC_V, TT_QC_OMEGA, TT_QC_XW};
+    const char *names[] = {"v", "omega", "hub sinkage"};
+    for (int i = 0; i < 3; ++i) {
+        const double ya = a.y[idx[i]], yb = b.y[idx[i]], yc = c.y[idx[i]];
+        printf("  coupled, t = 10 s, %-11s dt %.10g  dt/2 %.10g  adaptive %.10g\n", names[i], ya, yb, yc);
+        assert_true(rel_diff(ya, yb, 1e-12) < 1e-5);
+        assert_true(rel_diff(ya, yc, 1e-12) < 1e-5);
+        assert_true(rel_diff(yb, yc, 1e-12) < 1e-5);
+    }
+    /* work in = change of stored energy + losses */
+    tt_qc_output o0, o1;
+    tt_qc_state s0;
+    tt_qc_init(&s0, sc.speed0, sc.omega0);
+    assert_int_equal(tt_qc_output_at(&qc, &s0, &o0, NULL), TT_OK);
+    assert_int_equal(tt_qc_output_at(&qc, &a, &o1, NULL), TT_OK);
+    const double in = a.y[TT_QC_W_TORQUE] + a.y[TT_QC_W_GRAVITY];
+    const double out = (o1.kinetic - o0.kinetic) + (o1.spring - o0.spring) + a.y[TT_QC_E_DRAG] +
+                       a.y[TT_QC_E_DAMPER] + a.y[TT_QC_E_SOIL];
+    printf("  energy: in %.10g J, stored + lost %.10g J (rel %.2e)\n", in, out, fabs(in - out) / in);
+    assert_true(fabs(in - out) < 1e-3 * in);
+    /* the soil loss is a physical dissipation: positive */
+    assert_true(a.y[TT_QC_E_SOIL] > 0.0);
+    tt_scenario_free(&sc);
+}
+
+/* the slip where the shear torque carries the applied torque, at the
+ * load-balanced sinkage of the whole weight */
+static double torque_balance(double slip, void *ctx, const tt_quarter_car *qc, double *dp, double *z)
+{
+    (void)ctx;
+    const double weight = (qc->vehicle.body_mass + qc->vehicle.wheel_mass) * qc->vehicle.gravity;
+    tt_sinkage s;
+    assert_int_equal(tt_sinkage_solve(qc->soil, qc->tyre, qc->model, weight, slip, 0.0, &s, NULL), TT_OK);
+    *dp = s.contact.DP;
+    *z = s.z0;
+    return s.contact.M - qc->torque.value;
+}
+
+static void constant_torque_reaches_the_drag_balance(void **state)
+{
+    (void)state;
+    tt_terrain_library lib = test_library();
+    const tt_tyre tyre = tt_tyre_default();
+    const tt_model model = tt_model_stage(TT_STAGE_TREAD);
+    tt_quarter_car qc = car_on(test_terrain(&lib, "LETE sand"), &tyre, &model);
+    qc.torque.value = 300.0;
+    qc.vehicle.frontal_area = 10.0; /* a drag chute, so the balance comes within 40 s */
+    qc.vehicle.drag_coefficient = 1.0;
+    /* direct solve: M(i) = T by bisection, then DP(i) = drag(v) */
+    double lo = 0.0, hi = 0.9, dp = 0.0, z = 0.0;
+    for (int it = 0; it < 60; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        if (torque_balance(mid, NULL, &qc, &dp, &z) > 0.0)
+            hi = mid;
+        else
+            lo = mid;
+    }
+    const double slip = 0.5 * (lo + hi);
+    torque_balance(slip, NULL, &qc, &dp, &z);
+    const double k = 0.5 * qc.vehicle.air_density * qc.vehicle.frontal_area * qc.vehicle.drag_coefficient;
+    const double v = sqrt(dp / k), omega = v / (tyre.radius * (1.0 - slip));
+    tt_qc_state s;
+    tt_qc_init(&s, 1.0, 2.5);
+    double h = 1e-3;
+    assert_int_equal(tt_qc_advance(&qc, &s, 60.0, 1e-8, 1e-10, &h, NULL), TT_OK);
+    printf("  drag balance: slip %.6f; v %.6f vs %.6f m/s, omega %.6f vs %.6f rad/s, sinkage %.6f vs %.6f m\n",
+           tt_qc_slip(&qc, s.y[TT_QC_V], s.y[TT_QC_OMEGA]), s.y[TT_QC_V], v, s.y[TT_QC_OMEGA], omega,
+           s.y[TT_QC_XW], z);
+    assert_true(rel_diff(s.y[TT_QC_V], v, 0) < 1e-3);
+    assert_true(rel_diff(s.y[TT_QC_OMEGA], omega, 0) < 1e-3);
+    assert_true(rel_diff(s.y[TT_QC_XW], z, 0) < 1e-3);
+    tt_terrain_library_free(&lib);
+}
+
+static void weak_terrain_immobilises_within_a_second(void **state)
+{
+    (void)state;
+    tt_terrain_library lib = test_library();
+    const tt_tyre tyre = tt_tyre_default();
+    const tt_model model = tt_model_default();
+    const char *names[] = {"Sandy loam 6", "Snow 2"};
+    for (size_t i = 0; i < 2; ++i) {
+        tt_quarter_car qc = car_on(test_terrain(&lib, names[i]), &tyre, &model);
+        tt_qc_state s;
+        tt_qc_init(&s, 1.0, 2.5);
+        tt_error err;
+        tt_status st = TT_OK;
+        for (long k = 1; k <= 1000 && st == TT_OK; ++k) {
+            st = tt_qc_step(&qc, &s, 1e-3, &err);
+            s.t = k * 1e-3;
+        }
+        printf("  %s: %s\n", names[i], st == TT_IMMOBILISED ? err.message : "not immobilised");
+        assert_int_equal(st, TT_IMMOBILISED);
+        assert_true(s.t <= 1.0);
+        assert_non_null(strstr(err.message, "immobilised at t ="));
+    }
+    tt_terrain_library_free(&lib);
+}
+
+static void bad_car_is_rejected(void **state)
+{
+    (void)state;
+    tt_terrain_library lib = test_library();
+    const tt_tyre tyre = tt_tyre_default();
+    const tt_model model = tt_model_default();
+    tt_quarter_car qc = car_on(test_terrain(&lib, "LETE sand"), &tyre, &model);
+    tt_error err;
+    qc.vehicle.body_mass = -500;
+    assert_int_equal(tt_quarter_car_validate(&qc, &err), TT_ERR_INVALID);
+    assert_non_null(strstr(err.message, "body_mass = -500 kg"));
+    qc.vehicle = tt_vehicle_default();
+    const double times[] = {0.0, 2.0, 1.0}, torques[] = {0.0, 10.0, 20.0};
+    qc.torque.kind = TT_TORQUE_SERIES;
+    qc.torque.times = times;
+    qc.torque.torques = torques;
+    qc.torque.count = 3;
+    assert_int_equal(tt_quarter_car_validate(&qc, &err), TT_ERR_INVALID);
+    assert_non_null(strstr(err.message, "must increase"));
+    qc.torque.count = 2; /* 0 -> 10 N m over 2 s */
+    assert_int_equal(tt_quarter_car_validate(&qc, &err), TT_OK);
+    tt_qc_state s;
+    tt_qc_init(&s, 1.0, 2.5);
+    assert_double_equal(tt_qc_torque(&qc, 0.5, s.y), 2.5, 1e-12);
+    assert_double_equal(tt_qc_torque(&qc, 5.0, s.y), 10.0, 0);
+    assert_int_equal(tt_qc_step(&qc, &s, -1.0, &err), TT_ERR_INVALID);
+    assert_int_equal(tt_qc_step(&qc, &s, NAN, &err), TT_ERR_INVALID);
+    tt_terrain_library_free(&lib);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(vertical_loop_settles_on_the_load_balance),
+        cmocka_unit_test(coupled_run_converges_and_closes_its_energy_books),
+        cmocka_unit_test(constant_torque_reaches_the_drag_balance),
+        cmocka_unit_test(weak_terrain_immobilises_within_a_second),
+        cmocka_unit_test(bad_car_is_rejected),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

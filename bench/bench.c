@@ -2,6 +2,7 @@
  * figures; asserts nothing (speed is measured here, not in the tests). */
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #include "terratyre/terratyre.h"
@@ -95,6 +96,56 @@ int main(void)
             printf("  %-62s %9.2f us  (target <= %g us)\n", cases[i].label, us, cases[i].target_us);
         else
             printf("  %-62s %9.2f us\n", cases[i].label, us);
+    }
+    /* quarter car: the default scenario, 10 s simulated */
+    const struct {
+        const char *label;
+        tt_stage stage;
+        int adaptive;
+        double target_s;
+    } runs[] = {
+        {"quarter car 10 s, RK4 1 ms, pneumatic full", TT_STAGE_PNEUMATIC, 0, 0.1},
+        {"quarter car 10 s, RK4 1 ms, rigid full", TT_STAGE_TREAD, 0, 0.02},
+        {"quarter car 10 s, adaptive rtol 1e-7, pneumatic full", TT_STAGE_PNEUMATIC, 1, 0},
+    };
+    const tt_terrain *soil = &lib.entries[lete].soil;
+    const tt_tyre tyre = tt_tyre_default();
+    for (size_t i = 0; i < sizeof runs / sizeof runs[0]; ++i) {
+        const tt_model model = tt_model_stage(runs[i].stage);
+        tt_quarter_car qc;
+        memset(&qc, 0, sizeof qc);
+        qc.soil = soil;
+        qc.tyre = &tyre;
+        qc.model = &model;
+        qc.vehicle = tt_vehicle_default();
+        qc.torque.kind = TT_TORQUE_CONSTANT;
+        qc.torque.value = 1000.0;
+        double t[5];
+        long evals = 0;
+        for (int rep = 0; rep < 5; ++rep) {
+            tt_qc_state s;
+            tt_qc_init(&s, 1.0, 2.5);
+            const double t0 = now();
+            if (runs[i].adaptive) {
+                double h = 1e-3;
+                tt_qc_advance(&qc, &s, 10.0, 1e-7, 1e-9, &h, NULL);
+            } else {
+                for (long k = 1; k <= 10000; ++k) {
+                    tt_qc_step(&qc, &s, 1e-3, NULL);
+                    s.t = k * 1e-3;
+                }
+            }
+            t[rep] = now() - t0;
+            evals = s.evaluations;
+            sink_cache += s.y[TT_QC_V];
+        }
+        qsort(t, 5, sizeof t[0], cmp);
+        if (runs[i].target_s > 0)
+            printf("  %-62s %9.3f s   (%.0fx real time, %ld force evaluations; target <= %g s)\n",
+                   runs[i].label, t[2], 10.0 / t[2], evals, runs[i].target_s);
+        else
+            printf("  %-62s %9.3f s   (%.0fx real time, %ld force evaluations)\n", runs[i].label, t[2],
+                   10.0 / t[2], evals);
     }
     tt_terrain_library_free(&lib);
     return sink_cache == 0.12345 ? 2 : 0; /* keeps the work observable */

@@ -5,6 +5,7 @@
 
 #include "cli.h"
 #include "common_help.h"
+#include "plot.h"
 
 #define MAX_POINTS 10001
 #define MAX_SLIPS 32
@@ -23,12 +24,18 @@ static const char usage[] =
     "  --slip I,...          slips (default 0)\n"
     "  --points N            samples per distribution, 2..10001\n"
     "\n" CLI_TERRAIN_HELP CLI_MODEL_HELP
-    "  -o FILE               write to FILE (complete or not at all; default stdout)\n";
+    "  -o FILE               write to FILE (complete or not at all; default stdout)\n"
+    "  --plot FIG            draw the stresses around the wheel to FIG (.png/.svg/.pdf):\n"
+    "                        one polar panel per terrain, the slips overlaid, entry, exit\n"
+    "                        and maximum-stress angles marked (data to -o FILE or FIG.csv)\n"
+    "  --profile-plot FIG    draw the loaded (pneumatic) profile against the rigid circle,\n"
+    "                        for the first terrain and slip\n";
 
 typedef struct options {
     double value, slips[MAX_SLIPS];
     int has_value, by_load, slip_count;
     double points;
+    const char *plot, *profile_plot;
 } options;
 
 static int own_option(void *ctx, const char *name, const char *value)
@@ -47,6 +54,10 @@ static int own_option(void *ctx, const char *name, const char *value)
     if (strcmp(name, "--slip") == 0) {
         o->slip_count = cli_number_list(name, value, -1.0, 1.0, o->slips, MAX_SLIPS);
         return o->slip_count > 0 ? 1 : -1;
+    }
+    if (strcmp(name, "--plot") == 0 || strcmp(name, "--profile-plot") == 0) {
+        *(strcmp(name, "--plot") == 0 ? &o->plot : &o->profile_plot) = value;
+        return 1;
     }
     if (strcmp(name, "--points") == 0) {
         if (cli_number(name, value, 2, MAX_POINTS, &o->points) != 0)
@@ -68,7 +79,7 @@ int cmd_distribution(int argc, char **argv)
     cli c;
     memset(&c, 0, sizeof c);
     c.command = "distribution";
-    const cli_spec spec = {usage, 1, 0, "--sinkage --load --slip --points", own_option, &o};
+    const cli_spec spec = {usage, 1, 0, "--sinkage --load --slip --points --plot --profile-plot", own_option, &o};
     int rc = cli_parse(&c, argc, argv, &spec);
     tt_stress_sample *samples = NULL;
     if (rc != EXIT_OK || c.help)
@@ -82,6 +93,21 @@ int cmd_distribution(int argc, char **argv)
         o.slip_count = 1;
     const size_t n = (size_t)o.points;
     samples = malloc(n * sizeof *samples);
+    plot_request plot, profile;
+    if (o.plot && plot_prepare(&plot, o.plot, c.output) != 0) {
+        rc = EXIT_USAGE;
+        goto done;
+    }
+    if (o.plot)
+        c.output = plot.csv_path;
+    if (o.profile_plot && plot_prepare(&profile, o.profile_plot, c.output) != 0) {
+        rc = EXIT_USAGE;
+        goto done;
+    }
+    if (o.profile_plot)
+        c.output = profile.csv_path;
+    distribution_series series[CLI_MAX_LIST];
+    int nseries = 0;
     cli_output out;
     if (!samples || cli_output_open(&out, c.output) != 0) {
         rc = EXIT_USAGE;
@@ -122,6 +148,13 @@ int cmd_distribution(int argc, char **argv)
                 break;
             }
             const double deg = 180.0 / M_PI;
+            if (nseries < CLI_MAX_LIST) {
+                distribution_series *ds = &series[nseries++];
+                *ds = (distribution_series){c.terrains[t].name, slip, z0, res.W, res.theta_f,
+                                            res.theta_r, res.theta_m, res.r_star, 0.0};
+                for (size_t i = 0; i < n; ++i)
+                    ds->p_max = fmax(ds->p_max, fmax(samples[i].pressure, fabs(samples[i].shear)));
+            }
             for (size_t i = 0; i < n; ++i) {
                 const tt_stress_sample *s = &samples[i];
                 fprintf(out.f, "\"%s\",%.6g,%.10g,%.10g,%.8g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.8g,%.8g,%.8g\n",
@@ -133,6 +166,20 @@ int cmd_distribution(int argc, char **argv)
     }
     if (cli_output_close(&out, ok) != 0 && ok)
         rc = EXIT_USAGE;
+    if (rc == EXIT_OK && o.plot) {
+        FILE *script = plot_begin(&plot, "terratyre distribution");
+        if (script)
+            plot_distribution_script(script, &c, series, nseries);
+        if (!script || plot_finish(&plot, script) != 0)
+            rc = EXIT_MODEL;
+    }
+    if (rc == EXIT_OK && o.profile_plot) {
+        FILE *script = plot_begin(&profile, "terratyre distribution --profile-plot");
+        if (script)
+            plot_profile_script(script, &c, &series[0]);
+        if (!script || plot_finish(&profile, script) != 0)
+            rc = EXIT_MODEL;
+    }
 done:
     free(samples);
     cli_free(&c);

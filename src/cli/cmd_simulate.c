@@ -5,6 +5,7 @@
 #include <time.h>
 
 #include "cli.h"
+#include "plot.h"
 #include "terratyre/scenario.h"
 
 static const char usage[] =
@@ -29,6 +30,9 @@ static const char usage[] =
     "  --mode NAME           coupled | vertical (the vertical loop alone) |\n"
     "                        horizontal (F_x = horizontal_gain * slip, fixed sinkage)\n"
     "  -o FILE               write to FILE (default stdout)\n"
+    "  --plot FIG            draw the time histories to FIG (.png/.svg/.pdf) with gnuplot:\n"
+    "                        speeds, sinkages, slip, forces and torques on shared time axes\n"
+    "                        (data to -o FILE or FIG.csv, script to FIG.gp)\n"
     "\n"
     "exit status: 0 end time reached, 1 immobilised or non-finite state, 2 bad input\n";
 
@@ -44,7 +48,7 @@ static int apply_run_param(tt_scenario *sc, const char *option, const char *key,
     return 0;
 }
 
-static int parse_args(int argc, char **argv, tt_scenario *sc, const char **output)
+static int parse_args(int argc, char **argv, tt_scenario *sc, const char **output, const char **plot)
 {
     int i = 0;
     tt_error err;
@@ -127,6 +131,8 @@ static int parse_args(int argc, char **argv, tt_scenario *sc, const char **outpu
             if (found < 0)
                 return cli_error("--mode '%s' must be coupled, vertical or horizontal", val), -1;
             sc->mode = (tt_qc_mode)found;
+        } else if (strcmp(opt, "--plot") == 0) {
+            *plot = val;
         } else if (strcmp(opt, "-o") == 0 || strcmp(opt, "--output") == 0) {
             *output = val;
         } else {
@@ -201,14 +207,22 @@ static void write_row(FILE *f, const tt_qc_state *s, const tt_qc_output *o)
 int cmd_simulate(int argc, char **argv)
 {
     tt_scenario sc;
-    const char *output = NULL;
-    const int parsed = parse_args(argc, argv, &sc, &output);
+    const char *output = NULL, *plot_path = NULL;
+    const int parsed = parse_args(argc, argv, &sc, &output, &plot_path);
     if (parsed != 0) {
         tt_scenario_free(&sc);
         return parsed > 0 ? EXIT_OK : EXIT_USAGE;
     }
     tt_quarter_car qc;
     tt_scenario_quarter_car(&sc, &qc);
+    plot_request plot;
+    if (plot_path) {
+        if (plot_prepare(&plot, plot_path, output) != 0) {
+            tt_scenario_free(&sc);
+            return EXIT_USAGE;
+        }
+        output = plot.csv_path;
+    }
     cli_output out;
     if (cli_output_open(&out, output) != 0) {
         tt_scenario_free(&sc);
@@ -265,8 +279,27 @@ int cmd_simulate(int argc, char **argv)
             fin->evaluations, wall, wall > 0 ? fin->t / wall : INFINITY);
     if (st != TT_OK)
         cli_error("%s", err.message);
+    int rc = !written ? EXIT_USAGE : st == TT_OK ? EXIT_OK : EXIT_MODEL;
+    if (written && plot_path) {
+        char title[512], drive[160];
+        if (sc.mode == TT_QC_VERTICAL)
+            snprintf(drive, sizeof drive, "vertical loop only: slip 0, no forward motion");
+        else if (sc.mode == TT_QC_HORIZONTAL)
+            snprintf(drive, sizeof drive, "horizontal loop only: F_x = %g N x slip; torque %g N m",
+                     sc.horizontal_gain, sc.torque.value);
+        else
+            snprintf(drive, sizeof drive, "torque %s %g N m",
+                     (const char *[]){"constant", "ramp from", "series from", "traction control up to"}[sc.torque.kind],
+                     sc.torque.kind == TT_TORQUE_TRACTION ? sc.torque.limit : sc.torque.value);
+        snprintf(title, sizeof title, "%s, %s, %s; %s; %s", sc.terrain.name, sc.stage,
+                 sc.wheel_torque == TT_WHEEL_TORQUE_SHEAR ? "M_y = shear torque" : "M_y = F_x r", drive,
+                 status);
+        FILE *script = plot_begin(&plot, "terratyre simulate");
+        if (script)
+            plot_simulate_script(script, title, sc.tyre.radius);
+        if ((!script || plot_finish(&plot, script) != 0) && rc == EXIT_OK)
+            rc = EXIT_MODEL;
+    }
     tt_scenario_free(&sc);
-    if (!written)
-        return EXIT_USAGE;
-    return st == TT_OK ? EXIT_OK : EXIT_MODEL;
+    return rc;
 }

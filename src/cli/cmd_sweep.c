@@ -5,6 +5,7 @@
 
 #include "cli.h"
 #include "common_help.h"
+#include "plot.h"
 
 #define MAX_SLIPS 2001
 #define MAX_VALUES 32
@@ -27,13 +28,17 @@ static const char usage[] =
     "  --slip FROM:TO:STEP   slip range (default 0:0.9:0.01, 91 slips), or a list\n"
     "  --stage S,...         several stages overlay: e.g. front,return (Figures 2, 3)\n"
     "\n" CLI_TERRAIN_HELP CLI_MODEL_HELP
-    "  -o FILE               write to FILE (complete or not at all; default stdout)\n";
+    "  -o FILE               write to FILE (complete or not at all; default stdout)\n"
+    "  --plot FIG            also draw the sweep to FIG (.png, .svg or .pdf) with gnuplot:\n"
+    "                        left W (or z0), right DP against slip; the data goes to -o FILE\n"
+    "                        or FIG.csv, the gnuplot script to FIG.gp\n";
 
 typedef struct options {
     double values[MAX_VALUES];
     int value_count, by_sinkage;
     double slips[MAX_SLIPS];
     int slip_count;
+    const char *plot;
 } options;
 
 static int parse_slips(options *o, const char *text)
@@ -85,6 +90,10 @@ static int own_option(void *ctx, const char *name, const char *value)
     }
     if (strcmp(name, "--slip") == 0)
         return parse_slips(o, value) == 0 ? 1 : -1;
+    if (strcmp(name, "--plot") == 0) {
+        o->plot = value;
+        return 1;
+    }
     return 0;
 }
 
@@ -99,7 +108,7 @@ int cmd_sweep(int argc, char **argv)
         return EXIT_MODEL;
     }
     c->command = "sweep";
-    const cli_spec spec = {usage, 1, 1, "--load --sinkage --slip", own_option, o};
+    const cli_spec spec = {usage, 1, 1, "--load --sinkage --slip --plot", own_option, o};
     int rc = cli_parse(c, argc, argv, &spec);
     if (rc != EXIT_OK || c->help)
         goto done;
@@ -117,6 +126,14 @@ int cmd_sweep(int argc, char **argv)
                 rc = EXIT_USAGE;
                 goto done;
             }
+    plot_request plot;
+    if (o->plot) {
+        if (plot_prepare(&plot, o->plot, c->output) != 0) {
+            rc = EXIT_USAGE;
+            goto done;
+        }
+        c->output = plot.csv_path;
+    }
     cli_output out;
     if (cli_output_open(&out, c->output) != 0) {
         rc = EXIT_USAGE;
@@ -169,6 +186,14 @@ int cmd_sweep(int argc, char **argv)
     }
     if (cli_output_close(&out, ok) != 0 || !ok)
         rc = ok ? EXIT_USAGE : EXIT_MODEL;
+    if (rc == EXIT_OK && o->plot) {
+        FILE *script = plot_begin(&plot, "terratyre sweep");
+        const sweep_plot sp = {c, o->by_sinkage, o->values, o->value_count};
+        if (script)
+            plot_sweep_script(script, &sp);
+        if (!script || plot_finish(&plot, script) != 0)
+            rc = EXIT_MODEL;
+    }
 done:
     cli_free(c);
     free(c);

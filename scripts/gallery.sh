@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Regenerates every figure of docs/figures.md from the built-in defaults and
+# the example scenarios.  Usage: bash scripts/gallery.sh [BUILD_DIR]
+set -eu
+cd "$(dirname "$0")/.."
+tt=${1:-build}/terratyre
+out=docs/figures
+mkdir -p "$out"
+run() { echo "+ terratyre $*"; "$tt" "$@"; }
+
+# the report's Figures 2 and 3: W and DP against slip, with and without return
+run sweep --terrain "LETE sand" --stage front,return --sinkage 0.05 --slip 0:0.9:0.01 --plot "$out/load_and_pull_with_return.png"
+# every stage of the model under the quarter-car load (the iterative model)
+run sweep --terrain "LETE sand" --stage front,return,wong-reece,tread,full --load 5493.6 --plot "$out/stages_at_quarter_car_load.png"
+# several terrains with the full model
+run sweep --terrain "LETE sand,Dry sand,Sandy loam 4,Rubicon sandy loam,Grenville loam,Compact sand" --load 5493.6 --plot "$out/terrains_at_quarter_car_load.png"
+# Figures 1 and 4: Bekker pressure with elastic return, entry and exit angles
+run distribution --terrain "LETE sand" --stage return --sinkage 0.06 --slip 0.2 --plot "$out/distribution_with_return.png"
+# Figure 5: two terrains, different exit angles
+run distribution --terrain "LETE sand,Dry sand" --stage return --sinkage 0.06 --slip 0.2 --plot "$out/exit_angle_two_terrains.png"
+# Figure 6: the Wong-Reece maximum moves forward with slip
+run distribution --terrain "LETE sand,Sandy loam 4" --stage wong-reece --sinkage 0.08 --slip 0,0.3,0.6,0.9 --plot "$out/maximum_moves_with_slip.png"
+# Figures 8 and 9: the pneumatic tyre's loaded profile and the rigid circle
+run distribution --terrain "LETE sand" --sinkage 0.05 --slip 0.2 --profile-plot "$out/pneumatic_profile.png"
+# Figure 12: the vertical loop settling
+run simulate examples/vertical_loop.toml --plot "$out/vertical_loop.png"
+# Figures 13 and 14: constant torque, the report's set-up
+run simulate --plot "$out/constant_torque.png"
+# Figure 15: a torque ramp
+run simulate examples/ramp_torque.toml --plot "$out/ramp_torque.png"
+# traction control holding 20 % slip
+run simulate examples/traction_control.toml --plot "$out/traction_control.png"
+echo "figures in $out/"

@@ -1,0 +1,51 @@
+/* Figures: a gnuplot script written next to the CSV, rendered by gnuplot
+ * (run directly, no shell).  Without gnuplot the CSV and the script are
+ * still written and the command succeeds. */
+#ifndef TT_CLI_PLOT_H
+#define TT_CLI_PLOT_H
+
+#include <stdio.h>
+
+#include "cli.h"
+
+typedef struct plot_request {
+    const char *plot_path;  /* FILE.png | .svg | .pdf */
+    char csv_path[1024];    /* the data the script reads */
+    char script_path[1024]; /* FILE.gp */
+    const char *terminal;   /* gnuplot terminal line for the extension */
+} plot_request;
+
+/* Checks the extension and fixes the CSV (csv_output, or FILE.csv when
+ * NULL) and script paths.  Prints the reason and returns -1 on error. */
+int plot_prepare(plot_request *req, const char *plot_path, const char *csv_output);
+
+/* Opens the script and writes its preamble (terminal, output, CSV reading). */
+FILE *plot_begin(const plot_request *req, const char *made_by);
+
+/* Closes the script and runs gnuplot on it.  0 on success or when gnuplot
+ * is missing (said on stderr); -1 when gnuplot failed (the figure is removed). */
+int plot_finish(const plot_request *req, FILE *script);
+
+/* gnuplot string literal of s (single quotes, quotes doubled). */
+void plot_quote(FILE *f, const char *s);
+
+/* The figures. */
+typedef struct sweep_plot {
+    const cli *c;
+    int by_sinkage;
+    const double *values;
+    int value_count;
+} sweep_plot;
+void plot_sweep_script(FILE *f, const sweep_plot *p);
+
+typedef struct distribution_series {
+    const char *terrain;
+    double slip, z0, W, theta_f, theta_r, theta_m, r_star; /* angles [rad] */
+    double p_max;                                          /* [Pa] */
+} distribution_series;
+void plot_distribution_script(FILE *f, const cli *c, const distribution_series *s, int count);
+void plot_profile_script(FILE *f, const cli *c, const distribution_series *s);
+
+void plot_simulate_script(FILE *f, const char *title, double radius);
+
+#endif

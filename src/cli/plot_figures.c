@@ -1,0 +1,223 @@
+/* The gnuplot scripts of the report's figure types. */
+#include <math.h>
+#include <string.h>
+
+#include "plot.h"
+
+#define DEG (180.0 / M_PI)
+
+static void caption_tyre(FILE *f, const tt_tyre *t)
+{
+    fprintf(f, "tyre r = %g m, b = %g m, lugs %g m over %g of the contact, k_t = %g kN/m", t->radius,
+            t->width, t->lug_height, t->lug_fraction, t->stiffness / 1e3);
+}
+
+static const char *describe_stage(const char *label)
+{
+    static const struct {
+        const char *name, *text;
+    } stages[] = {{"front", "Bekker, front only"},
+                  {"return", "Bekker with elastic return"},
+                  {"wong-reece", "Wong-Reece shifted maximum"},
+                  {"tread", "Wong-Reece + lugs (rigid)"},
+                  {"full", "full model (pneumatic, lugs)"}};
+    for (size_t i = 0; i < sizeof stages / sizeof stages[0]; ++i)
+        if (strcmp(label, stages[i].name) == 0)
+            return stages[i].text;
+    return label;
+}
+
+void plot_sweep_script(FILE *f, const sweep_plot *p)
+{
+    const cli *c = p->c;
+    const int series_count = c->terrain_count * c->model_count * p->value_count;
+    const int key_rows = (series_count + 1) / 2;
+    const double bottom = 0.12 + 0.025 * key_rows; /* room for the key under both panels */
+    fprintf(f, "set multiplot layout 1,2 margins 0.07,0.97,%.3f,0.88 spacing 0.08 title \"", bottom);
+    fprintf(f, p->by_sinkage ? "Vertical load and drawbar pull against slip at a given hub sinkage"
+                             : "Load-balanced hub sinkage and drawbar pull against slip");
+    fprintf(f, "\\n{/*0.8 ");
+    caption_tyre(f, &c->tyre);
+    fprintf(f, "; model settings in the CSV header}\" font 'Sans,14'\n");
+    fprintf(f, "set xlabel 'slip i [-]'\nset key at screen 0.5,%.3f center top horizontal maxcols 2 "
+               "width 2 font 'Sans,10' spacing 1.1\n", bottom - 0.07);
+    for (int panel = 0; panel < 2; ++panel) {
+        const char *column = panel == 1 ? "DP_N" : p->by_sinkage ? "W_N" : "z0_m";
+        fprintf(f, "set ylabel '%s'\n", panel == 1 ? "drawbar pull DP [N]"
+                                        : p->by_sinkage ? "vertical load W [N]" : "hub sinkage z_0 [m]");
+        fprintf(f, panel == 0 ? "unset key\n" : "set key\n");
+        fprintf(f, "plot ");
+        int series = 0;
+        for (int t = 0; t < c->terrain_count; ++t)
+            for (int m = 0; m < c->model_count; ++m)
+                for (int v = 0; v < p->value_count; ++v, ++series) {
+                    if (series)
+                        fprintf(f, ", \\\n     ");
+                    fprintf(f, "data using (column('slip')):(strcol('terrain') eq ");
+                    plot_quote(f, c->terrains[t].name);
+                    fprintf(f, " && strcol('stage') eq '%s' && abs(column('%s') - %.10g) <= 1e-9 * %.10g"
+                               " && strcol('status') eq 'ok' ? column('%s') : NaN)"
+                               " with lines lw 2 lc %d dt %d title ",
+                            c->model_labels[m], p->by_sinkage ? "z0_m" : "load_N", p->values[v],
+                            p->values[v], column, 1 + series % 8, 1 + m % 5);
+                    char title[160];
+                    snprintf(title, sizeof title, "%s, %s, %s %g %s", c->terrains[t].name,
+                             describe_stage(c->model_labels[m]), p->by_sinkage ? "z_0 =" : "W =",
+                             p->values[v], p->by_sinkage ? "m" : "N");
+                    plot_quote(f, title);
+                }
+        fprintf(f, "\n");
+    }
+}
+
+/* one polar panel: the wheel, the loaded rim, p and tau drawn outward */
+static void polar_panel(FILE *f, const cli *c, const distribution_series *s, int count,
+                        const char *terrain)
+{
+    const double r = c->tyre.radius;
+    double p_max = 0.0, z0 = 0.0;
+    for (int i = 0; i < count; ++i)
+        if (strcmp(s[i].terrain, terrain) == 0) {
+            p_max = fmax(p_max, s[i].p_max);
+            z0 = fmax(z0, s[i].z0);
+        }
+    if (!(p_max > 0.0))
+        p_max = 1.0;
+    const double scale = 0.6 * r; /* p_max is drawn 0.6 r outside the rim */
+    fprintf(f, "reset\nset datafile separator ','\nset datafile columnheaders\nunset grid\n");
+    fprintf(f, "set title \"%s, hub sinkage %.4g m\\n{/*0.85 normal stress (solid) and shear (dashed) over %.4g kPa, drawn out from the rim}\"\n",
+            terrain, z0, p_max / 1e3);
+    fprintf(f, "set size ratio -1\nset xrange [%g:%g]\nset yrange [%g:%g]\n", -1.7 * r, 1.7 * r,
+            -2.0 * r, 1.1 * r);
+    fprintf(f, "set xlabel 'x [m] (direction of travel ->)'\nset ylabel 'y [m]'\n");
+    fprintf(f, "set key top left vertical font 'Sans,10' box opaque\n");
+    fprintf(f, "set object 1 circle at 0,0 size %g fillstyle empty border lc rgb '#555555' lw 1.5\n", r);
+    fprintf(f, "set arrow from %g,%g to %g,%g nohead lc rgb '#8b5a2b' lw 2\n", -1.7 * r, -(r - z0), 1.7 * r,
+            -(r - z0));
+    fprintf(f, "set label 'soil surface' at %g,%g font 'Sans,9' tc rgb '#8b5a2b'\n", 1.05 * r,
+            -(r - z0) + 0.04 * r);
+    fprintf(f, "pmax = %.10g\nsc = %.10g\n", p_max, scale);
+    fprintf(f, "px(t, R, p) = (R + sc * p / pmax) * sin(t * pi / 180)\n");
+    fprintf(f, "py(t, R, p) = -(R + sc * p / pmax) * cos(t * pi / 180)\n");
+    int arrow = 10, k = 0;
+    for (int i = 0; i < count; ++i) {
+        if (strcmp(s[i].terrain, terrain) != 0)
+            continue;
+        const double R = 1.45 * r;
+        const int lc = 1 + k % 8;
+        const double angles[3] = {s[i].theta_f, -s[i].theta_r, s[i].theta_m};
+        const char *names[3] = {"{/Symbol q}_f", "{/Symbol q}_r", "{/Symbol q}_m"};
+        for (int a = 0; a < 3; ++a) {
+            if (a < 2 && k > 0 && fabs(angles[a] - (a == 0 ? s[0].theta_f : -s[0].theta_r)) < 1e-9)
+                continue; /* the same entry/exit for every slip at a given sinkage */
+            if (a == 2)
+                fprintf(f, "set arrow %d from 0,0 to %g,%g nohead dt 3 lc %d lw 1.2\n", arrow++,
+                        1.15 * R * sin(angles[a]), -1.15 * R * cos(angles[a]), lc);
+            else
+                fprintf(f, "set arrow %d from 0,0 to %g,%g nohead dt 3 lc rgb 'black' lw 1\n", arrow++,
+                        R * sin(angles[a]), -R * cos(angles[a]));
+            if (a < 2 && k == 0)
+                fprintf(f, "set label %d \"%s\" at %g,%g center font 'Sans,10'\n", arrow, names[a],
+                        1.08 * R * sin(angles[a]), -1.08 * R * cos(angles[a]));
+            else if (a == 2)
+                fprintf(f, "set label %d \"%s\" at %g,%g center font 'Sans,9' tc lt %d\n", arrow,
+                        names[a], (1.22 + 0.06 * k) * R * sin(angles[a]),
+                        -(1.22 + 0.06 * k) * R * cos(angles[a]), lc);
+        }
+        ++k;
+    }
+    fprintf(f, "plot ");
+    k = 0;
+    for (int i = 0; i < count; ++i) {
+        if (strcmp(s[i].terrain, terrain) != 0)
+            continue;
+        const int lc = 1 + k % 8;
+        char sel[256];
+        snprintf(sel, sizeof sel, "strcol('terrain') eq '%s' && abs(column('slip') - %.10g) < 1e-9", terrain, s[i].slip);
+        if (k)
+            fprintf(f, ", \\\n     ");
+        fprintf(f, "data using (%s ? px(column('theta_deg'), column('radius_m'), column('pressure_Pa')) : NaN):"
+                   "(py(column('theta_deg'), column('radius_m'), column('pressure_Pa'))) with lines lw 2.5 lc %d "
+                   "title 'i = %g', \\\n     ",
+                sel, lc, s[i].slip);
+        fprintf(f, "data using (%s ? px(column('theta_deg'), column('radius_m'), column('shear_Pa')) : NaN):"
+                   "(py(column('theta_deg'), column('radius_m'), column('shear_Pa'))) with lines lw 1.5 dt 2 lc %d notitle, \\\n     ",
+                sel, lc);
+        fprintf(f, "data using (%s ? px(column('theta_deg'), column('radius_m'), 0) : NaN):"
+                   "(py(column('theta_deg'), column('radius_m'), 0)) with lines lw 3 lc rgb 'black' %s",
+                sel, k == 0 ? "title 'loaded rim'" : "notitle");
+        ++k;
+    }
+    fprintf(f, "\n");
+}
+
+void plot_distribution_script(FILE *f, const cli *c, const distribution_series *s, int count)
+{
+    int n = 0;
+    const char *names[CLI_MAX_LIST];
+    for (int i = 0; i < count; ++i) {
+        int seen = 0;
+        for (int j = 0; j < n; ++j)
+            seen |= strcmp(names[j], s[i].terrain) == 0;
+        if (!seen && n < CLI_MAX_LIST)
+            names[n++] = s[i].terrain;
+    }
+    fprintf(f, "set multiplot layout 1,%d title \"Stress distribution on the wheel (%s)\\n{/*0.8 ", n,
+            describe_stage(c->model_labels[0]));
+    caption_tyre(f, &c->tyre);
+    fprintf(f, "}\" font 'Sans,14'\n");
+    for (int i = 0; i < n; ++i)
+        polar_panel(f, c, s, count, names[i]);
+}
+
+void plot_profile_script(FILE *f, const cli *c, const distribution_series *s)
+{
+    const double r = c->tyre.radius;
+    const double xe = r * sin(s->theta_f), ye = -r * cos(s->theta_f);
+    const double xx = -r * sin(s->theta_r), yx = -r * cos(s->theta_r);
+    const double pad = 0.25 * (xe - xx) + 0.01;
+    fprintf(f, "set title \"Loaded tyre profile against the rigid circle: %s, slip %g\\n{/*0.8 ", s->terrain, s->slip);
+    caption_tyre(f, &c->tyre);
+    fprintf(f, "; hub sinkage z_0 = %.4g m, substitute circle r* = %.4g m}\" font 'Sans,13'\n", s->z0, s->r_star);
+    fprintf(f, "set size ratio -1\nset xrange [%g:%g]\nset yrange [%g:%g]\n", xx - pad, xe + pad, -r - 0.3 * pad,
+            ye + 0.6 * pad);
+    fprintf(f, "set xlabel 'x [m] (direction of travel ->)'\nset ylabel 'y [m] (hub at 0)'\n");
+    fprintf(f, "set key bottom right font 'Sans,10'\nset samples 1000\n");
+    fprintf(f, "set arrow from %g,%g to %g,%g nohead lc rgb '#8b5a2b' lw 2\n", xx - pad, -(r - s->z0), xe + pad,
+            -(r - s->z0));
+    fprintf(f, "set label 'undisturbed soil surface' at %g,%g center font 'Sans,10' tc rgb '#8b5a2b'\n",
+            0.5 * (xx + xe), -(r - s->z0) + 0.06 * pad);
+    fprintf(f, "set label 'E (entry)' at %g,%g font 'Sans,10' offset 1,0.5\nset label 'X (exit)' at %g,%g right font 'Sans,10' offset -1,0.5\n",
+            xe, ye, xx, yx);
+    fprintf(f, "set arrow from %g,%g to %g,%g nohead dt 3 lc rgb '#777777'\n", xx, yx, xe, ye);
+    fprintf(f, "r = %.10g\n", r);
+    fprintf(f, "plot (abs(x) < r ? -sqrt(r * r - x * x) : NaN) with lines lw 2 dt 2 lc rgb '#555555' title 'rigid circle r', \\\n");
+    fprintf(f, "     data using (strcol('terrain') eq '%s' && abs(column('slip') - %.10g) < 1e-9 ? "
+               "column('radius_m') * sin(column('theta_deg') * pi / 180) : NaN):"
+               "(-column('radius_m') * cos(column('theta_deg') * pi / 180)) with lines lw 3 lc rgb '#c0392b' "
+               "title 'loaded profile (substitute circle)', \\\n",
+            s->terrain, s->slip);
+    fprintf(f, "     '+' using (%g):(%g) with points pt 7 ps 1.5 lc rgb 'black' notitle, "
+               "'+' using (%g):(%g) with points pt 7 ps 1.5 lc rgb 'black' notitle\n",
+            xe, ye, xx, yx);
+}
+
+void plot_simulate_script(FILE *f, const char *title, double radius)
+{
+    fprintf(f, "set multiplot layout 5,1 margins 0.09,0.83,0.06,0.91 spacing 0,0.015 title \"Quarter car over time\\n{/*0.8 ");
+    for (const char *p = title; *p; ++p)
+        fputc(*p == '"' ? '\'' : *p, f);
+    fprintf(f, "}\" font 'Sans,14'\n");
+    fprintf(f, "set key outside right top font 'Sans,10'\nset format x ''\nset lmargin 12\n");
+    fprintf(f, "r = %.10g\nset autoscale xfix\n", radius);
+    fprintf(f, "set ylabel 'speed [m/s]'\nplot data using (column('t_s')):(column('v_mps')) with lines lw 2 title 'v', "
+               "data using (column('t_s')):(r * column('omega_radps')) with lines lw 2 dt 2 title 'r {/Symbol w}'\n");
+    fprintf(f, "set ylabel 'sinkage [m]'\nplot data using (column('t_s')):(column('hub_sinkage_m')) with lines lw 2 title 'hub z_0', "
+               "data using (column('t_s')):(column('soil_sinkage_m')) with lines lw 2 dt 2 title 'soil (rut)'\n");
+    fprintf(f, "set ylabel 'slip [-]'\nplot data using (column('t_s')):(column('slip')) with lines lw 2 lc 3 title 'i'\n");
+    fprintf(f, "set ylabel 'force [N]'\nplot data using (column('t_s')):(column('Fz_N')) with lines lw 2 lc 4 title 'F_z', "
+               "data using (column('t_s')):(column('Fx_N')) with lines lw 2 lc 6 title 'F_x (DP)'\n");
+    fprintf(f, "set format x '%%g'\nset xlabel 't [s]'\nset ylabel 'torque [N m]'\n"
+               "plot data using (column('t_s')):(column('torque_Nm')) with lines lw 2 lc 7 title 'applied T', "
+               "data using (column('t_s')):(column('My_Nm')) with lines lw 2 dt 2 lc 8 title 'M_y (soil)'\n");
+}

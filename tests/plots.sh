@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# --plot: valid PNG/SVG/PDF files, the script reads exactly the CSV the
+# command wrote (every column it names exists), a missing gnuplot still gives
+# the CSV and the script with exit 0, a bad extension is refused.
+# Usage: plots.sh PATH/TO/terratyre
+set -u
+tt=$(realpath "$1")
+pass=0
+fail=0
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
+
+is_png() { [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] && [ "$(stat -c %s "$1")" -gt 20000 ]; }
+is_pdf() { [ "$(head -c 5 "$1")" = "%PDF-" ] && [ "$(stat -c %s "$1")" -gt 10000 ]; }
+is_svg() { /usr/bin/python3 -c "import sys, xml.etree.ElementTree as E; r = E.parse(sys.argv[1]).getroot(); sys.exit(0 if r.tag.endswith('svg') and len(list(r.iter())) > 100 else 1)" "$1"; }
+
+# the script's data file is the CSV, and every column it reads is in the CSV header
+script_matches_csv() { # script csv
+    /usr/bin/python3 - "$1" "$2" <<'PY'
+import re, sys
+script, csv = open(sys.argv[1]).read(), sys.argv[2]
+m = re.search(r"^data = '(.*)'$", script, re.M)
+assert m and m.group(1) == csv, f"script reads {m.group(1) if m else None}, not {csv}"
+header = next(l for l in open(csv) if not l.startswith('#')).strip().split(',')
+names = set(re.findall(r"(?:column|strcol)\('([^']+)'\)", script))
+missing = names - set(header)
+assert names and not missing, f"columns not in the CSV: {missing}"
+PY
+}
+
+cd "$tmp"
+"$tt" sweep --terrain "LETE sand" --stage front,return --sinkage 0.05 --slip 0:0.9:0.05 --plot s.png 2>err && is_png s.png &&
+    script_matches_csv s.gp s.csv && ok || { bad "sweep png"; cat err; }
+# the plotted data equals what the command prints without --plot
+"$tt" sweep --terrain "LETE sand" --stage front,return --sinkage 0.05 --slip 0:0.9:0.05 >plain.csv 2>/dev/null
+cmp -s plain.csv s.csv && ok || bad "sweep CSV with --plot differs from the plain sweep"
+"$tt" distribution --terrain "LETE sand,Dry sand" --sinkage 0.06 --slip 0,0.5 --plot d.svg 2>err && is_svg d.svg &&
+    script_matches_csv d.gp d.csv && ok || { bad "distribution svg"; cat err; }
+"$tt" distribution --terrain "LETE sand" --sinkage 0.05 --slip 0.2 -o prof_data.csv --profile-plot p.pdf 2>err && is_pdf p.pdf &&
+    script_matches_csv p.gp prof_data.csv && ok || { bad "profile pdf"; cat err; }
+"$tt" simulate --end 1 --plot q.png 2>err && is_png q.png && script_matches_csv q.gp q.csv && ok || { bad "simulate png"; cat err; }
+"$tt" simulate --end 1 --plot q.pdf 2>err && is_pdf q.pdf && ok || { bad "simulate pdf"; cat err; }
+
+# no gnuplot on PATH: CSV and script, a message, exit 0, no figure
+mkdir empty
+PATH="$tmp/empty" "$tt" sweep --terrain "Dry sand" --sinkage 0.05 --slip 0:0.5:0.1 --plot n.png 2>err
+rc=$?
+[ "$rc" -eq 0 ] && [ -s n.csv ] && [ -s n.gp ] && [ ! -e n.png ] && grep -q "gnuplot is not installed" err && ok ||
+    { bad "missing gnuplot (exit $rc)"; cat err; }
+
+# a figure type gnuplot cannot make from the name
+"$tt" sweep --plot fig.jpg 2>err
+[ $? -eq 2 ] && grep -q "must end in .png, .svg or .pdf" err && ok || bad "bad extension"
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]

@@ -66,6 +66,7 @@ endforeach()
 
 add_subdirectory(src/cli)
 add_subdirectory(bench)
+add_subdirectory(src/fmu)
 
 if(TT_BUILD_TESTS)
   enable_testing()

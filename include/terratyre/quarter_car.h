@@ -119,7 +119,11 @@ tt_status tt_quarter_car_validate(const tt_quarter_car *qc, tt_error *err);
  * zero with the spring at its free length (the report's initial values). */
 void tt_qc_init(tt_qc_state *state, double v0, double omega0);
 
-/* Slip [-] from speed and wheel speed, regularised near standstill. */
+/* Slip [-] from speed v [m/s] and wheel speed omega [rad/s] on a wheel of
+ * radius [m]: (r omega - v) / max(|r omega|, |v|, slip_speed), in [-1, 1]. */
+double tt_slip_from_speeds(double v, double omega, double radius, double slip_speed);
+
+/* The same for the car's tyre and regularisation speed. */
 double tt_qc_slip(const tt_quarter_car *qc, double v, double omega);
 
 /* The applied torque at time t [N m] for the state. */

@@ -135,14 +135,19 @@ void tt_qc_init(tt_qc_state *state, double v0, double omega0)
     state->y[TT_QC_OMEGA] = omega0;
 }
 
-double tt_qc_slip(const tt_quarter_car *qc, double v, double omega)
+double tt_slip_from_speeds(double v, double omega, double radius, double slip_speed)
 {
     /* (r omega - v) over the larger speed: 1 - v/(r omega) when driving,
      * r omega / v - 1 when braking (MODEL.md 4); never below slip_speed */
-    const double rw = qc->tyre->radius * omega;
-    const double scale = fmax(fmax(fabs(rw), fabs(v)), qc->vehicle.slip_speed);
+    const double rw = radius * omega;
+    const double scale = fmax(fmax(fabs(rw), fabs(v)), slip_speed);
     const double slip = (rw - v) / scale;
     return fmin(1.0, fmax(-1.0, slip));
+}
+
+double tt_qc_slip(const tt_quarter_car *qc, double v, double omega)
+{
+    return tt_slip_from_speeds(v, omega, qc->tyre->radius, qc->vehicle.slip_speed);
 }
 
 static double series_torque(const tt_torque_input *in, double t)

@@ -1,0 +1,154 @@
+/* Writes modelDescription.xml for fmu_this_model from its variable table
+ * and the start values of a default instance.  Run at build time.
+ * Usage: <identifier>_describe OUTPUT.xml */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fmu_model.h"
+#include "terratyre/terratyre.h"
+
+static const struct {
+    const char *name;
+    int kg, m, s, rad;
+    double factor;
+} units[] = {
+    {"m", 0, 1, 0, 0, 1},       {"m/s", 0, 1, -1, 0, 1},    {"rad/s", 0, 0, -1, 1, 1},
+    {"rad", 0, 0, 0, 1, 1},     {"deg", 0, 0, 0, 1, 0.017453292519943295},
+    {"N", 1, 1, -2, 0, 1},      {"N.m", 1, 2, -2, 0, 1},    {"N/m", 1, 0, -2, 0, 1},
+    {"N.s/m", 1, 0, -1, 0, 1},  {"kg", 1, 0, 0, 0, 1},      {"kg.m2", 1, 2, 0, 0, 1},
+    {"kg/m3", 1, -3, 0, 0, 1},  {"m2", 0, 2, 0, 0, 1},      {"m/s2", 0, 1, -2, 0, 1},
+    {"Pa", 1, -1, -2, 0, 1},    {"Pa/m", 1, -2, -2, 0, 1},  {"Pa/m2", 1, -3, -2, 0, 1},
+    {"s", 0, 0, 1, 0, 1},
+};
+
+static void xml_text(FILE *f, const char *s)
+{
+    for (; *s; ++s) {
+        switch (*s) {
+        case '&': fputs("&amp;", f); break;
+        case '<': fputs("&lt;", f); break;
+        case '>': fputs("&gt;", f); break;
+        case '"': fputs("&quot;", f); break;
+        default: fputc(*s, f);
+        }
+    }
+}
+
+static void no_log(fmi2ComponentEnvironment e, fmi2String n, fmi2Status s, fmi2String c, fmi2String m, ...)
+{
+    (void)e, (void)n, (void)s, (void)c, (void)m;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc != 2) {
+        fprintf(stderr, "usage: %s OUTPUT.xml\n", argv[0]);
+        return 2;
+    }
+    const fmu_model *model = &fmu_this_model;
+    const fmi2CallbackFunctions cb = {no_log, calloc, free, NULL, NULL};
+    fmu_instance *inst = fmi2Instantiate("describe", fmi2CoSimulation, model->guid, "", &cb, fmi2False, fmi2False);
+    if (!inst) {
+        fprintf(stderr, "cannot instantiate %s\n", model->identifier);
+        return 1;
+    }
+    FILE *f = fopen(argv[1], "w");
+    if (!f) {
+        perror(argv[1]);
+        return 1;
+    }
+    fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    fprintf(f, "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"%s\" guid=\"%s\" description=\"", model->identifier,
+            model->guid);
+    xml_text(f, model->description);
+    fprintf(f, "\" author=\"terratyre\" version=\"%s\" generationTool=\"terratyre %s\" "
+               "variableNamingConvention=\"structured\" numberOfEventIndicators=\"0\">\n",
+            TERRATYRE_VERSION, TERRATYRE_VERSION);
+    fprintf(f, "  <CoSimulation modelIdentifier=\"%s\" needsExecutionTool=\"false\" "
+               "canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"false\" "
+               "maxOutputDerivativeOrder=\"0\" canRunAsynchronuously=\"false\" "
+               "canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"false\" "
+               "canGetAndSetFMUstate=\"false\" canSerializeFMUstate=\"false\" "
+               "providesDirectionalDerivative=\"false\"/>\n",
+            model->identifier);
+    fprintf(f, "  <UnitDefinitions>\n");
+    for (size_t u = 0; u < sizeof units / sizeof units[0]; ++u) {
+        int used = 0;
+        for (size_t i = 0; i < model->count; ++i)
+            used |= model->variables[i].unit && strcmp(model->variables[i].unit, units[u].name) == 0;
+        if (!used)
+            continue;
+        fprintf(f, "    <Unit name=\"%s\"><BaseUnit", units[u].name);
+        if (units[u].kg)
+            fprintf(f, " kg=\"%d\"", units[u].kg);
+        if (units[u].m)
+            fprintf(f, " m=\"%d\"", units[u].m);
+        if (units[u].s)
+            fprintf(f, " s=\"%d\"", units[u].s);
+        if (units[u].rad)
+            fprintf(f, " rad=\"%d\"", units[u].rad);
+        if (units[u].factor != 1)
+            fprintf(f, " factor=\"%.17g\"", units[u].factor);
+        fprintf(f, "/></Unit>\n");
+    }
+    fprintf(f, "  </UnitDefinitions>\n");
+    fprintf(f, "  <LogCategories>\n"
+               "    <Category name=\"logStatusError\" description=\"errors: bad parameters, failed steps\"/>\n"
+               "    <Category name=\"logEvents\" description=\"instantiation, immobilisation\"/>\n"
+               "  </LogCategories>\n");
+    fprintf(f, "  <DefaultExperiment startTime=\"0\" stopTime=\"%g\" stepSize=\"%g\"/>\n", model->stop_time,
+            model->step_size);
+    fprintf(f, "  <ModelVariables>\n");
+    static const char *const type_names[] = {"Real", "Integer", "Boolean", "String"};
+    static const char *const causalities[] = {"parameter", "input", "output"};
+    for (size_t i = 0; i < model->count; ++i) {
+        const fmu_variable *v = &model->variables[i];
+        fprintf(f, "    <!-- %zu --><ScalarVariable name=\"%s\" valueReference=\"%zu\" causality=\"%s\" variability=\"%s\"",
+                i + 1, v->name, i, causalities[v->causality],
+                v->causality == FMU_PARAMETER ? "fixed" : "continuous");
+        if (v->causality == FMU_PARAMETER)
+            fprintf(f, " initial=\"exact\"");
+        else if (v->causality == FMU_OUTPUT)
+            fprintf(f, " initial=\"calculated\"");
+        fprintf(f, " description=\"");
+        xml_text(f, v->description);
+        fprintf(f, "\">\n      <%s", type_names[v->type]);
+        if (v->causality != FMU_OUTPUT) {
+            const fmi2ValueReference vr = (fmi2ValueReference)i;
+            if (v->type == FMU_REAL) {
+                double value;
+                fmi2GetReal(inst, &vr, 1, &value);
+                fprintf(f, " start=\"%.17g\"", value);
+            } else if (v->type == FMU_INTEGER) {
+                fmi2Integer value;
+                fmi2GetInteger(inst, &vr, 1, &value);
+                fprintf(f, " start=\"%d\"", value);
+            } else if (v->type == FMU_BOOLEAN) {
+                fmi2Boolean value;
+                fmi2GetBoolean(inst, &vr, 1, &value);
+                fprintf(f, " start=\"%s\"", value ? "true" : "false");
+            } else {
+                fmi2String value;
+                fmi2GetString(inst, &vr, 1, &value);
+                fprintf(f, " start=\"");
+                xml_text(f, value);
+                fprintf(f, "\"");
+            }
+        }
+        if (v->type == FMU_REAL && v->unit)
+            fprintf(f, " unit=\"%s\"", v->unit);
+        fprintf(f, "/>\n    </ScalarVariable>\n");
+    }
+    fprintf(f, "  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n");
+    for (int pass = 0; pass < 2; ++pass) {
+        if (pass == 1)
+            fprintf(f, "    </Outputs>\n    <InitialUnknowns>\n");
+        for (size_t i = 0; i < model->count; ++i)
+            if (model->variables[i].causality == FMU_OUTPUT)
+                fprintf(f, "      <Unknown index=\"%zu\"/>\n", i + 1);
+    }
+    fprintf(f, "    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n");
+    fmi2FreeInstance(inst);
+    return fclose(f) == 0 ? 0 : 1;
+}

@@ -1,0 +1,99 @@
+/* The tyre FMU: forces at the hub sinkage and speeds it is given.
+ * Stateless between steps apart from the pneumatic warm start, so any
+ * communication step works; outputs follow the inputs directly. */
+#include <math.h>
+
+#include "fmu_common_variables.h"
+#include "fmu_model.h"
+
+enum { HUB_SINKAGE, HUB_HEIGHT, SPEED, OMEGA, FZ, FX, MY, SLIP, SOIL_SINKAGE, THETA_F, THETA_R, R_STAR, THRUST };
+
+static const fmu_variable variables[] = {
+    FMU_TERRAIN_TYRE_STAGE_VARIABLES,
+    {"use_hub_height", FMU_BOOLEAN, FMU_PARAMETER, FMU_AT_FLAG, NULL, FMU_FLAG_USE_HEIGHT, NULL,
+     "true: the input is hub_height above the undisturbed surface (z0 = r - height); false: hub_sinkage", 0, 0},
+    FMU_IN("hub_sinkage", HUB_SINKAGE, "m", -10.0, 10.0, "hub sinkage z0 below the undisturbed surface (<= 0: no contact)"),
+    FMU_IN("hub_height", HUB_HEIGHT, "m", -10.0, 20.0, "hub height above the undisturbed surface (with use_hub_height)"),
+    FMU_IN("speed", SPEED, "m/s", -1e3, 1e3, "forward speed of the hub v"),
+    FMU_IN("omega", OMEGA, "rad/s", -1e4, 1e4, "wheel angular speed"),
+    FMU_OUT("Fz", FZ, "N", "vertical load carried by the soil (up)"),
+    FMU_OUT("Fx", FX, "N", "drawbar pull (forward)"),
+    FMU_OUT("My", MY, "N.m", "soil shear torque about the axle (opposes rotation)"),
+    FMU_OUT("slip", SLIP, NULL, "slip ratio [-]"),
+    FMU_OUT("soil_sinkage", SOIL_SINKAGE, "m", "rut depth: deepest point of the loaded profile"),
+    FMU_OUT("theta_f", THETA_F, "rad", "entry angle"),
+    FMU_OUT("theta_r", THETA_R, "rad", "exit angle"),
+    FMU_OUT("r_star", R_STAR, "m", "substitute-circle radius of the pneumatic tyre (r when rigid)"),
+    FMU_OUT("thrust", THRUST, "N", "gross thrust"),
+};
+
+static void defaults(fmu_instance *inst)
+{
+    inst->real[HUB_SINKAGE] = 0.05;
+    inst->real[HUB_HEIGHT] = 0.35;
+    inst->real[SPEED] = 1.0;
+    inst->real[OMEGA] = 2.5;
+}
+
+static fmi2Status outputs(fmu_instance *inst)
+{
+    const double r = inst->tyre.radius;
+    const double z0 = inst->flag[FMU_FLAG_USE_HEIGHT] ? r - inst->real[HUB_HEIGHT] : inst->real[HUB_SINKAGE];
+    const double slip = tt_slip_from_speeds(inst->real[SPEED], inst->real[OMEGA], r, tt_vehicle_default().slip_speed);
+    for (int k = FZ; k <= THRUST; ++k)
+        inst->real[k] = 0.0;
+    inst->real[SLIP] = slip;
+    inst->real[R_STAR] = r;
+    if (!(z0 > 0.0))
+        return fmi2OK; /* in the air */
+    if (z0 > r) {
+        fmu_log(inst, fmi2Error, "logStatusError", "hub sinkage %g m is deeper than the tyre radius %g m", z0, r);
+        return fmi2Error;
+    }
+    tt_contact c;
+    tt_error err;
+    const tt_status st = tt_contact_eval_warm(&inst->terrain.soil, &inst->tyre, &inst->tmodel, z0, slip,
+                                              inst->r_star, &c, &err);
+    if (st < 0) {
+        fmu_log(inst, fmi2Error, "logStatusError", "%s", err.message);
+        return fmi2Error;
+    }
+    if (c.r_star > r)
+        inst->r_star = c.r_star;
+    inst->real[FZ] = c.W;
+    inst->real[FX] = c.DP;
+    inst->real[MY] = c.M;
+    inst->real[SOIL_SINKAGE] = c.soil_sinkage;
+    inst->real[THETA_F] = c.theta_f;
+    inst->real[THETA_R] = c.theta_r;
+    inst->real[R_STAR] = c.r_star;
+    inst->real[THRUST] = c.thrust;
+    return fmi2OK;
+}
+
+static fmi2Status initialize(fmu_instance *inst)
+{
+    inst->r_star = 0.0;
+    return outputs(inst);
+}
+
+static fmi2Status step(fmu_instance *inst, double t, double h)
+{
+    (void)t;
+    (void)h;
+    return outputs(inst);
+}
+
+const fmu_model fmu_this_model = {
+    "terratyre_tyre",
+    "{3f6c2a1e-7b1d-4d59-9e2f-terratyre-tyre-0.1.0}",
+    "terratyre off-road tyre on soft terrain: forces at a given hub sinkage and wheel speeds (MODEL.md 2-10)",
+    variables,
+    sizeof variables / sizeof variables[0],
+    1.0,
+    0.01,
+    defaults,
+    initialize,
+    step,
+    outputs,
+};

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package the build, the tests and the tools need.
 set -eu
-packages=(build-essential cmake clang pkg-config libcmocka-dev python3 python3-numpy python3-scipy bc gnuplot-nox)
+packages=(build-essential cmake clang pkg-config libcmocka-dev python3 python3-numpy python3-scipy bc gnuplot-nox libexpat1-dev valgrind binutils)
 missing=()
 for p in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

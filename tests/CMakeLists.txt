@@ -20,3 +20,18 @@ add_test(NAME scipy_quarter_car
 add_test(NAME examples
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples.sh $<TARGET_FILE:terratyre_cli> ${PROJECT_SOURCE_DIR}/examples)
 add_test(NAME plots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plots.sh $<TARGET_FILE:terratyre_cli>)
+
+# FMUs: unzip, check exports, import with the harness (also under valgrind in plain builds)
+find_library(EXPAT_LIBRARY expat REQUIRED)
+add_executable(fmu_harness fmu_harness.c)
+target_link_libraries(fmu_harness PRIVATE terratyre_static ${EXPAT_LIBRARY} ${CMAKE_DL_LIBS} m)
+foreach(model tyre quarter_car)
+  add_test(NAME fmu_${model}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fmu_test.sh $<TARGET_FILE:fmu_harness>
+            ${PROJECT_BINARY_DIR}/terratyre_${model}.fmu $<TARGET_FILE:terratyre_cli>)
+  if(NOT TT_SANITIZE)
+    add_test(NAME fmu_${model}_valgrind
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fmu_test.sh $<TARGET_FILE:fmu_harness>
+              ${PROJECT_BINARY_DIR}/terratyre_${model}.fmu $<TARGET_FILE:terratyre_cli> valgrind)
+  endif()
+endforeach()

@@ -6,8 +6,10 @@ foreach(model tyre quarter_car)
   set_target_properties(${id} PROPERTIES PREFIX "" OUTPUT_NAME ${id}
     LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fmu/${id}/binaries/linux64)
   target_include_directories(${id} PRIVATE ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_options(${id} PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map
-    -Wl,--no-undefined)
+  target_link_options(${id} PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map)
+  if(NOT TT_SANITIZE) # the sanitizer runtime comes from the host executable
+    target_link_options(${id} PRIVATE -Wl,--no-undefined)
+  endif()
   target_link_libraries(${id} PRIVATE m)
   # modelDescription.xml from the same variable table
   add_executable(${id}_describe fmu_describe.c fmu_instance.c fmu_${model}.c)

@@ -273,9 +273,11 @@ int cmd_simulate(int argc, char **argv)
     const int written = cli_output_close(&out, 1) == 0;
     const tt_qc_state *fin = st < 0 ? &last_good : &state;
     fprintf(stderr,
-            "terratyre simulate: %s; t = %.4g s, speed %.4g m/s, wheel %.4g rad/s, hub sinkage %.4g m, "
-            "body %.4g m; %ld force evaluations, wall %.3g s (%.0fx real time)\n",
-            status, fin->t, fin->y[TT_QC_V], fin->y[TT_QC_OMEGA], fin->y[TT_QC_XW], fin->y[TT_QC_XQ],
+            "terratyre simulate: %s; t = %.4g s, speed %.4g m/s, wheel %.4g rad/s, slip %.3f%s, hub sinkage "
+            "%.4g m, body %.4g m; %ld force evaluations, wall %.3g s (%.0fx real time)\n",
+            status, fin->t, fin->y[TT_QC_V], fin->y[TT_QC_OMEGA], tt_qc_slip(&qc, fin->y[TT_QC_V], fin->y[TT_QC_OMEGA]),
+            tt_qc_slip(&qc, fin->y[TT_QC_V], fin->y[TT_QC_OMEGA]) > 0.99 ? " (wheel spinning, car stalled)" : "",
+            fin->y[TT_QC_XW], fin->y[TT_QC_XQ],
             fin->evaluations, wall, wall > 0 ? fin->t / wall : INFINITY);
     if (st != TT_OK)
         cli_error("%s", err.message);

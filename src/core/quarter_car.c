@@ -225,7 +225,13 @@ static tt_status derivatives(const tt_quarter_car *qc, double t, const double *y
             return st;
         f->in_contact = 1;
         f->Fz = f->contact.W;
-        f->Fx = f->contact.DP;
+        /* The compaction resistance resists motion: below slip_speed it fades
+         * to zero at standstill (and turns for backward motion), so a wheel
+         * spinning with negative drawbar pull stalls the car instead of
+         * driving it backwards.  DP = thrust - compaction above that. */
+        const double v_now = y[TT_QC_V];
+        const double moving = fmin(1.0, fmax(-1.0, v_now / qc->vehicle.slip_speed));
+        f->Fx = f->contact.thrust - f->contact.compaction * moving;
         f->My = qc->wheel_torque == TT_WHEEL_TORQUE_SHEAR ? f->contact.M : f->contact.DP * r;
         if (f->contact.r_star > r)
             *r_star = f->contact.r_star;

@@ -39,6 +39,11 @@ double tt_param_from_shown(const tt_param_info *info, double shown_value);
  * "<key> = <value> <unit> is outside <range>" to err. */
 tt_status tt_param_check(const tt_param_info *info, double value, tt_error *err);
 
+/* Checks every field of object that a table of count descriptions names;
+ * stops at the first failure. */
+tt_status tt_param_check_all(const tt_param_info *table, size_t count, const void *object,
+                             tt_error *err);
+
 /* Reads / writes the field a description points at. */
 double tt_param_get(const tt_param_info *info, const void *object);
 void tt_param_set(const tt_param_info *info, void *object, double value);

@@ -133,10 +133,5 @@ tt_status tt_model_validate(const tt_model *m, tt_error *err)
                      m->pneumatic);
         return TT_ERR_INVALID;
     }
-    for (size_t i = 0; i < sizeof params / sizeof params[0]; ++i) {
-        const tt_status s = tt_param_check(&params[i], tt_param_get(&params[i], m), err);
-        if (s != TT_OK)
-            return s;
-    }
-    return TT_OK;
+    return tt_param_check_all(params, sizeof params / sizeof params[0], m, err);
 }

@@ -65,6 +65,17 @@ tt_status tt_param_check(const tt_param_info *info, double value, tt_error *err)
     return TT_ERR_INVALID;
 }
 
+tt_status tt_param_check_all(const tt_param_info *table, size_t count, const void *object,
+                             tt_error *err)
+{
+    for (size_t i = 0; i < count; ++i) {
+        const tt_status s = tt_param_check(&table[i], tt_param_get(&table[i], object), err);
+        if (s != TT_OK)
+            return s;
+    }
+    return TT_OK;
+}
+
 double tt_param_get(const tt_param_info *info, const void *object)
 {
     const char *base = (const char *)object + info->offset;

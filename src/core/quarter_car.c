@@ -51,12 +51,7 @@ const tt_param_info *tt_vehicle_params(size_t *count)
 
 tt_status tt_vehicle_validate(const tt_vehicle *vehicle, tt_error *err)
 {
-    for (size_t i = 0; i < sizeof params / sizeof params[0]; ++i) {
-        const tt_status s = tt_param_check(&params[i], tt_param_get(&params[i], vehicle), err);
-        if (s != TT_OK)
-            return s;
-    }
-    return TT_OK;
+    return tt_param_check_all(params, sizeof params / sizeof params[0], vehicle, err);
 }
 
 static tt_status validate_torque(const tt_torque_input *in, tt_error *err)

@@ -39,10 +39,5 @@ const tt_param_info *tt_tyre_params(size_t *count)
 
 tt_status tt_tyre_validate(const tt_tyre *tyre, tt_error *err)
 {
-    for (size_t i = 0; i < sizeof params / sizeof params[0]; ++i) {
-        const tt_status s = tt_param_check(&params[i], tt_param_get(&params[i], tyre), err);
-        if (s != TT_OK)
-            return s;
-    }
-    return TT_OK;
+    return tt_param_check_all(params, sizeof params / sizeof params[0], tyre, err);
 }

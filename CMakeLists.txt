@@ -10,6 +10,7 @@ endif()
 
 option(TT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TT_BUILD_TESTS "Build the test suite" ON)
+option(TT_FUZZ "Build the libFuzzer targets and run them in the tests (clang, with TT_SANITIZE)" OFF)
 
 include(GNUInstallDirs)
 
@@ -17,6 +18,9 @@ add_compile_options(-Wall -Wextra -Werror -Wshadow -Wstrict-prototypes)
 if(TT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(TT_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 # M_PI and friends from <math.h> under strict C11
 add_compile_definitions(_DEFAULT_SOURCE)
@@ -71,6 +75,9 @@ add_subdirectory(src/fmu)
 if(TT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  if(TT_FUZZ)
+    add_subdirectory(fuzz)
+  endif()
 endif()
 
 # Installation: headers, libraries, pkg-config and CMake package config

@@ -1,13 +1,16 @@
 /* Reader of terratyre's configuration files (terrain libraries, scenarios):
  * a strict subset of TOML.
  *
- *   # comment                 key = 1.5e3          key = "text"
+ *   # comment                 key = 1.5e3          key = "text \"quoted\""
  *   [section]                 key = true           key = ["a", "b"]
  *   [[array_section]]
  *
  * Numbers are parsed strictly: trailing garbage ("0.79x"), hex, NaN and
  * infinities are errors.  Duplicate keys and duplicate [sections] are
- * errors.  Every error names file:line:column. */
+ * errors.  Strings have no length limit and hold printable text only: a
+ * control character (tab, newline, ...) in a string is an error, and the
+ * only escapes are \" and \\.  A UTF-8 byte-order mark is skipped; line
+ * ends are LF or CRLF.  Every error names file:line:column. */
 #ifndef TERRATYRE_CONFIG_FILE_H
 #define TERRATYRE_CONFIG_FILE_H
 
@@ -45,7 +48,7 @@ typedef struct tt_config_table {
 } tt_config_table;
 
 typedef struct tt_config {
-    char path[256]; /* as given, for messages */
+    char *path;     /* as given, for messages (owned) */
     tt_config_table *tables;
     size_t count, capacity;
 } tt_config;

@@ -26,7 +26,7 @@ extern "C" {
 #endif
 
 typedef struct tt_scenario {
-    char source[256];          /* file name, or "built-in default" */
+    char source[4096];         /* file name, or "built-in default" */
     tt_terrain_entry terrain;
     tt_tyre tyre;
     tt_model model;
@@ -48,6 +48,17 @@ typedef struct tt_scenario {
 
 tt_status tt_scenario_default(tt_scenario *sc, tt_error *err);
 tt_status tt_scenario_load(const char *path, tt_scenario *sc, tt_error *err);
+
+/* A scenario from text; name labels it in messages.  A [torque] file is
+ * read relative to base_dir ("" for the working directory); with base_dir
+ * NULL the text may not name files. */
+tt_status tt_scenario_parse(const char *text, const char *name, const char *base_dir,
+                            tt_scenario *sc, tt_error *err);
+
+/* The same, starting from base (without its torque series) instead of the
+ * built-in default. */
+tt_status tt_scenario_parse_over(const tt_scenario *base, const char *text, const char *name,
+                                 const char *base_dir, tt_scenario *sc, tt_error *err);
 void tt_scenario_free(tt_scenario *sc);
 
 /* Numeric run settings (end_time, step, ...) with ranges, for overrides. */
@@ -59,6 +70,11 @@ void tt_scenario_quarter_car(const tt_scenario *sc, tt_quarter_car *qc);
 /* Reads a torque series CSV (t [s], T [N m] per line, # comments) into
  * arrays owned by sc; errors name file:line. */
 tt_status tt_scenario_load_series(tt_scenario *sc, const char *path, tt_error *err);
+
+/* The same from text (path labels it in messages).  Times must increase
+ * within [0, 1e9] s and torques lie within the [torque] value range. */
+tt_status tt_scenario_parse_series(tt_scenario *sc, const char *text, const char *path,
+                                   tt_error *err);
 
 tt_status tt_scenario_validate(const tt_scenario *sc, tt_error *err);
 

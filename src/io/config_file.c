@@ -44,8 +44,16 @@ int tt_parse_number(const char *text, double *value, const char **why)
         *why = "trailing characters after the number";
         return -1;
     }
-    if (!isfinite(v) || errno == ERANGE) {
-        *why = "not a finite number";
+    if (!isfinite(v) || (errno == ERANGE && fabs(v) > 1.0)) {
+        *why = "not a finite number (beyond +-1.8e308)";
+        return -1;
+    }
+    if (v != 0.0 && !isnormal(v)) { /* strtod's ERANGE on underflow */
+        *why = "too small to represent: nonzero values must be at least 2.2e-308 in magnitude";
+        return -1;
+    }
+    if (v == 0.0 && errno == ERANGE) {
+        *why = "too small to represent: it underflows to zero (write 0 if zero is meant)";
         return -1;
     }
     *value = v;
@@ -105,38 +113,72 @@ static int at_line_end(const char *p)
     return *p == '\0' || *p == '\n' || *p == '#' || (*p == '\r' && p[1] == '\n');
 }
 
+/* Text that grows as it is read: no value is cut at a fixed size. */
+typedef struct text_buffer {
+    char *data;
+    size_t len, cap;
+} text_buffer;
+
+static int buffer_put(text_buffer *b, char ch)
+{
+    if (b->len + 1 >= b->cap) {
+        const size_t cap = b->cap ? 2 * b->cap : 64;
+        char *p = realloc(b->data, cap);
+        if (!p)
+            return -1;
+        b->data = p;
+        b->cap = cap;
+    }
+    b->data[b->len++] = ch;
+    b->data[b->len] = '\0';
+    return 0;
+}
+
+/* Strings end up in CSV headers, gnuplot scripts and messages: a control
+ * character (a raw one; there are no escapes that make one) is refused here,
+ * once, for every string of every file. */
+static int is_control(unsigned char ch)
+{
+    return ch < 0x20 || ch == 0x7f;
+}
+
 /* A quoted string starting at *pp (at the quote); appends it to buf. */
-static int read_string(tt_config *c, const cursor *cur, const char **pp, char *buf, size_t size,
-                       size_t *len, tt_error *err)
+static int read_string(tt_config *c, const cursor *cur, const char **pp, text_buffer *buf,
+                       tt_error *err)
 {
     const char *p = *pp + 1;
     for (;;) {
         char ch = *p;
-        if (ch == '\0' || ch == '\n') {
+        if (ch == '\0' || ch == '\n' || (ch == '\r' && (p[1] == '\n' || p[1] == '\0'))) {
             tt_config_error_at(err, c, cur->line, col(cur, *pp), "unterminated string");
             return -1;
         }
         if (ch == '"')
             break;
+        if (is_control((unsigned char)ch)) {
+            tt_config_error_at(err, c, cur->line, col(cur, p),
+                               "control character 0x%02x in a string (strings must be printable "
+                               "text on one line)",
+                               (unsigned)(unsigned char)ch);
+            return -1;
+        }
         if (ch == '\\') {
             const char e = p[1];
-            ch = e == 'n' ? '\n' : e == 't' ? '\t' : e == '"' ? '"' : e == '\\' ? '\\' : 0;
+            ch = e == '"' ? '"' : e == '\\' ? '\\' : 0;
             if (!ch) {
                 tt_config_error_at(err, c, cur->line, col(cur, p),
-                                   "unknown escape '\\%c' (allowed: \\\" \\\\ \\n \\t)", e ? e : ' ');
+                                   "unknown escape '\\%c' (allowed: \\\" and \\\\)",
+                                   e && !is_control((unsigned char)e) ? e : ' ');
                 return -1;
             }
             ++p;
         }
-        if (*len + 2 >= size) {
-            tt_config_error_at(err, c, cur->line, col(cur, *pp), "string longer than %zu characters",
-                               size - 2);
+        if (buffer_put(buf, ch) != 0) {
+            tt_config_error_at(err, c, cur->line, col(cur, *pp), "out of memory");
             return -1;
         }
-        buf[(*len)++] = ch;
         ++p;
     }
-    buf[*len] = '\0';
     *pp = p + 1;
     return 0;
 }
@@ -144,12 +186,15 @@ static int read_string(tt_config *c, const cursor *cur, const char **pp, char *b
 static int parse_value(tt_config *c, const cursor *cur, const char *p, tt_config_entry *e,
                        tt_error *err)
 {
-    char buf[1024];
-    size_t len = 0;
+    text_buffer buf = {NULL, 0, 0};
     e->text = NULL;
+    int rc = -1;
     if (*p == '"') {
-        if (read_string(c, cur, &p, buf, sizeof buf, &len, err) != 0)
-            return -1;
+        if (buffer_put(&buf, '\0') != 0) /* an empty string is still a string */
+            goto oom;
+        buf.len = 0;
+        if (read_string(c, cur, &p, &buf, err) != 0)
+            goto done;
         e->type = TT_VALUE_STRING;
     } else if (*p == '[') {
         e->type = TT_VALUE_LIST;
@@ -158,63 +203,67 @@ static int parse_value(tt_config *c, const cursor *cur, const char *p, tt_config
             if (*p != '"') {
                 tt_config_error_at(err, c, cur->line, col(cur, p),
                                    "expected a \"quoted string\" or ']' in the list");
-                return -1;
+                goto done;
             }
-            if (read_string(c, cur, &p, buf, sizeof buf, &len, err) != 0)
-                return -1;
-            ++len; /* keep the separating NUL */
+            if (read_string(c, cur, &p, &buf, err) != 0)
+                goto done;
+            if (buffer_put(&buf, '\0') != 0) /* the separating NUL */
+                goto oom;
             e->list_count++;
             p = skip_blank(p);
             if (*p == ',')
                 p = skip_blank(p + 1);
             else if (*p != ']') {
                 tt_config_error_at(err, c, cur->line, col(cur, p), "expected ',' or ']' in the list");
-                return -1;
+                goto done;
             }
         }
         ++p;
-        buf[len] = '\0';
+        if (buffer_put(&buf, '\0') != 0)
+            goto oom;
     } else {
         const char *start = p;
         while (*p && !isspace((unsigned char)*p) && *p != '#')
             ++p;
-        len = (size_t)(p - start);
-        if (len == 0 || len >= sizeof buf) {
+        const size_t len = (size_t)(p - start);
+        if (len == 0) {
             tt_config_error_at(err, c, cur->line, col(cur, start), "missing value after '='");
-            return -1;
+            goto done;
         }
-        memcpy(buf, start, len);
-        buf[len] = '\0';
-        if (strcmp(buf, "true") == 0 || strcmp(buf, "false") == 0) {
+        for (size_t i = 0; i < len; ++i)
+            if (buffer_put(&buf, start[i]) != 0)
+                goto oom;
+        if (strcmp(buf.data, "true") == 0 || strcmp(buf.data, "false") == 0) {
             e->type = TT_VALUE_BOOL;
-            e->number = buf[0] == 't';
+            e->number = buf.data[0] == 't';
         } else {
             const char *why = NULL;
-            if (tt_parse_number(buf, &e->number, &why) != 0) {
+            if (tt_parse_number(buf.data, &e->number, &why) != 0) {
                 tt_config_error_at(err, c, cur->line, col(cur, start),
-                                   "%s = %s: %s (expected a number, a \"quoted string\", "
+                                   "%s = %.40s%s: %s (expected a number, a \"quoted string\", "
                                    "true/false or a [list])",
-                                   e->key, buf, why);
-                return -1;
+                                   e->key, buf.data, len > 40 ? "..." : "", why);
+                goto done;
             }
             e->type = TT_VALUE_NUMBER;
         }
-        len = 0;
     }
     if (!at_line_end(p)) {
         tt_config_error_at(err, c, cur->line, col(cur, skip_blank(p)),
                            "unexpected text after the value of %s", e->key);
-        return -1;
+        goto done;
     }
     if (e->type == TT_VALUE_STRING || e->type == TT_VALUE_LIST) {
-        e->text = malloc(len + 1);
-        if (!e->text) {
-            tt_config_error_at(err, c, cur->line, 1, "out of memory");
-            return -1;
-        }
-        memcpy(e->text, buf, len + 1);
+        e->text = buf.data;
+        buf.data = NULL;
     }
-    return 0;
+    rc = 0;
+    goto done;
+oom:
+    tt_config_error_at(err, c, cur->line, 1, "out of memory");
+done:
+    free(buf.data);
+    return rc;
 }
 
 static int parse_header(tt_config *c, const cursor *cur, const char *p, tt_config_table **table,
@@ -300,14 +349,40 @@ static int parse_entry(tt_config *c, const cursor *cur, const char *p, tt_config
     return 0;
 }
 
+/* Refuses what would otherwise give a misleading message further on. */
+static int check_text(const char *text, tt_config *c, tt_error *err)
+{
+    int line = 1, column = 1;
+    for (const char *p = text; *p; ++p, ++column) {
+        if (*p == '\n') {
+            ++line;
+            column = 0;
+        } else if (*p == '\r' && p[1] != '\n') {
+            tt_config_error_at(err, c, line, column,
+                               "carriage return without a line feed (old Mac line ends): save "
+                               "the file with LF or CRLF line ends");
+            return -1;
+        }
+    }
+    return 0;
+}
+
 tt_status tt_config_parse(const char *text, const char *path, tt_config *out, tt_error *err)
 {
     tt_config c;
     memset(&c, 0, sizeof c);
-    snprintf(c.path, sizeof c.path, "%s", path);
-    tt_config_table *table = add_table(&c, "", 0, 1);
+    c.path = strdup(path ? path : "<text>");
+    tt_config_table *table = c.path ? add_table(&c, "", 0, 1) : NULL;
     if (!table) {
-        tt_config_error_at(err, &c, 1, 1, "out of memory");
+        if (err)
+            snprintf(err->message, sizeof err->message, "out of memory");
+        tt_config_free(&c);
+        return TT_ERR_INVALID;
+    }
+    if (strncmp(text, "\xEF\xBB\xBF", 3) == 0) /* a UTF-8 byte-order mark */
+        text += 3;
+    if (check_text(text, &c, err) != 0) {
+        tt_config_free(&c);
         return TT_ERR_INVALID;
     }
     cursor cur = {text, text, 1};
@@ -394,12 +469,13 @@ tt_status tt_config_load(const char *path, tt_config *out, tt_error *err)
 
 void tt_config_free(tt_config *config)
 {
-    for (size_t i = 0; i < config->count; ++i) {
+    for (size_t i = 0; config->tables && i < config->count; ++i) {
         for (size_t j = 0; j < config->tables[i].count; ++j)
             free(config->tables[i].entries[j].text);
         free(config->tables[i].entries);
     }
     free(config->tables);
+    free(config->path);
     memset(config, 0, sizeof *config);
 }
 

@@ -225,7 +225,7 @@ static tt_status read_model(const tt_config *config, tt_config_table *t, tt_scen
 }
 
 static tt_status read_torque(const tt_config *config, tt_config_table *t, tt_scenario *sc,
-                             tt_error *err)
+                             const char *base_dir, tt_error *err)
 {
     static const char *const kinds[] = {"constant", "ramp", "series", "traction"};
     int kind = (int)sc->torque.kind;
@@ -239,18 +239,27 @@ static tt_status read_torque(const tt_config *config, tt_config_table *t, tt_sce
         return st;
     tt_config_entry *file = tt_config_take(t, "file");
     if (file) {
-        if (file->type != TT_VALUE_STRING) {
+        if (file->type != TT_VALUE_STRING || !file->text[0]) {
             tt_config_error_at(err, config, file->line, file->column, "file must be a \"path\"");
             return TT_ERR_INVALID;
         }
+        if (!base_dir) {
+            tt_config_error_at(err, config, file->line, file->column,
+                               "file = \"%s\": a scenario given as text cannot name files",
+                               file->text);
+            return TT_ERR_INVALID;
+        }
         /* relative to the scenario file's folder */
-        char path[1024];
-        const char *slash = strrchr(config->path, '/');
-        if (file->text[0] != '/' && slash)
-            snprintf(path, sizeof path, "%.*s/%s", (int)(slash - config->path), config->path, file->text);
-        else
-            snprintf(path, sizeof path, "%s", file->text);
+        const int relative = file->text[0] != '/';
+        const size_t need = (relative ? strlen(base_dir) : 0) + strlen(file->text) + 1;
+        char *path = malloc(need);
+        if (!path) {
+            tt_config_error_at(err, config, file->line, file->column, "out of memory");
+            return TT_ERR_INVALID;
+        }
+        snprintf(path, need, "%s%s", relative ? base_dir : "", file->text);
         st = tt_scenario_load_series(sc, path, err);
+        free(path);
         if (st != TT_OK)
             return st;
     }
@@ -276,53 +285,109 @@ static tt_status read_run(const tt_config *config, tt_config_table *t, tt_scenar
     return apply_params(config, t, run_params, sizeof run_params / sizeof run_params[0], sc, err);
 }
 
-tt_status tt_scenario_load(const char *path, tt_scenario *sc, tt_error *err)
+/* The directory part of path ("" for none), for files named relative to it. */
+static tt_status directory_of(const char *path, char *dir, size_t size, tt_error *err)
 {
-    tt_status st = tt_scenario_default(sc, err);
-    if (st != TT_OK)
-        return st;
-    snprintf(sc->source, sizeof sc->source, "%s", path);
-    tt_config config;
-    st = tt_config_load(path, &config, err);
-    if (st != TT_OK)
-        return st;
-    for (size_t i = 0; i < config.count && st == TT_OK; ++i) {
-        tt_config_table *t = &config.tables[i];
+    const char *slash = strrchr(path, '/');
+    const size_t n = slash ? (size_t)(slash - path) + 1 : 0;
+    if (n >= size) {
+        if (err)
+            snprintf(err->message, sizeof err->message, "path of %zu characters is too long (at most %zu)",
+                     n, size - 1);
+        return TT_ERR_INVALID;
+    }
+    memcpy(dir, path, n);
+    dir[n] = '\0';
+    return TT_OK;
+}
+
+static tt_status parse_sections(tt_config *config, tt_scenario *sc, const char *base_dir,
+                                tt_error *err)
+{
+    tt_status st = TT_OK;
+    for (size_t i = 0; i < config->count && st == TT_OK; ++i) {
+        tt_config_table *t = &config->tables[i];
         size_t n;
         const tt_param_info *p;
         if (t->is_array) {
-            tt_config_error_at(err, &config, t->line, 1, "[[%s]] is not a scenario section", t->name);
+            tt_config_error_at(err, config, t->line, 1, "[[%s]] is not a scenario section", t->name);
             st = TT_ERR_INVALID;
         } else if (strcmp(t->name, "terrain") == 0) {
-            st = read_terrain(&config, t, sc, err);
+            st = read_terrain(config, t, sc, err);
         } else if (strcmp(t->name, "tyre") == 0) {
             p = tt_tyre_params(&n);
-            st = apply_params(&config, t, p, n, &sc->tyre, err);
+            st = apply_params(config, t, p, n, &sc->tyre, err);
         } else if (strcmp(t->name, "model") == 0) {
-            st = read_model(&config, t, sc, err);
+            st = read_model(config, t, sc, err);
         } else if (strcmp(t->name, "vehicle") == 0) {
             p = tt_vehicle_params(&n);
-            st = apply_params(&config, t, p, n, &sc->vehicle, err);
+            st = apply_params(config, t, p, n, &sc->vehicle, err);
         } else if (strcmp(t->name, "initial") == 0) {
-            st = apply_params(&config, t, initial_params, 2, sc, err);
+            st = apply_params(config, t, initial_params, 2, sc, err);
         } else if (strcmp(t->name, "torque") == 0) {
-            st = read_torque(&config, t, sc, err);
+            st = read_torque(config, t, sc, base_dir, err);
         } else if (strcmp(t->name, "run") == 0) {
-            st = read_run(&config, t, sc, err);
+            st = read_run(config, t, sc, err);
         } else if (t->name[0]) {
-            tt_config_error_at(err, &config, t->line, 1,
+            tt_config_error_at(err, config, t->line, 1,
                                "unknown section [%s] (allowed: terrain, tyre, model, vehicle, "
                                "initial, torque, run)", t->name);
             st = TT_ERR_INVALID;
         }
         if (st == TT_OK)
-            st = tt_config_check_used(&config, t, err);
+            st = tt_config_check_used(config, t, err);
     }
+    return st;
+}
+
+tt_status tt_scenario_parse(const char *text, const char *name, const char *base_dir,
+                            tt_scenario *sc, tt_error *err)
+{
+    tt_scenario base;
+    const tt_status st = tt_scenario_default(&base, err);
+    return st == TT_OK ? tt_scenario_parse_over(&base, text, name, base_dir, sc, err) : st;
+}
+
+tt_status tt_scenario_parse_over(const tt_scenario *base, const char *text, const char *name,
+                                 const char *base_dir, tt_scenario *sc, tt_error *err)
+{
+    tt_status st = TT_OK;
+    *sc = *base;
+    sc->torque.times = sc->torque.torques = NULL; /* the series belongs to base */
+    sc->torque.count = 0;
+    if (sc->torque.kind == TT_TORQUE_SERIES)
+        sc->torque.kind = TT_TORQUE_CONSTANT;
+    if (strlen(name) >= sizeof sc->source) {
+        if (err)
+            snprintf(err->message, sizeof err->message,
+                     "scenario name of %zu characters is too long (at most %zu)", strlen(name),
+                     sizeof sc->source - 1);
+        return TT_ERR_INVALID;
+    }
+    snprintf(sc->source, sizeof sc->source, "%s", name);
+    tt_config config;
+    st = tt_config_parse(text, name, &config, err);
+    if (st != TT_OK)
+        return st;
+    st = parse_sections(&config, sc, base_dir, err);
     tt_config_free(&config);
     if (st == TT_OK)
         st = tt_scenario_validate(sc, err);
     if (st != TT_OK)
         tt_scenario_free(sc);
+    return st;
+}
+
+tt_status tt_scenario_load(const char *path, tt_scenario *sc, tt_error *err)
+{
+    char dir[4096];
+    tt_status st = directory_of(path, dir, sizeof dir, err);
+    char *text = NULL;
+    if (st == TT_OK)
+        st = tt_read_text_file(path, &text, err);
+    if (st == TT_OK)
+        st = tt_scenario_parse(text, path, dir, sc, err);
+    free(text);
     return st;
 }
 
@@ -332,6 +397,29 @@ tt_status tt_scenario_load_series(tt_scenario *sc, const char *path, tt_error *e
     tt_status st = tt_read_text_file(path, &text, err);
     if (st != TT_OK)
         return st;
+    st = tt_scenario_parse_series(sc, text, path, err);
+    free(text);
+    return st;
+}
+
+/* The torque range of the [torque] section's value. */
+static int torque_in_range(double v)
+{
+    return v >= torque_params[0].lo && v <= torque_params[0].hi;
+}
+
+tt_status tt_scenario_parse_series(tt_scenario *sc, const char *series, const char *path,
+                                   tt_error *err)
+{
+    tt_status st = TT_OK;
+    char *text = strdup(series);
+    if (!text) {
+        if (err)
+            snprintf(err->message, sizeof err->message, "%s: out of memory", path);
+        return TT_ERR_INVALID;
+    }
+    if (strncmp(text, "\xEF\xBB\xBF", 3) == 0) /* a UTF-8 byte-order mark */
+        memmove(text, text + 3, strlen(text + 3) + 1);
     size_t cap = 0, n = 0;
     double *ts = NULL, *vs = NULL;
     int line = 0, header_seen = 0;
@@ -347,6 +435,14 @@ tt_status tt_scenario_load_series(tt_scenario *sc, const char *path, tt_error *e
         if (hash)
             *hash = '\0';
         char *cr = strchr(row, '\r');
+        if (cr && cr[1] != '\0') {
+            if (err)
+                snprintf(err->message, sizeof err->message,
+                         "%s:%d: carriage return without a line feed (old Mac line ends): save "
+                         "the file with LF or CRLF line ends", path, line);
+            st = TT_ERR_INVALID;
+            break;
+        }
         if (cr)
             *cr = '\0';
         char *p = row;
@@ -377,7 +473,15 @@ tt_status tt_scenario_load_series(tt_scenario *sc, const char *path, tt_error *e
                 continue;
             }
             if (err)
-                snprintf(err->message, sizeof err->message, "%s:%d: '%s,%s' is not two numbers (%s)", path, line, a, b, why);
+                snprintf(err->message, sizeof err->message, "%s:%d: '%.40s,%.40s' is not two numbers (%s)", path, line, a, b, why);
+            st = TT_ERR_INVALID;
+            break;
+        }
+        if (!(t >= 0.0 && t <= 1e9) || !torque_in_range(v)) {
+            if (err)
+                snprintf(err->message, sizeof err->message,
+                         "%s:%d: (t, T) = (%g s, %g N m) is outside the allowed t in [0, 1e9] s, "
+                         "T in [%g, %g] N m", path, line, t, v, torque_params[0].lo, torque_params[0].hi);
             st = TT_ERR_INVALID;
             break;
         }

@@ -1,0 +1,10 @@
+# libFuzzer targets (clang; built with TT_FUZZ=ON together with TT_SANITIZE).
+set(TT_FUZZ_SECONDS 30 CACHE STRING "Seconds each fuzz target runs in the test suite")
+foreach(name config torque_series number)
+  add_executable(fuzz_${name} fuzz_${name}.c)
+  target_link_libraries(fuzz_${name} PRIVATE terratyre_static m)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  add_test(NAME fuzz_${name}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_target.sh $<TARGET_FILE:fuzz_${name}> ${name}
+            ${TT_FUZZ_SECONDS} ${PROJECT_SOURCE_DIR})
+endforeach()

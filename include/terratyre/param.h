@@ -32,7 +32,7 @@ typedef struct tt_param_info {
 } tt_param_info;
 
 /* SI value -> the value in shown_unit, and back. */
-double tt_param_to_shown(const tt_param_info *info, double si_value);
+double tt_param_to_shown(const tt_param_info *info, double value);
 double tt_param_from_shown(const tt_param_info *info, double shown_value);
 
 /* Checks one value against its description.  On failure writes

@@ -17,7 +17,8 @@ extern "C" {
     X(TT_ERR_INVALID, -1, "invalid parameter")                                             \
     X(TT_ERR_DOMAIN, -2, "input outside the model's domain")                               \
     X(TT_ERR_NONFINITE, -3, "the computation produced a non-finite value")                 \
-    X(TT_ERR_CAPACITY, -4, "a caller-provided buffer is too small")
+    X(TT_ERR_CAPACITY, -4, "a caller-provided buffer is too small")                        \
+    X(TT_ERR_DIVERGED, -5, "the integration diverged: the fixed step is beyond its stability limit")
 
 typedef enum tt_status {
 #define TT_STATUS_ENUM(name, value, text) name = value,

@@ -1,4 +1,5 @@
 #include "cli.h"
+#include "escape.h"
 
 #include <errno.h>
 #include <stdarg.h>
@@ -37,27 +38,37 @@ int cli_number(const char *option, const char *text, double lo, double hi, doubl
 int cli_number_list(const char *option, const char *text, double lo, double hi, double *out,
                     int max)
 {
-    char buf[1024];
-    if (strlen(text) >= sizeof buf) {
-        cli_error("%s: list too long", option);
-        return -1;
-    }
-    strcpy(buf, text);
     int n = 0;
-    for (char *save = NULL, *tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+    for (const char *p = text;; ++p) {
+        const char *comma = strchr(p, ',');
+        const size_t len = comma ? (size_t)(comma - p) : strlen(p);
+        if (len == 0) {
+            cli_error("%s '%s' has an empty value", option, text);
+            return -1;
+        }
         if (n >= max) {
             cli_error("%s: at most %d values", option, max);
             return -1;
         }
-        if (cli_number(option, tok, lo, hi, &out[n]) != 0)
+        char *item = strndup(p, len);
+        const int rc = item ? cli_number(option, item, lo, hi, &out[n]) : -1;
+        free(item);
+        if (rc != 0)
             return -1;
         ++n;
+        if (!comma)
+            return n;
+        p = comma;
     }
-    if (n == 0) {
-        cli_error("%s needs at least one value", option);
-        return -1;
-    }
-    return n;
+}
+
+int cli_check_work(const cli *c, double work, const char *what)
+{
+    if (work <= (double)CLI_MAX_WORK || c->allow_large)
+        return 0;
+    cli_error("%s: %.4g %s is more than the %ld this command runs without --allow-large "
+              "(add it to run anyway)", c->command, work, what, CLI_MAX_WORK);
+    return -1;
 }
 
 static int on_off(const char *option, const char *v, int *out)
@@ -81,41 +92,21 @@ static int choice(const char *option, const char *v, const char *const *names, i
             *out = i;
             return 0;
         }
-    char list[256] = "";
-    for (int i = 0; i < count; ++i) {
-        strcat(list, i ? ", " : "");
-        strcat(list, names[i]);
-    }
-    cli_error("%s '%s' is not one of: %s", option, v, list);
+    fprintf(stderr, "terratyre: %s '%s' is not one of: ", option, v);
+    for (int i = 0; i < count; ++i)
+        fprintf(stderr, "%s%s", i ? ", " : "", names[i]);
+    fputc('\n', stderr);
     return -1;
 }
 
-/* key=value for a parameter table (tyre, model) */
-static int assign_param(const char *option, const char *text, const tt_param_info *table,
-                        size_t count, void *object)
+/* One value for a parameter table entry (tyre, model), in its shown unit. */
+static int assign_value(const char *option, const tt_param_info *info, const char *text,
+                        void *object)
 {
-    const char *eq = strchr(text, '=');
-    char key[64];
-    if (!eq || eq == text || (size_t)(eq - text) >= sizeof key) {
-        cli_error("%s '%s' must be key=value", option, text);
-        return -1;
-    }
-    memcpy(key, text, (size_t)(eq - text));
-    key[eq - text] = '\0';
-    const tt_param_info *info = tt_param_find(table, count, key);
-    if (!info) {
-        char keys[512] = "";
-        for (size_t i = 0; i < count; ++i) {
-            strcat(keys, i ? ", " : "");
-            strcat(keys, table[i].key);
-        }
-        cli_error("%s: unknown key '%s' (known: %s)", option, key, keys);
-        return -1;
-    }
     double v;
     const char *why;
-    if (tt_parse_number(eq + 1, &v, &why) != 0) {
-        cli_error("%s %s: '%s' is %s", option, key, eq + 1, why);
+    if (tt_parse_number(text, &v, &why) != 0) {
+        cli_error("%s %s: '%s' is %s", option, info->key, text, why);
         return -1;
     }
     const double si = tt_param_from_shown(info, v);
@@ -128,28 +119,56 @@ static int assign_param(const char *option, const char *text, const tt_param_inf
     return 0;
 }
 
+/* key=value for a parameter table (tyre, model) */
+static int assign_param(const char *option, const char *text, const tt_param_info *table,
+                        size_t count, void *object)
+{
+    const char *eq = strchr(text, '=');
+    if (!eq || eq == text) {
+        cli_error("%s '%s' must be key=value", option, text);
+        return -1;
+    }
+    const tt_param_info *info = NULL;
+    for (size_t i = 0; i < count && !info; ++i)
+        if (strlen(table[i].key) == (size_t)(eq - text) && strncmp(table[i].key, text, (size_t)(eq - text)) == 0)
+            info = &table[i];
+    if (!info) {
+        fprintf(stderr, "terratyre: %s: unknown key '%.*s' (known:", option, (int)(eq - text), text);
+        for (size_t i = 0; i < count; ++i)
+            fprintf(stderr, "%s %s", i ? "," : "", table[i].key);
+        fputs(")\n", stderr);
+        return -1;
+    }
+    return assign_value(option, info, eq + 1, object);
+}
+
+/* Repeatable options, in the order given (arrays of argc entries). */
 typedef struct raw_options {
     const char *terrain, *terrain_file, *stage;
-    const char *sets[CLI_MAX_LIST];
-    int set_count;
-    const char *tyre[16];
-    int tyre_count;
-    const char *model_sets[16];
-    int model_set_count;
+    const char **sets, **tyre, **model_sets;
+    int set_count, tyre_count, model_set_count;
     /* switches applied to every stage's model, -1 when not given */
     int pressure, exit, theta_m, tread, base_shear, pneumatic;
     const char *lambda, *passes, *nodes, *sinkage_limit;
 } raw_options;
 
+static int check_choices(cli *c, const raw_options *r, const cli_spec *spec);
+
+/* word is one of the space-separated names of list (exactly). */
 static int has_word(const char *list, const char *word)
 {
-    if (!list)
-        return 0;
     const size_t n = strlen(word);
-    for (const char *p = list; (p = strstr(p, word)); p += n)
-        if ((p == list || p[-1] == ' ') && (p[n] == ' ' || p[n] == '\0'))
+    if (!list || n == 0)
+        return 0;
+    for (const char *p = list;;) {
+        const char *end = strchr(p, ' ');
+        const size_t len = end ? (size_t)(end - p) : strlen(p);
+        if (len == n && strncmp(p, word, n) == 0)
             return 1;
-    return 0;
+        if (!end)
+            return 0;
+        p = end + 1;
+    }
 }
 
 static const char *const common_value_options =
@@ -166,19 +185,13 @@ static int take_common(raw_options *r, cli *c, const char *name, const char *v)
         r->terrain = v;
     else if (strcmp(name, "--terrain-file") == 0)
         r->terrain_file = v;
-    else if (strcmp(name, "--set") == 0) {
-        if (r->set_count >= CLI_MAX_LIST)
-            return cli_error("too many --set"), -1;
+    else if (strcmp(name, "--set") == 0)
         r->sets[r->set_count++] = v;
-    } else if (strcmp(name, "--tyre") == 0) {
-        if (r->tyre_count >= 16)
-            return cli_error("too many --tyre"), -1;
+    else if (strcmp(name, "--tyre") == 0)
         r->tyre[r->tyre_count++] = v;
-    } else if (strcmp(name, "--model") == 0) {
-        if (r->model_set_count >= 16)
-            return cli_error("too many --model"), -1;
+    else if (strcmp(name, "--model") == 0)
         r->model_sets[r->model_set_count++] = v;
-    } else if (strcmp(name, "--stage") == 0)
+    else if (strcmp(name, "--stage") == 0)
         r->stage = v;
     else if (strcmp(name, "--pressure") == 0)
         return choice(name, v, pressures, 3, &r->pressure);
@@ -207,6 +220,58 @@ static int take_common(raw_options *r, cli *c, const char *name, const char *v)
     return 1;
 }
 
+static int add_terrain(cli *c, const tt_terrain_entry *e)
+{
+    tt_terrain_entry *p = realloc(c->terrains, ((size_t)c->terrain_count + 1) * sizeof *p);
+    if (!p) {
+        cli_error("out of memory");
+        return -1;
+    }
+    c->terrains = p;
+    c->terrains[c->terrain_count++] = *e;
+    return 0;
+}
+
+/* Each comma-separated item of list (or list whole when !split), in turn;
+ * an empty item is an error. */
+typedef int (*item_fn)(void *ctx, const char *item);
+static int for_each_item(const char *option, const char *list, int split, item_fn fn, void *ctx)
+{
+    for (const char *p = list;; ++p) {
+        const char *comma = split ? strchr(p, ',') : NULL;
+        const size_t len = comma ? (size_t)(comma - p) : strlen(p);
+        if (len == 0) {
+            cli_error("%s '%s' names nothing%s", option, list, split ? " between commas" : "");
+            return -1;
+        }
+        char *item = strndup(p, len);
+        const int rc = item ? fn(ctx, item) : (cli_error("out of memory"), -1);
+        free(item);
+        if (rc != 0)
+            return -1;
+        if (!comma)
+            return 0;
+        p = comma;
+    }
+}
+
+typedef struct terrain_choice {
+    cli *c;
+    const raw_options *r;
+} terrain_choice;
+
+static int choose_terrain(void *ctx, const char *name)
+{
+    terrain_choice *tc = ctx;
+    const tt_terrain_entry *e = tt_terrain_library_find(&tc->c->lib, name);
+    if (!e) {
+        cli_error("unknown terrain '%s'; run 'terratyre terrains' for the %zu names%s", name,
+                  tc->c->lib.count, tc->r->terrain_file ? " in that file" : "");
+        return -1;
+    }
+    return add_terrain(tc->c, e);
+}
+
 static int select_terrains(cli *c, const raw_options *r, const cli_spec *spec)
 {
     tt_error err;
@@ -218,27 +283,15 @@ static int select_terrains(cli *c, const raw_options *r, const cli_spec *spec)
     }
     const char *names = r->terrain ? r->terrain : DEFAULT_TERRAIN;
     if (spec->multi_terrain && strcmp(names, "all") == 0) {
-        for (size_t i = 0; i < c->lib.count && i < CLI_MAX_LIST; ++i)
-            c->terrains[c->terrain_count++] = c->lib.entries[i];
-        return 0;
-    }
-    char buf[2048];
-    snprintf(buf, sizeof buf, "%s", names);
-    char *save = NULL;
-    for (char *tok = spec->multi_terrain ? strtok_r(buf, ",", &save) : buf; tok;
-         tok = spec->multi_terrain ? strtok_r(NULL, ",", &save) : NULL) {
-        const tt_terrain_entry *e = tt_terrain_library_find(&c->lib, tok);
-        if (!e) {
-            cli_error("unknown terrain '%s'; run 'terratyre terrains' for the %zu names%s", tok,
-                      c->lib.count, r->terrain_file ? " in that file" : "");
+        for (size_t i = 0; i < c->lib.count; ++i)
+            if (add_terrain(c, &c->lib.entries[i]) != 0)
+                return -1;
+    } else {
+        terrain_choice tc = {c, r};
+        if (for_each_item("--terrain", names, spec->multi_terrain, choose_terrain, &tc) != 0)
             return -1;
-        }
-        if (c->terrain_count >= CLI_MAX_LIST) {
-            cli_error("at most %d terrains", CLI_MAX_LIST);
-            return -1;
-        }
-        c->terrains[c->terrain_count++] = *e;
     }
+    /* overrides apply to every selected terrain, whatever the order given */
     for (int k = 0; k < c->terrain_count; ++k)
         for (int i = 0; i < r->set_count; ++i)
             if (tt_terrain_entry_override(&c->terrains[k], r->sets[i], &err) != TT_OK) {
@@ -248,25 +301,27 @@ static int select_terrains(cli *c, const raw_options *r, const cli_spec *spec)
     return 0;
 }
 
+static int choose_stage(void *ctx, const char *name)
+{
+    cli *c = ctx;
+    const int stage = tt_stage_from_name(name);
+    if (stage < 0) {
+        cli_error("--stage '%s' is not one of: front, return, wong-reece, tread, full", name);
+        return -1;
+    }
+    if (c->model_count >= TT_STAGE_COUNT) {
+        cli_error("--stage: at most %d stages", TT_STAGE_COUNT);
+        return -1;
+    }
+    c->model_labels[c->model_count] = tt_stage_name((tt_stage)stage);
+    c->models[c->model_count++] = tt_model_stage((tt_stage)stage);
+    return 0;
+}
+
 static int build_models(cli *c, const raw_options *r, const cli_spec *spec)
 {
-    char buf[256];
-    snprintf(buf, sizeof buf, "%s", r->stage ? r->stage : "full");
-    char *save = NULL;
-    for (char *tok = spec->multi_stage ? strtok_r(buf, ",", &save) : buf; tok;
-         tok = spec->multi_stage ? strtok_r(NULL, ",", &save) : NULL) {
-        const int stage = tt_stage_from_name(tok);
-        if (stage < 0) {
-            cli_error("--stage '%s' is not one of: front, return, wong-reece, tread, full", tok);
-            return -1;
-        }
-        if (c->model_count >= TT_STAGE_COUNT) {
-            cli_error("--stage: at most %d stages", TT_STAGE_COUNT);
-            return -1;
-        }
-        c->model_labels[c->model_count] = tt_stage_name((tt_stage)stage);
-        c->models[c->model_count++] = tt_model_stage((tt_stage)stage);
-    }
+    if (for_each_item("--stage", r->stage ? r->stage : "full", spec->multi_stage, choose_stage, c) != 0)
+        return -1;
     size_t count;
     const tt_param_info *params = tt_model_params(&count);
     for (int k = 0; k < c->model_count; ++k) {
@@ -289,14 +344,11 @@ static int build_models(cli *c, const raw_options *r, const cli_spec *spec)
                      {"--passes", "pneumatic_passes", r->passes},
                      {"--nodes", "nodes", r->nodes},
                      {"--sinkage-limit", "sinkage_limit", r->sinkage_limit}};
-        for (size_t i = 0; i < sizeof named / sizeof named[0]; ++i) {
-            if (!named[i].value)
-                continue;
-            char assignment[128];
-            snprintf(assignment, sizeof assignment, "%s=%s", named[i].key, named[i].value);
-            if (assign_param(named[i].option, assignment, params, count, m) != 0)
+        for (size_t i = 0; i < sizeof named / sizeof named[0]; ++i)
+            if (named[i].value &&
+                assign_value(named[i].option, tt_param_find(params, count, named[i].key),
+                             named[i].value, m) != 0)
                 return -1;
-        }
         for (int i = 0; i < r->model_set_count; ++i)
             if (assign_param("--model", r->model_sets[i], params, count, m) != 0)
                 return -1;
@@ -311,127 +363,105 @@ static int build_models(cli *c, const raw_options *r, const cli_spec *spec)
     return 0;
 }
 
+static int parse_arguments(cli *c, raw_options *r, int argc, char **argv, const cli_spec *spec)
+{
+    for (int i = 0; i < argc; ++i) {
+        const char *arg = argv[i];
+        if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
+            fputs(spec->usage, stdout);
+            c->help = 1;
+            return 1;
+        }
+        if (strcmp(arg, "--csv") == 0) {
+            c->csv = 1;
+            continue;
+        }
+        if (strcmp(arg, "--allow-large") == 0) {
+            c->allow_large = 1;
+            continue;
+        }
+        /* --name=value, or --name value */
+        const char *eq = strncmp(arg, "--", 2) == 0 ? strchr(arg, '=') : NULL;
+        char *name = eq ? strndup(arg, (size_t)(eq - arg)) : strdup(arg);
+        if (!name)
+            return cli_error("out of memory"), -1;
+        const char *value = eq ? eq + 1 : NULL;
+        int rc = 0;
+        if (!has_word(common_value_options, name) && !has_word(spec->value_options, name)) {
+            const int own = spec->option && !eq ? spec->option(spec->ctx, name, NULL) : 0;
+            if (own == 0)
+                cli_error("%s: unknown option '%s' (see 'terratyre %s --help')", c->command, arg,
+                          c->command);
+            rc = own == 1 ? 0 : -1;
+        } else if (!value && i + 1 >= argc) {
+            cli_error("%s needs a value", name);
+            rc = -1;
+        } else {
+            if (!value)
+                value = argv[++i];
+            int took = take_common(r, c, name, value);
+            if (took == 0 && spec->option)
+                took = spec->option(spec->ctx, name, value);
+            rc = took < 0 ? -1 : 0;
+        }
+        free(name);
+        if (rc != 0)
+            return -1;
+    }
+    return 0;
+}
+
 int cli_parse(cli *c, int argc, char **argv, const cli_spec *spec)
 {
     raw_options r;
     memset(&r, 0, sizeof r);
     r.pressure = r.exit = r.theta_m = r.tread = r.base_shear = r.pneumatic = -1;
     c->tyre = tt_tyre_default();
-    for (int i = 0; i < argc; ++i) {
-        const char *arg = argv[i];
-        if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
-            fputs(spec->usage, stdout);
-            c->help = 1;
-            return EXIT_OK;
-        }
-        if (strcmp(arg, "--csv") == 0) {
-            c->csv = 1;
-            continue;
-        }
-        char name[64];
-        const char *value = NULL;
-        const char *eq = strncmp(arg, "--", 2) == 0 ? strchr(arg, '=') : NULL;
-        if (eq && (size_t)(eq - arg) < sizeof name) {
-            memcpy(name, arg, (size_t)(eq - arg));
-            name[eq - arg] = '\0';
-            value = eq + 1;
-        } else {
-            snprintf(name, sizeof name, "%s", arg);
-        }
-        const int takes_value = has_word(common_value_options, name) || has_word(spec->value_options, name);
-        if (!takes_value) {
-            const int own = spec->option ? spec->option(spec->ctx, name, NULL) : 0;
-            if (own < 0)
-                return EXIT_USAGE;
-            if (own == 0) {
-                cli_error("%s: unknown option '%s' (see 'terratyre %s --help')", c->command, arg,
-                          c->command);
-                return EXIT_USAGE;
-            }
-            continue;
-        }
-        if (!value) {
-            if (i + 1 >= argc) {
-                cli_error("%s needs a value", name);
-                return EXIT_USAGE;
-            }
-            value = argv[++i];
-        }
-        int took = take_common(&r, c, name, value);
-        if (took == 0 && spec->option)
-            took = spec->option(spec->ctx, name, value);
-        if (took < 0)
-            return EXIT_USAGE;
-    }
+    const size_t slots = (size_t)argc + 1;
+    r.sets = calloc(slots, sizeof *r.sets);
+    r.tyre = calloc(slots, sizeof *r.tyre);
+    r.model_sets = calloc(slots, sizeof *r.model_sets);
+    int rc = r.sets && r.tyre && r.model_sets ? parse_arguments(c, &r, argc, argv, spec)
+                                              : (cli_error("out of memory"), -1);
+    if (rc == 0)
+        rc = check_choices(c, &r, spec);
+    free(r.sets);
+    free(r.tyre);
+    free(r.model_sets);
+    return rc < 0 ? EXIT_USAGE : EXIT_OK;
+}
+
+static int check_choices(cli *c, const raw_options *rr, const cli_spec *spec)
+{
+    const raw_options r = *rr;
     if (select_terrains(c, &r, spec) != 0 || build_models(c, &r, spec) != 0)
-        return EXIT_USAGE;
+        return -1;
     size_t count;
     const tt_param_info *params = tt_tyre_params(&count);
     for (int i = 0; i < r.tyre_count; ++i)
         if (assign_param("--tyre", r.tyre[i], params, count, &c->tyre) != 0)
-            return EXIT_USAGE;
+            return -1;
     tt_error err;
     if (tt_tyre_validate(&c->tyre, &err) != TT_OK) {
         cli_error("%s", err.message);
-        return EXIT_USAGE;
+        return -1;
     }
     for (int k = 0; k < c->terrain_count; ++k) {
         double coef;
         if (tt_terrain_pressure_coefficient(&c->terrains[k].soil, c->tyre.width, &coef, &err) != TT_OK) {
             cli_error("terrain \"%s\": %s", c->terrains[k].name, err.message);
-            return EXIT_USAGE;
+            return -1;
         }
     }
-    return EXIT_OK;
+    return 0;
 }
 
 void cli_free(cli *c)
 {
     tt_terrain_library_free(&c->lib);
-}
-
-int cli_output_open(cli_output *o, const char *path)
-{
-    memset(o, 0, sizeof o[0]);
-    if (!path || strcmp(path, "-") == 0) {
-        o->f = stdout;
-        return 0;
-    }
-    if (strlen(path) >= sizeof o->final_path) {
-        cli_error("output path too long");
-        return -1;
-    }
-    strcpy(o->final_path, path);
-    snprintf(o->temp_path, sizeof o->temp_path, "%s.partial", path);
-    o->f = fopen(o->temp_path, "w");
-    if (!o->f) {
-        cli_error("cannot write %s: %s", o->temp_path, strerror(errno));
-        return -1;
-    }
-    return 0;
-}
-
-int cli_output_close(cli_output *o, int success)
-{
-    if (!o->f)
-        return -1;
-    if (o->f == stdout) {
-        return fflush(stdout) == 0 ? 0 : -1;
-    }
-    const int failed = ferror(o->f) | (fclose(o->f) != 0);
-    o->f = NULL;
-    if (!success || failed) {
-        remove(o->temp_path);
-        if (failed)
-            cli_error("writing %s failed; nothing was written", o->final_path);
-        return -1;
-    }
-    if (rename(o->temp_path, o->final_path) != 0) {
-        cli_error("cannot create %s: %s", o->final_path, strerror(errno));
-        remove(o->temp_path);
-        return -1;
-    }
-    return 0;
+    free(c->terrains);
+    c->terrains = NULL;
+    c->terrain_count = 0;
 }
 
 void cli_model_summary(const tt_model *m, char *buf, size_t size)
@@ -462,7 +492,9 @@ void cli_write_header(FILE *f, const cli *c, const char *what)
     const tt_param_info *tp = tt_terrain_params(&count);
     for (int k = 0; k < c->terrain_count; ++k) {
         const tt_terrain_entry *e = &c->terrains[k];
-        fprintf(f, "# terrain: %s (law %s;", e->name, tt_pressure_law_name(e->soil.law));
+        fputs("# terrain: ", f);
+        escape_comment(f, e->name);
+        fprintf(f, " (law %s;", tt_pressure_law_name(e->soil.law));
         for (size_t i = 0; i < count; ++i) {
             if (e->provenance[i] == TT_PROVENANCE_UNUSED)
                 continue;

@@ -7,15 +7,19 @@
 #include "terratyre/terratyre.h"
 #include "terratyre/terrain_library.h"
 
-#define CLI_MAX_LIST 64
+#include "output_file.h"
 
 enum { EXIT_OK = 0, EXIT_MODEL = 1, EXIT_USAGE = 2 };
+
+/* The largest run a command accepts without --allow-large: result rows of
+ * sweep, samples of distribution, RK4 steps or CSV rows of simulate. */
+#define CLI_MAX_WORK 1000000L
 
 /* Everything the common options set.  Subcommands read what they need. */
 typedef struct cli {
     const char *command;
     tt_terrain_library lib;
-    tt_terrain_entry terrains[CLI_MAX_LIST]; /* selected, with overrides applied */
+    tt_terrain_entry *terrains; /* selected, with overrides applied (owned) */
     int terrain_count;
     tt_tyre tyre;
     tt_model models[TT_STAGE_COUNT]; /* one per selected stage */
@@ -24,6 +28,8 @@ typedef struct cli {
     const char *output;  /* -o FILE, NULL for stdout */
     int csv;             /* --csv */
     int help;
+    int allow_large;     /* --allow-large: no CLI_MAX_WORK bound */
+    int dry_run;         /* parse and check only (the option fuzzer) */
 } cli;
 
 /* A subcommand's own option: returns 1 if it took the option, 0 if not
@@ -51,15 +57,8 @@ int cli_number(const char *option, const char *text, double lo, double hi, doubl
 int cli_number_list(const char *option, const char *text, double lo, double hi, double *out,
                     int max);
 
-/* Output that is complete or absent: written to FILE.partial, renamed on
- * success, removed on failure. */
-typedef struct cli_output {
-    FILE *f;
-    char final_path[1024], temp_path[1040];
-} cli_output;
-
-int cli_output_open(cli_output *o, const char *path);
-int cli_output_close(cli_output *o, int success);
+/* Refuses work above CLI_MAX_WORK (unless --allow-large), naming its size. */
+int cli_check_work(const cli *c, double work, const char *what);
 
 /* The commented CSV header: tool, command, units, terrain, tyre, model. */
 void cli_write_header(FILE *f, const cli *c, const char *what);
@@ -77,13 +76,15 @@ void cli_model_summary(const tt_model *m, char *buf, size_t size);
 /* Progress on stderr only when it is a terminal. */
 void cli_progress(const char *label, long done, long total);
 
-int cmd_terrains(int argc, char **argv);
-int cmd_contact(int argc, char **argv);
-int cmd_sinkage(int argc, char **argv);
-int cmd_sweep(int argc, char **argv);
-int cmd_distribution(int argc, char **argv);
-int cmd_simulate(int argc, char **argv);
-
+/* The commands; dry_run: parse and check the arguments, compute nothing. */
+int cmd_terrains(int argc, char **argv, int dry_run);
+int cmd_contact(int argc, char **argv, int dry_run);
+int cmd_sinkage(int argc, char **argv, int dry_run);
+int cmd_sweep(int argc, char **argv, int dry_run);
+int cmd_distribution(int argc, char **argv, int dry_run);
+int cmd_simulate(int argc, char **argv, int dry_run);
+/* Runs "terratyre argv[0] ..." (argv[0] is the command name). */
+int cli_dispatch(int argc, char **argv, int dry_run);
 
 
 /* The result table shared by contact, sinkage and sweep. */

@@ -33,7 +33,7 @@ static int own_option(void *ctx, const char *name, const char *value)
     return 0;
 }
 
-int cmd_contact(int argc, char **argv)
+int cmd_contact(int argc, char **argv, int dry_run)
 {
     options o = {0.0, 0.0, 0};
     cli c;
@@ -49,6 +49,10 @@ int cmd_contact(int argc, char **argv)
         cli_error("contact needs --sinkage Z (hub sinkage in m); see --help");
         cli_free(&c);
         return EXIT_USAGE;
+    }
+    if (dry_run) {
+        cli_free(&c);
+        return EXIT_OK;
     }
     tt_contact res;
     tt_error err;

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "escape.h"
 #include "common_help.h"
 #include "plot.h"
 
@@ -71,7 +72,7 @@ static int own_option(void *ctx, const char *name, const char *value)
     return 0;
 }
 
-int cmd_distribution(int argc, char **argv)
+int cmd_distribution(int argc, char **argv, int dry_run)
 {
     options o;
     memset(&o, 0, sizeof o);
@@ -82,6 +83,7 @@ int cmd_distribution(int argc, char **argv)
     const cli_spec spec = {usage, 1, 0, "--sinkage --load --slip --points --plot --profile-plot", own_option, &o};
     int rc = cli_parse(&c, argc, argv, &spec);
     tt_stress_sample *samples = NULL;
+    distribution_series *series = NULL;
     if (rc != EXIT_OK || c.help)
         goto done;
     if (!o.has_value) {
@@ -92,7 +94,10 @@ int cmd_distribution(int argc, char **argv)
     if (o.slip_count == 0)
         o.slip_count = 1;
     const size_t n = (size_t)o.points;
-    samples = malloc(n * sizeof *samples);
+    if (cli_check_work(&c, (double)c.terrain_count * o.slip_count * o.points, "stress samples") != 0) {
+        rc = EXIT_USAGE;
+        goto done;
+    }
     plot_request plot, profile;
     if (o.plot && plot_prepare(&plot, o.plot, c.output) != 0) {
         rc = EXIT_USAGE;
@@ -106,10 +111,19 @@ int cmd_distribution(int argc, char **argv)
     }
     if (o.profile_plot)
         c.output = profile.csv_path;
-    distribution_series series[CLI_MAX_LIST];
+    if (o.plot && o.profile_plot &&
+        (cli_same_file(o.plot, o.profile_plot) || cli_same_file(plot.script_path, profile.script_path))) {
+        cli_error("--plot and --profile-plot must name different figures");
+        rc = EXIT_USAGE;
+        goto done;
+    }
+    if (dry_run)
+        goto done;
+    samples = malloc(n * sizeof *samples);
+    series = calloc((size_t)c.terrain_count * (size_t)o.slip_count, sizeof *series);
     int nseries = 0;
     cli_output out;
-    if (!samples || cli_output_open(&out, c.output) != 0) {
+    if (!samples || !series || cli_output_open(&out, c.output) != 0) {
         rc = EXIT_USAGE;
         goto done;
     }
@@ -148,7 +162,7 @@ int cmd_distribution(int argc, char **argv)
                 break;
             }
             const double deg = 180.0 / M_PI;
-            if (nseries < CLI_MAX_LIST) {
+            {
                 distribution_series *ds = &series[nseries++];
                 *ds = (distribution_series){c.terrains[t].name, slip, z0, res.W, res.theta_f,
                                             res.theta_r, res.theta_m, res.r_star, 0.0};
@@ -157,8 +171,9 @@ int cmd_distribution(int argc, char **argv)
             }
             for (size_t i = 0; i < n; ++i) {
                 const tt_stress_sample *s = &samples[i];
-                fprintf(out.f, "\"%s\",%.6g,%.10g,%.10g,%.8g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.8g,%.8g,%.8g\n",
-                        c.terrains[t].name, slip, z0, res.W, s->theta * deg, s->radius, s->depth,
+                escape_csv(out.f, c.terrains[t].name);
+                fprintf(out.f, ",%.6g,%.10g,%.10g,%.8g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.8g,%.8g,%.8g\n",
+                        slip, z0, res.W, s->theta * deg, s->radius, s->depth,
                         s->pressure, s->shear, s->lug_pressure, s->lug_shear, res.theta_f * deg,
                         res.theta_r * deg, res.theta_m * deg);
             }
@@ -182,6 +197,7 @@ int cmd_distribution(int argc, char **argv)
     }
 done:
     free(samples);
+    free(series);
     cli_free(&c);
     return rc;
 }

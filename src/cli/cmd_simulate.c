@@ -5,6 +5,7 @@
 #include <time.h>
 
 #include "cli.h"
+#include "escape.h"
 #include "plot.h"
 #include "terratyre/scenario.h"
 
@@ -29,12 +30,17 @@ static const char usage[] =
     "  --integrator NAME     rk4 | adaptive (Dormand-Prince 5(4), --rtol, --atol)\n"
     "  --mode NAME           coupled | vertical (the vertical loop alone) |\n"
     "                        horizontal (F_x = horizontal_gain * slip, fixed sinkage)\n"
-    "  -o FILE               write to FILE (default stdout)\n"
+    "  -o FILE               write to FILE (complete or not at all; default stdout)\n"
+    "  --allow-large         run more than 1e6 RK4 steps or CSV rows\n"
     "  --plot FIG            draw the time histories to FIG (.png/.svg/.pdf) with gnuplot:\n"
     "                        speeds, sinkages, slip, forces and torques on shared time axes\n"
     "                        (data to -o FILE or FIG.csv, script to FIG.gp)\n"
     "\n"
-    "exit status: 0 end time reached, 1 immobilised or non-finite state, 2 bad input\n";
+    "An RK4 run whose steps pass the stability limit before a verdict reports that the\n"
+    "state diverged (a numerical failure), not that the wheel is immobilised.\n"
+    "\n"
+    "exit status: 0 end time reached, 1 immobilised, diverged or non-finite state,\n"
+    "             2 bad input\n";
 
 static int apply_run_param(tt_scenario *sc, const char *option, const char *key, const char *value)
 {
@@ -48,7 +54,92 @@ static int apply_run_param(tt_scenario *sc, const char *option, const char *key,
     return 0;
 }
 
-static int parse_args(int argc, char **argv, tt_scenario *sc, const char **output, const char **plot)
+typedef struct run_options {
+    const char *output, *plot;
+    int allow_large;
+} run_options;
+
+static int choose_terrain(tt_scenario *sc, const char *name)
+{
+    tt_terrain_library lib;
+    tt_error err;
+    if (tt_terrain_library_builtin(&lib, &err) != TT_OK)
+        return cli_error("%s", err.message), -1;
+    const tt_terrain_entry *e = tt_terrain_library_find(&lib, name);
+    if (e)
+        sc->terrain = *e;
+    tt_terrain_library_free(&lib);
+    if (!e)
+        return cli_error("unknown terrain '%s'; run 'terratyre terrains' for the names", name), -1;
+    return 0;
+}
+
+static int parse_ramp(tt_scenario *sc, const char *val)
+{
+    char *buf = strdup(val);
+    char *colon = buf ? strchr(buf, ':') : NULL;
+    int rc = -1;
+    if (!colon)
+        cli_error("--ramp '%s' must be T0:RATE", val);
+    else {
+        *colon = '\0';
+        rc = cli_number("--ramp T0", buf, -1e7, 1e7, &sc->torque.value);
+        if (rc == 0)
+            rc = cli_number("--ramp RATE", colon + 1, -1e7, 1e7, &sc->torque.rate);
+        sc->torque.kind = TT_TORQUE_RAMP;
+    }
+    free(buf);
+    return rc;
+}
+
+static int take_option(tt_scenario *sc, run_options *ro, const char *opt, const char *val)
+{
+    int rc = 0;
+    if (strcmp(opt, "--stage") == 0) {
+        const int stage = tt_stage_from_name(val);
+        if (stage < 0)
+            return cli_error("--stage '%s' is not one of: front, return, wong-reece, tread, full", val), -1;
+        sc->model = tt_model_stage((tt_stage)stage);
+        snprintf(sc->stage, sizeof sc->stage, "%s", tt_stage_name((tt_stage)stage));
+    } else if (strcmp(opt, "--torque") == 0) {
+        rc = cli_number(opt, val, -1e7, 1e7, &sc->torque.value);
+        sc->torque.kind = TT_TORQUE_CONSTANT;
+    } else if (strcmp(opt, "--ramp") == 0) {
+        rc = parse_ramp(sc, val);
+    } else if (strcmp(opt, "--end") == 0) {
+        rc = apply_run_param(sc, opt, "end_time", val);
+    } else if (strcmp(opt, "--dt") == 0) {
+        rc = apply_run_param(sc, opt, "step", val);
+    } else if (strcmp(opt, "--output-interval") == 0) {
+        rc = apply_run_param(sc, opt, "output_interval", val);
+    } else if (strcmp(opt, "--rtol") == 0) {
+        rc = apply_run_param(sc, opt, "rtol", val);
+    } else if (strcmp(opt, "--atol") == 0) {
+        rc = apply_run_param(sc, opt, "atol", val);
+    } else if (strcmp(opt, "--integrator") == 0) {
+        if (strcmp(val, "rk4") != 0 && strcmp(val, "adaptive") != 0)
+            return cli_error("--integrator '%s' must be rk4 or adaptive", val), -1;
+        sc->adaptive = strcmp(val, "adaptive") == 0;
+    } else if (strcmp(opt, "--mode") == 0) {
+        static const char *const modes[] = {"coupled", "vertical", "horizontal"};
+        int found = -1;
+        for (int k = 0; k < 3; ++k)
+            if (strcmp(val, modes[k]) == 0)
+                found = k;
+        if (found < 0)
+            return cli_error("--mode '%s' must be coupled, vertical or horizontal", val), -1;
+        sc->mode = (tt_qc_mode)found;
+    } else if (strcmp(opt, "--plot") == 0) {
+        ro->plot = val;
+    } else if (strcmp(opt, "-o") == 0 || strcmp(opt, "--output") == 0) {
+        ro->output = val;
+    } else {
+        return cli_error("simulate: unknown option '%s' (see terratyre simulate --help)", opt), -1;
+    }
+    return rc;
+}
+
+static int parse_args(int argc, char **argv, tt_scenario *sc, run_options *ro)
 {
     int i = 0;
     tt_error err;
@@ -63,84 +154,44 @@ static int parse_args(int argc, char **argv, tt_scenario *sc, const char **outpu
         cli_error("%s", err.message);
         return -1;
     }
-    for (; i < argc; ++i) {
+    /* the terrain first, then every --set on it, whatever the order given */
+    const char *terrain = NULL;
+    const char **sets = calloc((size_t)argc + 1, sizeof *sets);
+    int set_count = 0, rc = sets ? 0 : -1;
+    for (; i < argc && rc == 0; ++i) {
         const char *opt = argv[i];
         if (strcmp(opt, "--help") == 0 || strcmp(opt, "-h") == 0) {
             fputs(usage, stdout);
+            free(sets);
             return 1;
+        }
+        if (strcmp(opt, "--allow-large") == 0) {
+            ro->allow_large = 1;
+            continue;
         }
         if (i + 1 >= argc) {
             cli_error("simulate: '%s' needs a value or is unknown (see terratyre simulate --help)", opt);
-            return -1;
+            rc = -1;
+            break;
         }
         const char *val = argv[++i];
-        int rc = 0;
-        if (strcmp(opt, "--terrain") == 0) {
-            tt_terrain_library lib;
-            if (tt_terrain_library_builtin(&lib, &err) != TT_OK)
-                return cli_error("%s", err.message), -1;
-            const tt_terrain_entry *e = tt_terrain_library_find(&lib, val);
-            if (e)
-                sc->terrain = *e;
-            tt_terrain_library_free(&lib);
-            if (!e)
-                return cli_error("unknown terrain '%s'; run 'terratyre terrains' for the names", val), -1;
-        } else if (strcmp(opt, "--set") == 0) {
-            if (tt_terrain_entry_override(&sc->terrain, val, &err) != TT_OK)
-                return cli_error("--set: %s", err.message), -1;
-        } else if (strcmp(opt, "--stage") == 0) {
-            const int stage = tt_stage_from_name(val);
-            if (stage < 0)
-                return cli_error("--stage '%s' is not one of: front, return, wong-reece, tread, full", val), -1;
-            sc->model = tt_model_stage((tt_stage)stage);
-            snprintf(sc->stage, sizeof sc->stage, "%s", tt_stage_name((tt_stage)stage));
-        } else if (strcmp(opt, "--torque") == 0) {
-            rc = cli_number(opt, val, -1e7, 1e7, &sc->torque.value);
-            sc->torque.kind = TT_TORQUE_CONSTANT;
-        } else if (strcmp(opt, "--ramp") == 0) {
-            char buf[128];
-            snprintf(buf, sizeof buf, "%s", val);
-            char *colon = strchr(buf, ':');
-            if (!colon)
-                return cli_error("--ramp '%s' must be T0:RATE", val), -1;
-            *colon = '\0';
-            rc = cli_number("--ramp T0", buf, -1e7, 1e7, &sc->torque.value);
-            if (rc == 0)
-                rc = cli_number("--ramp RATE", colon + 1, -1e7, 1e7, &sc->torque.rate);
-            sc->torque.kind = TT_TORQUE_RAMP;
-        } else if (strcmp(opt, "--end") == 0) {
-            rc = apply_run_param(sc, opt, "end_time", val);
-        } else if (strcmp(opt, "--dt") == 0) {
-            rc = apply_run_param(sc, opt, "step", val);
-        } else if (strcmp(opt, "--output-interval") == 0) {
-            rc = apply_run_param(sc, opt, "output_interval", val);
-        } else if (strcmp(opt, "--rtol") == 0) {
-            rc = apply_run_param(sc, opt, "rtol", val);
-        } else if (strcmp(opt, "--atol") == 0) {
-            rc = apply_run_param(sc, opt, "atol", val);
-        } else if (strcmp(opt, "--integrator") == 0) {
-            if (strcmp(val, "rk4") != 0 && strcmp(val, "adaptive") != 0)
-                return cli_error("--integrator '%s' must be rk4 or adaptive", val), -1;
-            sc->adaptive = strcmp(val, "adaptive") == 0;
-        } else if (strcmp(opt, "--mode") == 0) {
-            static const char *const modes[] = {"coupled", "vertical", "horizontal"};
-            int found = -1;
-            for (int k = 0; k < 3; ++k)
-                if (strcmp(val, modes[k]) == 0)
-                    found = k;
-            if (found < 0)
-                return cli_error("--mode '%s' must be coupled, vertical or horizontal", val), -1;
-            sc->mode = (tt_qc_mode)found;
-        } else if (strcmp(opt, "--plot") == 0) {
-            *plot = val;
-        } else if (strcmp(opt, "-o") == 0 || strcmp(opt, "--output") == 0) {
-            *output = val;
-        } else {
-            return cli_error("simulate: unknown option '%s' (see terratyre simulate --help)", opt), -1;
-        }
-        if (rc != 0)
-            return -1;
+        if (strcmp(opt, "--terrain") == 0)
+            terrain = val;
+        else if (strcmp(opt, "--set") == 0)
+            sets[set_count++] = val;
+        else
+            rc = take_option(sc, ro, opt, val);
     }
+    if (rc == 0 && terrain)
+        rc = choose_terrain(sc, terrain);
+    for (int k = 0; k < set_count && rc == 0; ++k)
+        if (tt_terrain_entry_override(&sc->terrain, sets[k], &err) != TT_OK) {
+            cli_error("--set: %s", err.message);
+            rc = -1;
+        }
+    free(sets);
+    if (rc != 0)
+        return -1;
     if (tt_scenario_validate(sc, &err) != TT_OK) {
         cli_error("%s", err.message);
         return -1;
@@ -153,11 +204,14 @@ static void write_header(FILE *f, const tt_scenario *sc)
     static const char *const modes[] = {"coupled", "vertical loop only", "horizontal loop only"};
     static const char *const kinds[] = {"constant", "ramp", "series", "traction control"};
     fprintf(f, "# terratyre %s simulate: quarter-car time history\n", TERRATYRE_VERSION);
-    fprintf(f, "# scenario: %s; mode %s\n", sc->source, modes[sc->mode]);
+    fputs("# scenario: ", f);
+    escape_comment(f, sc->source);
+    fprintf(f, "; mode %s\n", modes[sc->mode]);
     cli c;
     memset(&c, 0, sizeof c);
     c.command = "simulate";
-    c.terrains[0] = sc->terrain;
+    tt_terrain_entry terrain = sc->terrain;
+    c.terrains = &terrain;
     c.terrain_count = 1;
     c.tyre = sc->tyre;
     c.models[0] = sc->model;
@@ -204,14 +258,35 @@ static void write_row(FILE *f, const tt_qc_state *s, const tt_qc_output *o)
             s->y[TT_QC_E_DAMPER], s->y[TT_QC_E_SOIL]);
 }
 
-int cmd_simulate(int argc, char **argv)
+/* The status word of a run's end. */
+static const char *ending(tt_status st)
+{
+    return st == TT_OK ? "end time reached" : st == TT_IMMOBILISED ? "immobilised"
+           : st == TT_ERR_DIVERGED ? "diverged (numerical)" : "non-finite state";
+}
+
+int cmd_simulate(int argc, char **argv, int dry_run)
 {
     tt_scenario sc;
-    const char *output = NULL, *plot_path = NULL;
-    const int parsed = parse_args(argc, argv, &sc, &output, &plot_path);
+    run_options ro = {NULL, NULL, 0};
+    const int parsed = parse_args(argc, argv, &sc, &ro);
     if (parsed != 0) {
         tt_scenario_free(&sc);
         return parsed > 0 ? EXIT_OK : EXIT_USAGE;
+    }
+    const char *output = ro.output, *plot_path = ro.plot;
+    /* the size of the run, bounded before anything runs */
+    const double rows_wanted = ceil(sc.end_time / sc.output_interval - 1e-9);
+    const double steps_wanted = sc.adaptive ? 0.0 : sc.end_time / sc.step;
+    cli size_check;
+    memset(&size_check, 0, sizeof size_check);
+    size_check.command = "simulate";
+    size_check.allow_large = ro.allow_large;
+    if (cli_check_work(&size_check, rows_wanted, "CSV rows") != 0 ||
+        cli_check_work(&size_check, steps_wanted, "RK4 steps") != 0 ||
+        (rows_wanted > 1e12 && (cli_error("simulate: %.3g CSV rows cannot be run", rows_wanted), 1))) {
+        tt_scenario_free(&sc);
+        return EXIT_USAGE;
     }
     tt_quarter_car qc;
     tt_scenario_quarter_car(&sc, &qc);
@@ -224,32 +299,35 @@ int cmd_simulate(int argc, char **argv)
         output = plot.csv_path;
     }
     cli_output out;
-    if (cli_output_open(&out, output) != 0) {
+    if (dry_run || cli_output_open(&out, output) != 0) {
         tt_scenario_free(&sc);
-        return EXIT_USAGE;
+        return dry_run ? EXIT_OK : EXIT_USAGE;
     }
     write_header(out.f, &sc);
     tt_qc_state state, last_good;
     tt_qc_init(&state, sc.speed0, sc.omega0);
+    last_good = state;
     tt_qc_output o;
     tt_error err;
     tt_status st = tt_qc_output_at(&qc, &state, &o, &err);
     if (st == TT_OK)
         write_row(out.f, &state, &o);
-    const long rows = (long)floor(sc.end_time / sc.output_interval + 1e-9);
-    const long sub = (long)ceil(sc.output_interval / sc.step - 1e-9); /* RK4 steps per row */
-    const double dt = sc.output_interval / sub;
+    const long rows = (long)rows_wanted;
     double h = sc.step;
     clock_t c0 = clock();
     for (long k = 1; k <= rows && st == TT_OK; ++k) {
         last_good = state;
-        const double t_row = k * sc.output_interval;
+        const double t_prev = (k - 1) * sc.output_interval;
+        const double t_row = k == rows ? sc.end_time : k * sc.output_interval; /* a short last row */
         if (sc.adaptive) {
             st = tt_qc_advance(&qc, &state, t_row, sc.rtol, sc.atol, &h, &err);
         } else {
+            const long sub = (long)fmax(1.0, ceil((t_row - t_prev) / sc.step - 1e-9));
+            const double dt = (t_row - t_prev) / sub;
             for (long j = 1; j <= sub && st == TT_OK; ++j) {
                 st = tt_qc_step(&qc, &state, dt, &err);
-                state.t = (k - 1) * sc.output_interval + j * dt; /* t0 + n h: no drift */
+                if (st >= 0)
+                    state.t = j == sub ? t_row : t_prev + j * dt; /* t0 + n h: no drift */
             }
         }
         if (st == TT_OK || st == TT_IMMOBILISED) {
@@ -262,7 +340,7 @@ int cmd_simulate(int argc, char **argv)
         cli_progress("simulate", k, rows);
     }
     const double wall = (double)(clock() - c0) / CLOCKS_PER_SEC;
-    const char *status = st == TT_OK ? "end time reached" : st == TT_IMMOBILISED ? "immobilised" : "non-finite state";
+    const char *status = ending(st);
     if (st == TT_OK)
         fprintf(out.f, "# status: end time reached at t = %g s\n", state.t);
     else if (st == TT_IMMOBILISED)
@@ -279,6 +357,11 @@ int cmd_simulate(int argc, char **argv)
             tt_qc_slip(&qc, fin->y[TT_QC_V], fin->y[TT_QC_OMEGA]) > 0.99 ? " (wheel spinning, car stalled)" : "",
             fin->y[TT_QC_XW], fin->y[TT_QC_XQ],
             fin->evaluations, wall, wall > 0 ? fin->t / wall : INFINITY);
+    if (fin->unstable_steps > 0)
+        fprintf(stderr, "terratyre simulate: warning: %ld RK4 steps were beyond the stability limit "
+                        "(step x stiffness up to %.3g, stable below %.3g): the results are not to be "
+                        "trusted; use a smaller --dt or --integrator adaptive\n",
+                fin->unstable_steps, fin->max_h_lambda, TT_QC_RK4_STABILITY);
     if (st != TT_OK)
         cli_error("%s", err.message);
     int rc = !written ? EXIT_USAGE : st == TT_OK ? EXIT_OK : EXIT_MODEL;

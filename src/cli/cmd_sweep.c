@@ -44,17 +44,20 @@ typedef struct options {
 static int parse_slips(options *o, const char *text)
 {
     if (strchr(text, ':')) {
-        char buf[128];
-        snprintf(buf, sizeof buf, "%s", text);
-        char *b = strchr(buf, ':'), *cpos = b ? strchr(b + 1, ':') : NULL;
-        if (!b || !cpos) {
+        char *buf = strdup(text);
+        char *b = buf ? strchr(buf, ':') : NULL, *cpos = b ? strchr(b + 1, ':') : NULL;
+        if (!b || !cpos || strchr(cpos + 1, ':')) {
             cli_error("--slip '%s' must be FROM:TO:STEP or a comma-separated list", text);
+            free(buf);
             return -1;
         }
         *b = *cpos = '\0';
         double from, to, step;
-        if (cli_number("--slip FROM", buf, -1.0, 1.0, &from) || cli_number("--slip TO", b + 1, -1.0, 1.0, &to) ||
-            cli_number("--slip STEP", cpos + 1, 1e-6, 2.0, &step))
+        const int bad = cli_number("--slip FROM", buf, -1.0, 1.0, &from) ||
+                        cli_number("--slip TO", b + 1, -1.0, 1.0, &to) ||
+                        cli_number("--slip STEP", cpos + 1, 1e-6, 2.0, &step);
+        free(buf);
+        if (bad)
             return -1;
         if (to < from) {
             cli_error("--slip %s: TO must not be below FROM", text);
@@ -97,7 +100,7 @@ static int own_option(void *ctx, const char *name, const char *value)
     return 0;
 }
 
-int cmd_sweep(int argc, char **argv)
+int cmd_sweep(int argc, char **argv, int dry_run)
 {
     options *o = calloc(1, sizeof *o);
     cli *c = calloc(1, sizeof *c);
@@ -134,6 +137,13 @@ int cmd_sweep(int argc, char **argv)
         }
         c->output = plot.csv_path;
     }
+    const double rows = (double)c->terrain_count * c->model_count * o->value_count * o->slip_count;
+    if (cli_check_work(c, rows, "result rows") != 0) {
+        rc = EXIT_USAGE;
+        goto done;
+    }
+    if (dry_run)
+        goto done;
     cli_output out;
     if (cli_output_open(&out, c->output) != 0) {
         rc = EXIT_USAGE;

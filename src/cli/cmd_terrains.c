@@ -1,7 +1,9 @@
 /* terratyre terrains: the library, with the provenance of every value. */
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
+#include "escape.h"
 #include "common_help.h"
 
 static const char usage[] =
@@ -14,7 +16,8 @@ static const char usage[] =
     "  --show NAME     every value of one terrain with unit, provenance and source\n"
     "  --csv           all terrains as CSV in SI units, with a provenance column per value\n"
     "  --terrain-file  read this file instead of the built-in library\n"
-    "  --set KEY=VAL   (with --show) show the terrain with an override applied\n";
+    "  --set KEY=VAL   apply an override (SI, phi in degrees) to what is shown\n"
+    "  -o FILE         write to FILE (complete or not at all; default stdout)\n";
 
 typedef struct options {
     const char *show;
@@ -55,83 +58,99 @@ static char mark_of(const tt_terrain_entry *e, const char *key)
     return info ? marks[e->provenance[info - p]] : ' ';
 }
 
-static void show_one(const tt_terrain_entry *e)
+static void show_one(FILE *out, const tt_terrain_entry *e)
 {
     size_t count;
     const tt_param_info *p = tt_terrain_params(&count);
-    printf("%s\n  pressure law  %s\n", e->name, tt_pressure_law_name(e->soil.law));
+    fprintf(out, "%s\n  pressure law  %s\n", e->name, tt_pressure_law_name(e->soil.law));
     if (e->has_moisture)
-        printf("  moisture      %g %%\n", e->moisture);
+        fprintf(out, "  moisture      %g %%\n", e->moisture);
     for (size_t i = 0; i < count; ++i) {
         if (e->provenance[i] == TT_PROVENANCE_UNUSED)
             continue;
         const char *unit;
         const double v = literature(&p[i], tt_param_get(&p[i], &e->soil), &unit);
-        printf("  %-10s %14.6g %-12s %-9s %s\n", p[i].key, v, strcmp(unit, "-") ? unit : "",
+        fprintf(out, "  %-10s %14.6g %-12s %-9s %s\n", p[i].key, v, strcmp(unit, "-") ? unit : "",
                tt_provenance_name(e->provenance[i]), p[i].description);
     }
-    printf("  measured values: %s\n", e->source);
+    fprintf(out, "  measured values: %s\n", e->source);
     if (e->assumed_source[0])
-        printf("  assumed values:  %s\n", e->assumed_source);
+        fprintf(out, "  assumed values:  %s\n", e->assumed_source);
 }
 
-int cmd_terrains(int argc, char **argv)
+int cmd_terrains(int argc, char **argv, int dry_run)
 {
     options o = {NULL};
     cli c;
     memset(&c, 0, sizeof c);
     c.command = "terrains";
     const cli_spec spec = {usage, 1, 0, "--show", own_option, &o};
-    char *args[64];
-    int n = 0;
-    int has_terrain = 0;
-    for (int i = 0; i < argc && n < 60; ++i) {
-        args[n++] = argv[i];
-        has_terrain |= strncmp(argv[i], "--terrain", 9) == 0 && strncmp(argv[i], "--terrain-file", 14) != 0;
+    char **args = calloc((size_t)argc + 3, sizeof *args);
+    if (!args) {
+        cli_error("out of memory");
+        return EXIT_MODEL;
     }
+    int has_terrain = 0;
+    for (int i = 0; i < argc; ++i) {
+        args[i] = argv[i];
+        has_terrain |= strcmp(argv[i], "--terrain") == 0 || strncmp(argv[i], "--terrain=", 10) == 0;
+    }
+    int n = argc;
     if (!has_terrain) { /* list everything unless asked otherwise */
         args[n++] = "--terrain";
         args[n++] = "all";
     }
     int rc = cli_parse(&c, n, args, &spec);
-    if (rc != EXIT_OK || c.help) {
+    free(args);
+    if (rc != EXIT_OK || c.help || dry_run) {
         cli_free(&c);
         return rc;
     }
+    cli_output output;
+    if (cli_output_open(&output, c.output) != 0) {
+        cli_free(&c);
+        return EXIT_USAGE;
+    }
+    FILE *out = output.f;
     if (o.show) {
         const tt_terrain_entry *e = tt_terrain_library_find(&c.lib, o.show);
         if (!e) {
             cli_error("unknown terrain '%s'; run 'terratyre terrains' for the names", o.show);
+            cli_output_close(&output, 0);
             cli_free(&c);
             return EXIT_USAGE;
         }
         for (int k = 0; k < c.terrain_count; ++k)
             if (strcmp(c.terrains[k].name, e->name) == 0)
                 e = &c.terrains[k]; /* with --set overrides */
-        show_one(e);
+        show_one(out, e);
+        rc = cli_output_close(&output, 1) == 0 ? EXIT_OK : EXIT_USAGE;
         cli_free(&c);
-        return EXIT_OK;
+        return rc;
     }
     size_t count;
     const tt_param_info *p = tt_terrain_params(&count);
     if (c.csv) {
-        printf("# terratyre %s terrain library, SI units (phi in deg); <key>_source: measured, "
+        fprintf(out, "# terratyre %s terrain library, SI units (phi in deg); <key>_source: measured, "
                "assumed, override or unused\nname,law,moisture_pct", TERRATYRE_VERSION);
         for (size_t i = 0; i < count; ++i)
-            printf(",%s,%s_source", p[i].key, p[i].key);
-        printf(",source\n");
+            fprintf(out, ",%s,%s_source", p[i].key, p[i].key);
+        fprintf(out, ",source\n");
         for (int k = 0; k < c.terrain_count; ++k) {
             const tt_terrain_entry *e = &c.terrains[k];
-            printf("\"%s\",%s,", e->name, tt_pressure_law_name(e->soil.law));
+            escape_csv(out, e->name);
+            fprintf(out, ",%s,", tt_pressure_law_name(e->soil.law));
             if (e->has_moisture)
-                printf("%g", e->moisture);
+                fprintf(out, "%g", e->moisture);
             for (size_t i = 0; i < count; ++i)
-                printf(",%.10g,%s", tt_param_to_shown(&p[i], tt_param_get(&p[i], &e->soil)),
+                fprintf(out, ",%.10g,%s", tt_param_to_shown(&p[i], tt_param_get(&p[i], &e->soil)),
                        tt_provenance_name(e->provenance[i]));
-            printf(",\"%s\"\n", e->source);
+            fputc(',', out);
+            escape_csv(out, e->source);
+            fputc('\n', out);
         }
     } else {
-        printf("%-24s %-10s %5s %6s %10s %10s %7s %6s %6s %8s %6s %6s\n", "terrain", "law",
+        fprintf(out, "%-24s %-10s %5s %6s %10s %10s %7s %6s %6s %8s %6s %6s\n", "terrain", "law",
                "w[%]", "n", "kc|k1", "kphi|k2", "c[kPa]", "phi", "K[m]", "Au", "c1", "c2");
         for (int k = 0; k < c.terrain_count; ++k) {
             const tt_terrain_entry *e = &c.terrains[k];
@@ -140,16 +159,17 @@ int cmd_terrains(int argc, char **argv)
             char moisture[16] = "-";
             if (e->has_moisture)
                 snprintf(moisture, sizeof moisture, "%g", e->moisture);
-            printf("%-24s %-10s %5s %6.4g %10.5g %10.5g %7.4g %5.4g%c %5.3g%c %7.3g%c %5.3g%c %5.3g%c\n",
+            fprintf(out, "%-24s %-10s %5s %6.4g %10.5g %10.5g %7.4g %5.4g%c %5.3g%c %7.3g%c %5.3g%c %5.3g%c\n",
                    e->name, tt_pressure_law_name(s->law), moisture, s->n,
                    (bek ? s->kc : s->k1) / 1e3, (bek ? s->kphi : s->k2) / 1e3, s->c / 1e3,
                    s->phi * 180.0 / 3.14159265358979323846, mark_of(e, "phi"), s->K,
                    mark_of(e, "K"), s->Au / 1e3, mark_of(e, "Au"), s->c1, mark_of(e, "c1"), s->c2,
                    mark_of(e, "c2"));
         }
-        printf("\nkc, kphi in kN/m^(n+1), kN/m^(n+2) (bekker); k1, k2 in kPa, kPa/m (wong-reece);\n"
+        fprintf(out, "\nkc, kphi in kN/m^(n+1), kN/m^(n+2) (bekker); k1, k2 in kPa, kPa/m (wong-reece);\n"
                "phi in deg, Au in kN/m^4.  * assumed value (see --show NAME for sources)\n");
     }
+    rc = cli_output_close(&output, 1) == 0 ? EXIT_OK : EXIT_USAGE;
     cli_free(&c);
-    return EXIT_OK;
+    return rc;
 }

@@ -1,4 +1,5 @@
 /* terratyre: the command-line tool. */
+#include <errno.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -20,20 +21,11 @@ static const char usage[] =
     "exit status: 0 ok, 1 the model could not answer (immobilised, not converged),\n"
     "             2 usage or input error\n";
 
-int main(int argc, char **argv)
+int cli_dispatch(int argc, char **argv, int dry_run)
 {
-    if (argc < 2 || strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 ||
-        strcmp(argv[1], "help") == 0) {
-        fputs(usage, argc < 2 ? stderr : stdout);
-        return argc < 2 ? EXIT_USAGE : EXIT_OK;
-    }
-    if (strcmp(argv[1], "--version") == 0) {
-        puts("terratyre " TERRATYRE_VERSION);
-        return EXIT_OK;
-    }
     static const struct {
         const char *name;
-        int (*run)(int, char **);
+        int (*run)(int, char **, int);
     } commands[] = {{"terrains", cmd_terrains},
                     {"contact", cmd_contact},
                     {"sinkage", cmd_sinkage},
@@ -41,9 +33,33 @@ int main(int argc, char **argv)
                     {"distribution", cmd_distribution},
                     {"simulate", cmd_simulate}};
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; ++i)
-        if (strcmp(argv[1], commands[i].name) == 0)
-            return commands[i].run(argc - 2, argv + 2);
+        if (strcmp(argv[0], commands[i].name) == 0)
+            return commands[i].run(argc - 1, argv + 1, dry_run);
     cli_error("unknown command '%s' (commands: terrains, contact, sinkage, sweep, distribution, simulate)",
-              argv[1]);
+              argv[0]);
     return EXIT_USAGE;
 }
+
+#ifndef TT_CLI_NO_MAIN
+int main(int argc, char **argv)
+{
+    int rc;
+    if (argc < 2 || strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 ||
+        strcmp(argv[1], "help") == 0) {
+        fputs(usage, argc < 2 ? stderr : stdout);
+        rc = argc < 2 ? EXIT_USAGE : EXIT_OK;
+    } else if (strcmp(argv[1], "--version") == 0) {
+        puts("terratyre " TERRATYRE_VERSION);
+        rc = EXIT_OK;
+    } else {
+        rc = cli_dispatch(argc - 1, argv + 1, 0);
+    }
+    /* data that never reached stdout (a full disk, a closed pipe) is an error */
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+        cli_error("writing to standard output failed: %s", strerror(errno));
+        if (rc == EXIT_OK)
+            rc = EXIT_USAGE;
+    }
+    return rc;
+}
+#endif

@@ -1,5 +1,7 @@
 #include "plot.h"
 
+#include "escape.h"
+
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,6 +13,15 @@ static const char *extension(const char *path)
     const char *dot = strrchr(path, '.');
     const char *slash = strrchr(path, '/');
     return dot && (!slash || dot > slash) ? dot : "";
+}
+
+static int fits(const char *what, int n, size_t size)
+{
+    if (n < 0 || (size_t)n >= size) {
+        cli_error("%s path is longer than %zu characters", what, size - 1);
+        return 0;
+    }
+    return 1;
 }
 
 int plot_prepare(plot_request *req, const char *plot_path, const char *csv_output)
@@ -27,45 +38,48 @@ int plot_prepare(plot_request *req, const char *plot_path, const char *csv_outpu
         cli_error("--plot %s: the file name must end in .png, .svg or .pdf", plot_path);
         return -1;
     }
-    const size_t stem = strlen(plot_path) - strlen(ext);
-    if (stem + 4 >= sizeof req->script_path) {
-        cli_error("--plot path too long");
+    if (has_control_character(plot_path)) {
+        cli_error("--plot path '%s' holds a control character", plot_path);
         return -1;
     }
+    const int stem = (int)(strlen(plot_path) - strlen(ext));
     req->plot_path = plot_path;
-    snprintf(req->script_path, sizeof req->script_path, "%.*s.gp", (int)stem, plot_path);
-    if (csv_output && strcmp(csv_output, "-") != 0)
-        snprintf(req->csv_path, sizeof req->csv_path, "%s", csv_output);
-    else
-        snprintf(req->csv_path, sizeof req->csv_path, "%.*s.csv", (int)stem, plot_path);
+    if (!fits("--plot", snprintf(req->script_path, sizeof req->script_path, "%.*s.gp", stem, plot_path),
+              sizeof req->script_path))
+        return -1;
+    const int n = csv_output && strcmp(csv_output, "-") != 0
+                      ? snprintf(req->csv_path, sizeof req->csv_path, "%s", csv_output)
+                      : snprintf(req->csv_path, sizeof req->csv_path, "%.*s.csv", stem, plot_path);
+    if (!fits("the data", n, sizeof req->csv_path))
+        return -1;
+    if (has_control_character(req->csv_path)) {
+        cli_error("output path '%s' holds a control character", req->csv_path);
+        return -1;
+    }
+    const char *const paths[3] = {req->plot_path, req->csv_path, req->script_path};
+    for (int i = 0; i < 3; ++i)
+        for (int j = i + 1; j < 3; ++j)
+            if (cli_same_file(paths[i], paths[j])) {
+                cli_error("--plot %s: the figure, its data (%s) and its script (%s) must be three "
+                          "different files", plot_path, req->csv_path, req->script_path);
+                return -1;
+            }
     return 0;
 }
 
-void plot_quote(FILE *f, const char *s)
+FILE *plot_begin(plot_request *req, const char *made_by)
 {
-    fputc('\'', f);
-    for (; *s; ++s) {
-        if (*s == '\'')
-            fputc('\'', f);
-        fputc(*s, f);
-    }
-    fputc('\'', f);
-}
-
-FILE *plot_begin(const plot_request *req, const char *made_by)
-{
-    FILE *f = fopen(req->script_path, "w");
-    if (!f) {
-        cli_error("cannot write %s: %s", req->script_path, strerror(errno));
+    if (cli_output_open(&req->script, req->script_path) != 0)
         return NULL;
-    }
+    FILE *f = req->script.f;
     fprintf(f, "# gnuplot script written by terratyre %s (%s).\n"
-               "# Edit freely and render again with: gnuplot %s\n",
-            TERRATYRE_VERSION, made_by, req->script_path);
-    fprintf(f, "set terminal %s\nset output ", req->terminal);
-    plot_quote(f, req->plot_path);
+               "# Edit freely and render again with: gnuplot ",
+            TERRATYRE_VERSION, made_by);
+    escape_comment(f, req->script_path);
+    fprintf(f, "\nset terminal %s\nset output ", req->terminal);
+    escape_gnuplot(f, req->plot_path);
     fprintf(f, "\nset datafile separator ','\nset datafile columnheaders\ndata = ");
-    plot_quote(f, req->csv_path);
+    escape_gnuplot(f, req->csv_path);
     fprintf(f, "\nset grid lc rgb '#dddddd'\nset border lw 1.2\n");
     /* a palette that stays readable on white (gnuplot's 5th is yellow) */
     static const char *const colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
@@ -96,13 +110,11 @@ static int find_gnuplot(void)
     return 0;
 }
 
-int plot_finish(const plot_request *req, FILE *script)
+int plot_finish(plot_request *req, FILE *script)
 {
     fprintf(script, "unset multiplot\nset output\n");
-    if (fclose(script) != 0) {
-        cli_error("writing %s failed", req->script_path);
+    if (cli_output_close(&req->script, 1) != 0)
         return -1;
-    }
     if (!find_gnuplot()) {
         fprintf(stderr, "terratyre: gnuplot is not installed, so %s was not drawn; the data is in %s "
                         "and the script in %s (apt-get install gnuplot-nox, then gnuplot %s)\n",

@@ -10,24 +10,24 @@
 
 typedef struct plot_request {
     const char *plot_path;  /* FILE.png | .svg | .pdf */
-    char csv_path[1024];    /* the data the script reads */
-    char script_path[1024]; /* FILE.gp */
+    char csv_path[4096];    /* the data the script reads */
+    char script_path[4096]; /* FILE.gp */
     const char *terminal;   /* gnuplot terminal line for the extension */
+    cli_output script;      /* the script being written */
 } plot_request;
 
 /* Checks the extension and fixes the CSV (csv_output, or FILE.csv when
- * NULL) and script paths.  Prints the reason and returns -1 on error. */
+ * NULL) and script paths; the three must be different files and free of
+ * control characters.  Prints the reason and returns -1 on error. */
 int plot_prepare(plot_request *req, const char *plot_path, const char *csv_output);
 
-/* Opens the script and writes its preamble (terminal, output, CSV reading). */
-FILE *plot_begin(const plot_request *req, const char *made_by);
+/* Opens the script (complete or absent, as every output) and writes its
+ * preamble (terminal, output, CSV reading). */
+FILE *plot_begin(plot_request *req, const char *made_by);
 
 /* Closes the script and runs gnuplot on it.  0 on success or when gnuplot
  * is missing (said on stderr); -1 when gnuplot failed (the figure is removed). */
-int plot_finish(const plot_request *req, FILE *script);
-
-/* gnuplot string literal of s (single quotes, quotes doubled). */
-void plot_quote(FILE *f, const char *s);
+int plot_finish(plot_request *req, FILE *script);
 
 /* The figures. */
 typedef struct sweep_plot {

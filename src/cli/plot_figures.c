@@ -4,6 +4,8 @@
 
 #include "plot.h"
 
+#include "escape.h"
+
 #define DEG (180.0 / M_PI)
 
 static void caption_tyre(FILE *f, const tt_tyre *t)
@@ -54,20 +56,26 @@ void plot_sweep_script(FILE *f, const sweep_plot *p)
                     if (series)
                         fprintf(f, ", \\\n     ");
                     fprintf(f, "data using (column('slip')):(strcol('terrain') eq ");
-                    plot_quote(f, c->terrains[t].name);
+                    escape_gnuplot(f, c->terrains[t].name);
                     fprintf(f, " && strcol('stage') eq '%s' && abs(column('%s') - %.10g) <= 1e-9 * %.10g"
                                " && strcol('status') eq 'ok' ? column('%s') : NaN)"
                                " with lines lw 2 lc %d dt %d title ",
                             c->model_labels[m], p->by_sinkage ? "z0_m" : "load_N", p->values[v],
                             p->values[v], column, 1 + series % 8, 1 + m % 5);
-                    char title[160];
-                    snprintf(title, sizeof title, "%s, %s, %s %g %s", c->terrains[t].name,
-                             describe_stage(c->model_labels[m]), p->by_sinkage ? "z_0 =" : "W =",
-                             p->values[v], p->by_sinkage ? "m" : "N");
-                    plot_quote(f, title);
+                    escape_gnuplot(f, c->terrains[t].name);
+                    fprintf(f, " . ', %s, %s %g %s'", describe_stage(c->model_labels[m]),
+                            p->by_sinkage ? "z_0 =" : "W =", p->values[v], p->by_sinkage ? "m" : "N");
                 }
         fprintf(f, "\n");
     }
+}
+
+/* the rows of one terrain and slip in the distribution CSV */
+static void write_selection(FILE *f, const char *terrain, double slip)
+{
+    fputs("strcol('terrain') eq ", f);
+    escape_gnuplot(f, terrain);
+    fprintf(f, " && abs(column('slip') - %.10g) < 1e-9", slip);
 }
 
 /* one polar panel: the wheel, the loaded rim, p and tau drawn outward */
@@ -85,8 +93,10 @@ static void polar_panel(FILE *f, const cli *c, const distribution_series *s, int
         p_max = 1.0;
     const double scale = 0.6 * r; /* p_max is drawn 0.6 r outside the rim */
     fprintf(f, "reset\nset datafile separator ','\nset datafile columnheaders\nunset grid\n");
-    fprintf(f, "set title \"%s, hub sinkage %.4g m\\n{/*0.85 normal stress (solid) and shear (dashed) over %.4g kPa, drawn out from the rim}\"\n",
-            terrain, z0, p_max / 1e3);
+    fputs("set title ", f);
+    escape_gnuplot(f, terrain);
+    fprintf(f, " . \", hub sinkage %.4g m\\n{/*0.85 normal stress (solid) and shear (dashed) over %.4g kPa, drawn out from the rim}\"\n",
+            z0, p_max / 1e3);
     fprintf(f, "set size ratio -1\nset xrange [%g:%g]\nset yrange [%g:%g]\n", -1.7 * r, 1.7 * r,
             -2.0 * r, 1.1 * r);
     fprintf(f, "set xlabel 'x [m] (direction of travel ->)'\nset ylabel 'y [m]'\n");
@@ -132,42 +142,48 @@ static void polar_panel(FILE *f, const cli *c, const distribution_series *s, int
         if (strcmp(s[i].terrain, terrain) != 0)
             continue;
         const int lc = 1 + k % 8;
-        char sel[256];
-        snprintf(sel, sizeof sel, "strcol('terrain') eq '%s' && abs(column('slip') - %.10g) < 1e-9", terrain, s[i].slip);
         if (k)
             fprintf(f, ", \\\n     ");
-        fprintf(f, "data using (%s ? px(column('theta_deg'), column('radius_m'), column('pressure_Pa')) : NaN):"
-                   "(py(column('theta_deg'), column('radius_m'), column('pressure_Pa'))) with lines lw 2.5 lc %d "
-                   "title 'i = %g', \\\n     ",
-                sel, lc, s[i].slip);
-        fprintf(f, "data using (%s ? px(column('theta_deg'), column('radius_m'), column('shear_Pa')) : NaN):"
-                   "(py(column('theta_deg'), column('radius_m'), column('shear_Pa'))) with lines lw 1.5 dt 2 lc %d notitle, \\\n     ",
-                sel, lc);
-        fprintf(f, "data using (%s ? px(column('theta_deg'), column('radius_m'), 0) : NaN):"
-                   "(py(column('theta_deg'), column('radius_m'), 0)) with lines lw 3 lc rgb 'black' %s",
-                sel, k == 0 ? "title 'loaded rim'" : "notitle");
+        const char *const columns[3] = {"column('pressure_Pa')", "column('shear_Pa')", "0"};
+        for (int part = 0; part < 3; ++part) {
+            fputs("data using (", f);
+            write_selection(f, terrain, s[i].slip);
+            fprintf(f, " ? px(column('theta_deg'), column('radius_m'), %s) : NaN):"
+                       "(py(column('theta_deg'), column('radius_m'), %s)) ",
+                    columns[part], columns[part]);
+            if (part == 0)
+                fprintf(f, "with lines lw 2.5 lc %d title 'i = %g', \\\n     ", lc, s[i].slip);
+            else if (part == 1)
+                fprintf(f, "with lines lw 1.5 dt 2 lc %d notitle, \\\n     ", lc);
+            else
+                fprintf(f, "with lines lw 3 lc rgb 'black' %s", k == 0 ? "title 'loaded rim'" : "notitle");
+        }
         ++k;
     }
     fprintf(f, "\n");
 }
 
+/* 1 if series i is the first of its terrain */
+static int first_of_terrain(const distribution_series *s, int i)
+{
+    for (int j = 0; j < i; ++j)
+        if (strcmp(s[j].terrain, s[i].terrain) == 0)
+            return 0;
+    return 1;
+}
+
 void plot_distribution_script(FILE *f, const cli *c, const distribution_series *s, int count)
 {
     int n = 0;
-    const char *names[CLI_MAX_LIST];
-    for (int i = 0; i < count; ++i) {
-        int seen = 0;
-        for (int j = 0; j < n; ++j)
-            seen |= strcmp(names[j], s[i].terrain) == 0;
-        if (!seen && n < CLI_MAX_LIST)
-            names[n++] = s[i].terrain;
-    }
+    for (int i = 0; i < count; ++i)
+        n += first_of_terrain(s, i);
     fprintf(f, "set multiplot layout 1,%d title \"Stress distribution on the wheel (%s)\\n{/*0.8 ", n,
             describe_stage(c->model_labels[0]));
     caption_tyre(f, &c->tyre);
     fprintf(f, "}\" font 'Sans,14'\n");
-    for (int i = 0; i < n; ++i)
-        polar_panel(f, c, s, count, names[i]);
+    for (int i = 0; i < count; ++i)
+        if (first_of_terrain(s, i))
+            polar_panel(f, c, s, count, s[i].terrain);
 }
 
 void plot_profile_script(FILE *f, const cli *c, const distribution_series *s)
@@ -176,7 +192,9 @@ void plot_profile_script(FILE *f, const cli *c, const distribution_series *s)
     const double xe = r * sin(s->theta_f), ye = -r * cos(s->theta_f);
     const double xx = -r * sin(s->theta_r), yx = -r * cos(s->theta_r);
     const double pad = 0.25 * (xe - xx) + 0.01;
-    fprintf(f, "set title \"Loaded tyre profile against the rigid circle: %s, slip %g\\n{/*0.8 ", s->terrain, s->slip);
+    fputs("set title \"Loaded tyre profile against the rigid circle: \" . ", f);
+    escape_gnuplot(f, s->terrain);
+    fprintf(f, " . \", slip %g\\n{/*0.8 ", s->slip);
     caption_tyre(f, &c->tyre);
     fprintf(f, "; hub sinkage z_0 = %.4g m, substitute circle r* = %.4g m}\" font 'Sans,13'\n", s->z0, s->r_star);
     fprintf(f, "set size ratio -1\nset xrange [%g:%g]\nset yrange [%g:%g]\n", xx - pad, xe + pad, -r - 0.3 * pad,
@@ -192,11 +210,11 @@ void plot_profile_script(FILE *f, const cli *c, const distribution_series *s)
     fprintf(f, "set arrow from %g,%g to %g,%g nohead dt 3 lc rgb '#777777'\n", xx, yx, xe, ye);
     fprintf(f, "r = %.10g\n", r);
     fprintf(f, "plot (abs(x) < r ? -sqrt(r * r - x * x) : NaN) with lines lw 2 dt 2 lc rgb '#555555' title 'rigid circle r', \\\n");
-    fprintf(f, "     data using (strcol('terrain') eq '%s' && abs(column('slip') - %.10g) < 1e-9 ? "
-               "column('radius_m') * sin(column('theta_deg') * pi / 180) : NaN):"
-               "(-column('radius_m') * cos(column('theta_deg') * pi / 180)) with lines lw 3 lc rgb '#c0392b' "
-               "title 'loaded profile (substitute circle)', \\\n",
-            s->terrain, s->slip);
+    fputs("     data using (", f);
+    write_selection(f, s->terrain, s->slip);
+    fputs(" ? column('radius_m') * sin(column('theta_deg') * pi / 180) : NaN):"
+          "(-column('radius_m') * cos(column('theta_deg') * pi / 180)) with lines lw 3 lc rgb '#c0392b' "
+          "title 'loaded profile (substitute circle)', \\\n", f);
     fprintf(f, "     '+' using (%g):(%g) with points pt 7 ps 1.5 lc rgb 'black' notitle, "
                "'+' using (%g):(%g) with points pt 7 ps 1.5 lc rgb 'black' notitle\n",
             xe, ye, xx, yx);
@@ -204,10 +222,9 @@ void plot_profile_script(FILE *f, const cli *c, const distribution_series *s)
 
 void plot_simulate_script(FILE *f, const char *title, double radius)
 {
-    fprintf(f, "set multiplot layout 5,1 margins 0.09,0.83,0.06,0.91 spacing 0,0.015 title \"Quarter car over time\\n{/*0.8 ");
-    for (const char *p = title; *p; ++p)
-        fputc(*p == '"' ? '\'' : *p, f);
-    fprintf(f, "}\" font 'Sans,14'\n");
+    fprintf(f, "set multiplot layout 5,1 margins 0.09,0.83,0.06,0.91 spacing 0,0.015 title \"Quarter car over time\\n{/*0.8 \" . ");
+    escape_gnuplot(f, title);
+    fprintf(f, " . \"}\" font 'Sans,14'\n");
     fprintf(f, "set key outside right top font 'Sans,10'\nset format x ''\nset lmargin 12\n");
     fprintf(f, "r = %.10g\nset autoscale xfix\n", radius);
     fprintf(f, "set ylabel 'speed [m/s]'\nplot data using (column('t_s')):(column('v_mps')) with lines lw 2 title 'v', "

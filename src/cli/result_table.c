@@ -1,6 +1,7 @@
 #include <math.h>
 
 #include "cli.h"
+#include "escape.h"
 
 #define DEG (180.0 / M_PI)
 
@@ -21,10 +22,11 @@ void cli_write_columns(FILE *f)
 void cli_write_row(FILE *f, const cli_row *row, double radius)
 {
     const tt_contact *c = row->contact;
+    escape_csv(f, row->terrain);
     fprintf(f,
-            "\"%s\",%s,%.10g,%.10g,%s,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.6g,%.8g,%.8g,"
+            ",%s,%.10g,%.10g,%s,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.6g,%.8g,%.8g,"
             "%.8g,%.10g,%.6g,%.8g,%.8g,%d,%d,%.10g\n",
-            row->terrain, row->stage, row->load, row->slip, row->status, row->z0,
+            row->stage, row->load, row->slip, row->status, row->z0,
             c->soil_sinkage, c->W, c->DP, c->M, c->thrust, c->compaction,
             tt_tractive_efficiency(c, row->slip, radius), c->theta_f * DEG, c->theta_r * DEG,
             c->theta_m * DEG, c->r_star, c->deflection, c->contact_length, c->contact_area,

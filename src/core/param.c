@@ -11,9 +11,9 @@ static double shown_scale(const tt_param_info *info)
     return info->shown_scale != 0.0 ? info->shown_scale : 1.0;
 }
 
-double tt_param_to_shown(const tt_param_info *info, double si_value)
+double tt_param_to_shown(const tt_param_info *info, double si)
 {
-    return si_value * shown_scale(info);
+    return si * shown_scale(info);
 }
 
 double tt_param_from_shown(const tt_param_info *info, double shown_value)

@@ -296,6 +296,31 @@ static tt_status check_immobilised(const tt_quarter_car *qc, const tt_qc_state *
     return TT_OK;
 }
 
+/* lambda ~ |k3 - k2| / |y3 - y2| over the mechanical states, y3 - y2 = dt/2 (k2 - k1) */
+static double stiffness_estimate(double k[4][TT_QC_STATES], double dt)
+{
+    double num = 0.0, den = 0.0;
+    for (int i = TT_QC_V; i <= TT_QC_VQ; ++i) {
+        const double a = k[2][i] - k[1][i], b = 0.5 * dt * (k[1][i] - k[0][i]);
+        num += a * a;
+        den += b * b;
+    }
+    return den > 0.0 ? sqrt(num / den) : 0.0;
+}
+
+/* A verdict after steps beyond the stability limit is the integrator's. */
+static tt_status diverged_or(tt_status st, const tt_qc_state *s, double dt, double t, tt_error *err)
+{
+    if (s->unstable_steps > 0 && s->steps + 1 - s->last_unstable_step <= TT_QC_DIVERGENCE_WINDOW) {
+        tt_error_set(err, "the state diverged at t = %g s: the RK4 step %g s is beyond its stability "
+                          "limit (step x stiffness up to %.3g, stable below %.3g); try a smaller step "
+                          "(--dt) or the adaptive integrator",
+                     t, dt, s->max_h_lambda, TT_QC_RK4_STABILITY);
+        return TT_ERR_DIVERGED;
+    }
+    return st;
+}
+
 tt_status tt_qc_step(const tt_quarter_car *qc, tt_qc_state *state, double dt, tt_error *err)
 {
     if (!(dt > 0.0) || !isfinite(dt)) {
@@ -318,22 +343,35 @@ tt_status tt_qc_step(const tt_quarter_car *qc, tt_qc_state *state, double dt, tt
         const tt_status st = derivatives(qc, t + c[stage] * dt, in, &r_star, k[stage], &f, err);
         state->evaluations++;
         if (st != TT_OK)
-            return st;
+            return st == TT_IMMOBILISED || st == TT_ERR_NONFINITE ? diverged_or(st, state, dt, t, err) : st;
     }
-    double next[TT_QC_STATES];
+    const double h_lambda = dt * stiffness_estimate(k, dt);
+    tt_qc_state next = *state;
+    next.steps++;
+    if (h_lambda > next.max_h_lambda)
+        next.max_h_lambda = h_lambda;
+    if (h_lambda > TT_QC_RK4_STABILITY) {
+        next.unstable_steps++;
+        next.last_unstable_step = next.steps;
+    }
     for (int i = 0; i < TT_QC_STATES; ++i)
-        next[i] = y[i] + dt / 6.0 * (k[0][i] + 2.0 * k[1][i] + 2.0 * k[2][i] + k[3][i]);
-    if (!finite_state(next)) {
+        next.y[i] = y[i] + dt / 6.0 * (k[0][i] + 2.0 * k[1][i] + 2.0 * k[2][i] + k[3][i]);
+    if (!finite_state(next.y)) {
         tt_error_set(err, "the state became non-finite in the step from t = %g s", t);
-        return TT_ERR_NONFINITE;
+        return diverged_or(TT_ERR_NONFINITE, &next, dt, t, err);
     }
-    memcpy(state->y, next, sizeof next);
-    state->t = t + dt;
-    state->r_star = r_star;
-    return check_immobilised(qc, state, err);
+    next.t = t + dt;
+    next.r_star = r_star;
+    const tt_status st = check_immobilised(qc, &next, err);
+    if (st == TT_IMMOBILISED && diverged_or(st, &next, dt, t, err) == TT_ERR_DIVERGED) {
+        state->unstable_steps = next.unstable_steps;
+        state->max_h_lambda = next.max_h_lambda;
+        return TT_ERR_DIVERGED; /* the state stays at the last good one */
+    }
+    *state = next;
+    return st;
 }
 
-/* Dormand-Prince 5(4) tableau */
 static const double dp_c[7] = {0.0, 1.0 / 5, 3.0 / 10, 4.0 / 5, 8.0 / 9, 1.0, 1.0};
 static const double dp_a[7][6] = {
     {0},

@@ -79,6 +79,7 @@ typedef struct tt_quarter_car {
 
 #define TT_QC_RK4_STABILITY 2.785 /* RK4's stability limit on the negative real axis */
 #define TT_QC_DIVERGENCE_WINDOW 50L
+#define TT_QC_UNSTABLE_RUN 3L
 
 /* State vector components. */
 enum {
@@ -104,8 +105,9 @@ typedef struct tt_qc_state {
     double r_star;            /* warm start of the pneumatic iteration [m] */
     long evaluations;         /* force evaluations so far */
     long unstable_steps;      /* RK4 steps whose h*lambda passed the stability limit */
-    long last_unstable_step;  /* index of the latest such step (steps counted from 1) */
+    long last_over_step;      /* latest step with h*lambda above the limit (from 1; 0 none) */
     long steps;               /* RK4 steps so far */
+    long unstable_run;        /* consecutive steps with h*lambda above the limit */
     double max_h_lambda;      /* largest step x stiffness estimate seen [-] */
 } tt_qc_state;
 
@@ -141,10 +143,12 @@ double tt_qc_torque(const tt_quarter_car *qc, double t, const double *y);
  * step's end); TT_ERR_NONFINITE with the state left at the last good one.
  * Each step estimates the stiffness lambda from its stages (|k3 - k2| over
  * |y3 - y2|); a step with h lambda above RK4's real-axis stability limit
- * 2.785 is counted in unstable_steps.  When such steps precede a sinkage
- * past the limit or a non-finite state (within TT_QC_DIVERGENCE_WINDOW
- * steps), the verdict is numerical, not physical: TT_ERR_DIVERGED, with the
- * state left at the last good one. */
+ * 2.785 for TT_QC_UNSTABLE_RUN steps in a row (one step's estimate is
+ * unreliable where the forces have a kink, as at touch-down) is counted in
+ * unstable_steps.  When any step above the limit precedes a sinkage past
+ * the limit or a non-finite state (within TT_QC_DIVERGENCE_WINDOW steps),
+ * the verdict is numerical, not physical: TT_ERR_DIVERGED, with the state
+ * left at the last good one. */
 tt_status tt_qc_step(const tt_quarter_car *qc, tt_qc_state *state, double dt, tt_error *err);
 
 /* Advances to t_end with the adaptive Dormand-Prince 5(4) method under

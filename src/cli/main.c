@@ -55,10 +55,9 @@ int main(int argc, char **argv)
         rc = cli_dispatch(argc - 1, argv + 1, 0);
     }
     /* data that never reached stdout (a full disk, a closed pipe) is an error */
-    if (fflush(stdout) != 0 || ferror(stdout)) {
+    if ((fflush(stdout) != 0 || ferror(stdout)) && rc == EXIT_OK) { /* else said already */
         cli_error("writing to standard output failed: %s", strerror(errno));
-        if (rc == EXIT_OK)
-            rc = EXIT_USAGE;
+        rc = EXIT_USAGE;
     }
     return rc;
 }

@@ -84,7 +84,9 @@ tt_status tt_pneumatic_solve(tt_shape *s, double stiffness, double guess, tt_res
 {
     fixed_point fp = {.s = s, .stiffness = stiffness, .last_x = s->r, .passes = 0};
     const tt_model *m = s->model;
-    const double tol = m->pneumatic_tol * s->r;
+    /* relative to r, and to the sinkage when that is tiny: r* then sets W to
+     * within the load balance's tolerance however shallow the contact */
+    const double tol = m->pneumatic_tol * fmin(s->r, 100.0 * s->z0);
 
     /* x0 and F(x0): a warm start's residual, or the rigid wheel's (r, G(r) - r) */
     double x0 = guess, f0 = 0.0;

@@ -311,7 +311,7 @@ static double stiffness_estimate(double k[4][TT_QC_STATES], double dt)
 /* A verdict after steps beyond the stability limit is the integrator's. */
 static tt_status diverged_or(tt_status st, const tt_qc_state *s, double dt, double t, tt_error *err)
 {
-    if (s->unstable_steps > 0 && s->steps + 1 - s->last_unstable_step <= TT_QC_DIVERGENCE_WINDOW) {
+    if (s->last_over_step > 0 && s->steps + 1 - s->last_over_step <= TT_QC_DIVERGENCE_WINDOW) {
         tt_error_set(err, "the state diverged at t = %g s: the RK4 step %g s is beyond its stability "
                           "limit (step x stiffness up to %.3g, stable below %.3g); try a smaller step "
                           "(--dt) or the adaptive integrator",
@@ -350,10 +350,12 @@ tt_status tt_qc_step(const tt_quarter_car *qc, tt_qc_state *state, double dt, tt
     next.steps++;
     if (h_lambda > next.max_h_lambda)
         next.max_h_lambda = h_lambda;
-    if (h_lambda > TT_QC_RK4_STABILITY) {
+    const int over = h_lambda > TT_QC_RK4_STABILITY;
+    next.unstable_run = over ? next.unstable_run + 1 : 0;
+    if (over)
+        next.last_over_step = next.steps;
+    if (next.unstable_run >= TT_QC_UNSTABLE_RUN)
         next.unstable_steps++;
-        next.last_unstable_step = next.steps;
-    }
     for (int i = 0; i < TT_QC_STATES; ++i)
         next.y[i] = y[i] + dt / 6.0 * (k[0][i] + 2.0 * k[1][i] + 2.0 * k[2][i] + k[3][i]);
     if (!finite_state(next.y)) {
@@ -365,6 +367,7 @@ tt_status tt_qc_step(const tt_quarter_car *qc, tt_qc_state *state, double dt, tt
     const tt_status st = check_immobilised(qc, &next, err);
     if (st == TT_IMMOBILISED && diverged_or(st, &next, dt, t, err) == TT_ERR_DIVERGED) {
         state->unstable_steps = next.unstable_steps;
+        state->last_over_step = next.last_over_step;
         state->max_h_lambda = next.max_h_lambda;
         return TT_ERR_DIVERGED; /* the state stays at the last good one */
     }

@@ -137,7 +137,7 @@ tt_status tt_sinkage_solve(const tt_terrain *soil, const tt_tyre *tyre, const tt
         step *= step;
     }
     const tt_root_result root =
-        tt_root_brent(excess, &bal, z_lo, z_hi, f_lo, f_hi, 1e-14 * tyre->radius,
+        tt_root_brent(excess, &bal, z_lo, z_hi, f_lo, f_hi, fmin(1e-14 * tyre->radius, 1e-15 * z_lo),
                       model->sinkage_tol * load, 200);
     if (bal.failure != TT_OK)
         return bal.failure;
@@ -149,10 +149,18 @@ tt_status tt_sinkage_solve(const tt_terrain *soil, const tt_tyre *tyre, const tt
     out->evaluations = bal.evaluations;
     out->max_load = bal.max_load;
     out->max_load_sinkage = bal.max_load_sinkage;
-    if (!root.converged) {
-        tt_error_set(err, "load balance stopped after %d evaluations with W - load = %g N",
-                     bal.evaluations, root.fx);
+    /* the answer is judged by its residual, not by the bracket's width: W can
+     * jump (a lug switch, phi near 90 deg), and Brent then closes on the jump */
+    const double residual = out->contact.W - load;
+    if (!root.converged || !(fabs(residual) <= model->sinkage_tol * load)) {
+        tt_error_set(err, "load balance stopped after %d evaluations at z0 = %.9g m with W - load = "
+                          "%.6g N (%.3g of the load; tolerance %.3g)",
+                     bal.evaluations, root.x, residual, residual / load, model->sinkage_tol);
         return TT_NOT_CONVERGED;
     }
-    return out->contact.converged ? TT_OK : TT_NOT_CONVERGED;
+    if (!out->contact.converged) {
+        tt_error_set(err, "the pneumatic iteration did not converge at the load-balanced sinkage");
+        return TT_NOT_CONVERGED;
+    }
+    return TT_OK;
 }

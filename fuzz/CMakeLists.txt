@@ -8,3 +8,9 @@ foreach(name config torque_series number)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_target.sh $<TARGET_FILE:fuzz_${name}> ${name}
             ${TT_FUZZ_SECONDS} ${PROJECT_SOURCE_DIR})
 endforeach()
+add_executable(fuzz_cli_args fuzz_cli_args.c $<TARGET_OBJECTS:tt_cli_objects>)
+target_link_libraries(fuzz_cli_args PRIVATE tt_cli_objects terratyre_static m)
+target_link_options(fuzz_cli_args PRIVATE -fsanitize=fuzzer)
+add_test(NAME fuzz_cli_args
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_target.sh $<TARGET_FILE:fuzz_cli_args> cli_args
+          ${TT_FUZZ_SECONDS} ${PROJECT_SOURCE_DIR})

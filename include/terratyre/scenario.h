@@ -47,6 +47,7 @@ typedef struct tt_scenario {
 } tt_scenario;
 
 tt_status tt_scenario_default(tt_scenario *sc, tt_error *err);
+/* Every loader leaves sc safe to pass to tt_scenario_free, even on failure. */
 tt_status tt_scenario_load(const char *path, tt_scenario *sc, tt_error *err);
 
 /* A scenario from text; name labels it in messages.  A [torque] file is

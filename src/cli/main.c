@@ -21,26 +21,6 @@ static const char usage[] =
     "exit status: 0 ok, 1 the model could not answer (immobilised, not converged),\n"
     "             2 usage or input error\n";
 
-int cli_dispatch(int argc, char **argv, int dry_run)
-{
-    static const struct {
-        const char *name;
-        int (*run)(int, char **, int);
-    } commands[] = {{"terrains", cmd_terrains},
-                    {"contact", cmd_contact},
-                    {"sinkage", cmd_sinkage},
-                    {"sweep", cmd_sweep},
-                    {"distribution", cmd_distribution},
-                    {"simulate", cmd_simulate}};
-    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; ++i)
-        if (strcmp(argv[0], commands[i].name) == 0)
-            return commands[i].run(argc - 1, argv + 1, dry_run);
-    cli_error("unknown command '%s' (commands: terrains, contact, sinkage, sweep, distribution, simulate)",
-              argv[0]);
-    return EXIT_USAGE;
-}
-
-#ifndef TT_CLI_NO_MAIN
 int main(int argc, char **argv)
 {
     int rc;
@@ -61,4 +41,3 @@ int main(int argc, char **argv)
     }
     return rc;
 }
-#endif

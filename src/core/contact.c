@@ -630,6 +630,13 @@ tt_status tt_contact_distribution(const tt_terrain *soil, const tt_tyre *tyre,
         x->shear = pt.tau;
         x->lug_pressure = pt.p_lug;
         x->lug_shear = pt.tau_lug;
+        const double values[] = {x->radius, x->depth, x->pressure, x->shear, x->lug_pressure, x->lug_shear};
+        for (size_t k = 0; k < sizeof values / sizeof values[0]; ++k)
+            if (!isfinite(values[k])) {
+                tt_error_set(err, "the stress at theta = %.6g deg is not finite (the terrain's values "
+                                  "give pressures beyond double precision)", theta * 180.0 / M_PI);
+                return TT_ERR_NONFINITE;
+            }
     }
     *out = c;
     return st;

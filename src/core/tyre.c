@@ -13,7 +13,9 @@ static const tt_param_info params[] = {
      "fraction a of the contact under lug tips", NULL, 0},
     {"lug_friction", "-", FIELD(lug_friction), 0.0, 10.0, 0,
      "rubber-soil friction coefficient mu", NULL, 0},
-    {"stiffness", "N/m", FIELD(stiffness), 0.0, INFINITY, TT_PARAM_LO_OPEN,
+    /* below 1 kN/m a tyre could not carry even a rover wheel's load within
+     * its radius; above 1e20 N/m it is rigid to double precision */
+    {"stiffness", "N/m", FIELD(stiffness), 1e3, 1e20, 0,
      "vertical tyre stiffness k_t (pneumatic stage)", NULL, 0},
 };
 

@@ -256,11 +256,15 @@ fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fm
 {
     (void)toleranceDefined;
     (void)tolerance;
-    (void)stopTimeDefined;
-    (void)stopTime;
     fmu_instance *inst = as_instance(c);
     if (!inst || inst->phase != FMU_INSTANTIATED)
         return fmi2Error;
+    if (!isfinite(startTime) || (stopTimeDefined && !(isfinite(stopTime) && stopTime >= startTime))) {
+        fmu_log(inst, fmi2Error, CATEGORY_ERROR,
+                "fmi2SetupExperiment: start time %g s and stop time %g s must be finite, start <= stop",
+                startTime, stopTimeDefined ? stopTime : startTime);
+        return fmi2Error;
+    }
     inst->time = startTime;
     return fmi2OK;
 }
@@ -600,6 +604,14 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2R
     if (!(communicationStepSize > 0.0) || !isfinite(communicationStepSize) || !isfinite(currentCommunicationPoint)) {
         fmu_log(inst, fmi2Error, CATEGORY_ERROR, "communication step %g s at t = %g s is not a positive time",
                 communicationStepSize, currentCommunicationPoint);
+        return fmi2Error;
+    }
+    /* FMI 2.0: each step starts where the last one ended */
+    const double slack = 1e-9 * fmax(1.0, fabs(inst->time));
+    if (fabs(currentCommunicationPoint - inst->time) > slack) {
+        fmu_log(inst, fmi2Error, CATEGORY_ERROR,
+                "communication point t = %.17g s is not the current time %.17g s (steps must follow "
+                "each other without gaps or going back)", currentCommunicationPoint, inst->time);
         return fmi2Error;
     }
     const fmi2Status st = inst->model->step(inst, currentCommunicationPoint, communicationStepSize);

@@ -106,16 +106,27 @@ static fmi2Status initialize(fmu_instance *inst)
     return outputs(inst);
 }
 
+/* sub-steps of one fmi2DoStep: a bound, so an absurd step fails at once */
+#define MAX_SUBSTEPS 1e7
+
 static fmi2Status step(fmu_instance *inst, double t, double h)
 {
     inst->qc.torque.value = inst->real[TORQUE_IN];
     /* equal sub-steps no longer than `step`; time as t + j dt (no drift) */
-    const long n = (long)ceil(h / inst->real[STEP] - 1e-9);
+    const double steps = fmax(1.0, ceil(h / inst->real[STEP] - 1e-9));
+    if (steps > MAX_SUBSTEPS) {
+        fmu_log(inst, fmi2Error, "logStatusError",
+                "a communication step of %g s needs %.3g RK4 sub-steps of %g s; at most %.0f per step",
+                h, steps, inst->real[STEP], MAX_SUBSTEPS);
+        return fmi2Error;
+    }
+    const long n = (long)steps;
     const double dt = h / (double)n;
     tt_error err;
     for (long j = 1; j <= n; ++j) {
         const tt_status st = tt_qc_step(&inst->qc, &inst->qstate, dt, &err);
-        inst->qstate.t = t + (double)j * dt;
+        if (st >= 0)
+            inst->qstate.t = t + (double)j * dt;
         if (st == TT_IMMOBILISED) {
             inst->terminated = 1;
             fmu_log(inst, fmi2Discard, "logEvents", "%s", err.message);

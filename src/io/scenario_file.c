@@ -343,6 +343,7 @@ static tt_status parse_sections(tt_config *config, tt_scenario *sc, const char *
 tt_status tt_scenario_parse(const char *text, const char *name, const char *base_dir,
                             tt_scenario *sc, tt_error *err)
 {
+    memset(sc, 0, sizeof *sc); /* freeable whatever happens */
     tt_scenario base;
     const tt_status st = tt_scenario_default(&base, err);
     return st == TT_OK ? tt_scenario_parse_over(&base, text, name, base_dir, sc, err) : st;
@@ -380,6 +381,7 @@ tt_status tt_scenario_parse_over(const tt_scenario *base, const char *text, cons
 
 tt_status tt_scenario_load(const char *path, tt_scenario *sc, tt_error *err)
 {
+    memset(sc, 0, sizeof *sc); /* freeable whatever happens */
     char dir[4096];
     tt_status st = directory_of(path, dir, sizeof dir, err);
     char *text = NULL;

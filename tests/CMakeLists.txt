@@ -1,12 +1,18 @@
 find_library(CMOCKA_LIBRARY cmocka REQUIRED)
 find_path(CMOCKA_INCLUDE_DIR cmocka.h REQUIRED)
 
-foreach(name test_terrain_library test_contact test_sinkage test_quarter_car)
+foreach(name test_terrain_library test_contact test_sinkage test_quarter_car test_hostile_input)
   add_executable(${name} ${name}.c)
   target_include_directories(${name} PRIVATE ${CMOCKA_INCLUDE_DIR})
   target_link_libraries(${name} PRIVATE terratyre_static ${CMOCKA_LIBRARY} m)
   add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
+
+# every public header after <signal.h> in gnu mode (a build failure is the test)
+add_executable(headers_after_signal headers_after_signal.c)
+set_target_properties(headers_after_signal PROPERTIES C_EXTENSIONS ON)
+target_link_libraries(headers_after_signal PRIVATE terratyre_static)
+add_test(NAME headers_after_signal COMMAND headers_after_signal)
 
 # Independent reference: SciPy through Debian's system python3
 add_test(NAME scipy_reference
@@ -19,6 +25,8 @@ add_test(NAME scipy_quarter_car
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scipy_quarter_car.py $<TARGET_FILE:terratyre_cli>)
 add_test(NAME examples
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples.sh $<TARGET_FILE:terratyre_cli> ${PROJECT_SOURCE_DIR}/examples)
+add_test(NAME hostile_input
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile_input.sh $<TARGET_FILE:terratyre_cli>)
 add_test(NAME plots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plots.sh $<TARGET_FILE:terratyre_cli>)
 
 # FMUs: unzip, check exports, import with the harness (also under valgrind in plain builds)

@@ -396,6 +396,8 @@ static void tyre_checks(const api *f, const description *d)
     f->FreeInstance(h);
 }
 
+static void bad_times(const api *f, const description *d);
+
 static void bad_parameters(const api *f, const description *d)
 {
     host_log log = {0};
@@ -417,6 +419,32 @@ static void bad_parameters(const api *f, const description *d)
     const fmi2CallbackFunctions cb = {logger, calloc, free, NULL, &log};
     CHECK(f->Instantiate("wrong guid", fmi2CoSimulation, "{not-this-one}", "", &cb, 0, 1) == NULL, "wrong GUID");
     CHECK(f->Instantiate("wrong type", fmi2ModelExchange, d->guid, "", &cb, 0, 1) == NULL, "Model Exchange refused");
+    f->FreeInstance(c);
+    bad_times(f, d);
+}
+
+/* the time contract: finite start and stop, steps that follow each other,
+ * and a step too long to sub-step refused instead of silently skipped */
+static void bad_times(const api *f, const description *d)
+{
+    host_log log = {0};
+    fmi2Component c = instantiate(f, d, "times", &log);
+    CHECK(f->SetupExperiment(c, fmi2False, 0, NAN, fmi2False, 0) == fmi2Error, "NaN start time refused");
+    CHECK(strstr(log.last, "must be finite") != NULL, "logged: %s", log.last);
+    CHECK(f->SetupExperiment(c, fmi2False, 0, 1.0, fmi2True, 0.5) == fmi2Error, "stop before start refused");
+    initialise(f, c, &log);
+    CHECK(f->DoStep(c, 0.0, 0.01, fmi2True) == fmi2OK, "a first step: %s", log.last);
+    CHECK(f->DoStep(c, 0.0, 0.01, fmi2True) == fmi2Error, "a step that goes back refused");
+    CHECK(strstr(log.last, "is not the current time") != NULL, "logged: %s", log.last);
+    f->FreeInstance(c);
+    if (strcmp(d->identifier, "terratyre_quarter_car") != 0)
+        return;
+    c = instantiate(f, d, "huge step", &log);
+    initialise(f, c, &log);
+    const double v0 = get_real(f, c, d, "v");
+    CHECK(f->DoStep(c, 0.0, 1e20, fmi2True) == fmi2Error, "a 1e20 s step refused");
+    CHECK(strstr(log.last, "sub-steps") != NULL && get_real(f, c, d, "v") == v0, "logged, state kept: %s",
+          log.last);
     f->FreeInstance(c);
 }
 

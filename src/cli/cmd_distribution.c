@@ -117,6 +117,11 @@ int cmd_distribution(int argc, char **argv, int dry_run)
         rc = EXIT_USAGE;
         goto done;
     }
+    for (int t = 0; t < c.terrain_count && (o.plot || o.profile_plot); ++t)
+        if (plot_check_name(c.terrains[t].name) != 0) {
+            rc = EXIT_USAGE;
+            goto done;
+        }
     if (dry_run)
         goto done;
     samples = malloc(n * sizeof *samples);
@@ -165,7 +170,8 @@ int cmd_distribution(int argc, char **argv, int dry_run)
             {
                 distribution_series *ds = &series[nseries++];
                 *ds = (distribution_series){c.terrains[t].name, slip, z0, res.W, res.theta_f,
-                                            res.theta_r, res.theta_m, res.r_star, 0.0};
+                                            res.theta_r, res.theta_m, res.r_star, 0.0,
+                                            (long)(nseries - 1) * (long)n, (long)n};
                 for (size_t i = 0; i < n; ++i)
                     ds->p_max = fmax(ds->p_max, fmax(samples[i].pressure, fabs(samples[i].shear)));
             }

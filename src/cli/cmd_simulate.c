@@ -282,8 +282,8 @@ int cmd_simulate(int argc, char **argv, int dry_run)
     memset(&size_check, 0, sizeof size_check);
     size_check.command = "simulate";
     size_check.allow_large = ro.allow_large;
-    if (cli_check_work(&size_check, rows_wanted, "CSV rows") != 0 ||
-        cli_check_work(&size_check, steps_wanted, "RK4 steps") != 0 ||
+    if (cli_check_work(&size_check, steps_wanted, "RK4 steps") != 0 ||
+        cli_check_work(&size_check, rows_wanted, "CSV rows") != 0 ||
         (rows_wanted > 1e12 && (cli_error("simulate: %.3g CSV rows cannot be run", rows_wanted), 1))) {
         tt_scenario_free(&sc);
         return EXIT_USAGE;
@@ -292,7 +292,7 @@ int cmd_simulate(int argc, char **argv, int dry_run)
     tt_scenario_quarter_car(&sc, &qc);
     plot_request plot;
     if (plot_path) {
-        if (plot_prepare(&plot, plot_path, output) != 0) {
+        if (plot_prepare(&plot, plot_path, output) != 0 || plot_check_name(sc.terrain.name) != 0) {
             tt_scenario_free(&sc);
             return EXIT_USAGE;
         }

@@ -136,6 +136,11 @@ int cmd_sweep(int argc, char **argv, int dry_run)
             goto done;
         }
         c->output = plot.csv_path;
+        for (int t = 0; t < c->terrain_count; ++t)
+            if (plot_check_name(c->terrains[t].name) != 0) {
+                rc = EXIT_USAGE;
+                goto done;
+            }
     }
     const double rows = (double)c->terrain_count * c->model_count * o->value_count * o->slip_count;
     if (cli_check_work(c, rows, "result rows") != 0) {
@@ -198,7 +203,7 @@ int cmd_sweep(int argc, char **argv, int dry_run)
         rc = ok ? EXIT_USAGE : EXIT_MODEL;
     if (rc == EXIT_OK && o->plot) {
         FILE *script = plot_begin(&plot, "terratyre sweep");
-        const sweep_plot sp = {c, o->by_sinkage, o->values, o->value_count};
+        const sweep_plot sp = {c, o->by_sinkage, o->values, o->value_count, o->slip_count};
         if (script)
             plot_sweep_script(script, &sp);
         if (!script || plot_finish(&plot, script) != 0)

@@ -67,6 +67,15 @@ int plot_prepare(plot_request *req, const char *plot_path, const char *csv_outpu
     return 0;
 }
 
+int plot_check_name(const char *terrain)
+{
+    if (!strchr(terrain, '"'))
+        return 0;
+    cli_error("--plot: terrain \"%s\" has a double quote in its name, which gnuplot cannot read "
+              "back from the CSV; rename it, or leave out --plot (the CSV itself is fine)", terrain);
+    return -1;
+}
+
 FILE *plot_begin(plot_request *req, const char *made_by)
 {
     if (cli_output_open(&req->script, req->script_path) != 0)

@@ -21,6 +21,10 @@ typedef struct plot_request {
  * control characters.  Prints the reason and returns -1 on error. */
 int plot_prepare(plot_request *req, const char *plot_path, const char *csv_output);
 
+/* gnuplot cannot read a CSV field holding a doubled quote (RFC 4180's
+ * escape): refuses, with the reason, to draw such a terrain's data. */
+int plot_check_name(const char *terrain);
+
 /* Opens the script (complete or absent, as every output) and writes its
  * preamble (terminal, output, CSV reading). */
 FILE *plot_begin(plot_request *req, const char *made_by);
@@ -35,6 +39,7 @@ typedef struct sweep_plot {
     int by_sinkage;
     const double *values;
     int value_count;
+    int slip_count; /* rows per series, in the CSV's order: terrain, stage, value */
 } sweep_plot;
 void plot_sweep_script(FILE *f, const sweep_plot *p);
 
@@ -42,6 +47,7 @@ typedef struct distribution_series {
     const char *terrain;
     double slip, z0, W, theta_f, theta_r, theta_m, r_star; /* angles [rad] */
     double p_max;                                          /* [Pa] */
+    long first_row, row_count;                             /* its rows in the CSV */
 } distribution_series;
 void plot_distribution_script(FILE *f, const cli *c, const distribution_series *s, int count);
 void plot_profile_script(FILE *f, const cli *c, const distribution_series *s);

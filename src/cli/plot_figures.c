@@ -55,13 +55,11 @@ void plot_sweep_script(FILE *f, const sweep_plot *p)
                 for (int v = 0; v < p->value_count; ++v, ++series) {
                     if (series)
                         fprintf(f, ", \\\n     ");
-                    fprintf(f, "data using (column('slip')):(strcol('terrain') eq ");
-                    escape_gnuplot(f, c->terrains[t].name);
-                    fprintf(f, " && strcol('stage') eq '%s' && abs(column('%s') - %.10g) <= 1e-9 * %.10g"
-                               " && strcol('status') eq 'ok' ? column('%s') : NaN)"
-                               " with lines lw 2 lc %d dt %d title ",
-                            c->model_labels[m], p->by_sinkage ? "z0_m" : "load_N", p->values[v],
-                            p->values[v], column, 1 + series % 8, 1 + m % 5);
+                    /* the series' rows by position: names never take part in selection */
+                    fprintf(f, "data every ::%ld::%ld using (column('slip')):(strcol('status') eq 'ok' ? "
+                               "column('%s') : NaN) with lines lw 2 lc %d dt %d title ",
+                            (long)series * p->slip_count, (long)(series + 1) * p->slip_count - 1, column,
+                            1 + series % 8, 1 + m % 5);
                     escape_gnuplot(f, c->terrains[t].name);
                     fprintf(f, " . ', %s, %s %g %s'", describe_stage(c->model_labels[m]),
                             p->by_sinkage ? "z_0 =" : "W =", p->values[v], p->by_sinkage ? "m" : "N");
@@ -70,12 +68,10 @@ void plot_sweep_script(FILE *f, const sweep_plot *p)
     }
 }
 
-/* the rows of one terrain and slip in the distribution CSV */
-static void write_selection(FILE *f, const char *terrain, double slip)
+/* the rows of one series in the distribution CSV, by position */
+static void write_rows(FILE *f, const distribution_series *s)
 {
-    fputs("strcol('terrain') eq ", f);
-    escape_gnuplot(f, terrain);
-    fprintf(f, " && abs(column('slip') - %.10g) < 1e-9", slip);
+    fprintf(f, "data every ::%ld::%ld using ", s->first_row, s->first_row + s->row_count - 1);
 }
 
 /* one polar panel: the wheel, the loaded rim, p and tau drawn outward */
@@ -146,9 +142,8 @@ static void polar_panel(FILE *f, const cli *c, const distribution_series *s, int
             fprintf(f, ", \\\n     ");
         const char *const columns[3] = {"column('pressure_Pa')", "column('shear_Pa')", "0"};
         for (int part = 0; part < 3; ++part) {
-            fputs("data using (", f);
-            write_selection(f, terrain, s[i].slip);
-            fprintf(f, " ? px(column('theta_deg'), column('radius_m'), %s) : NaN):"
+            write_rows(f, &s[i]);
+            fprintf(f, "(px(column('theta_deg'), column('radius_m'), %s)):"
                        "(py(column('theta_deg'), column('radius_m'), %s)) ",
                     columns[part], columns[part]);
             if (part == 0)
@@ -210,9 +205,9 @@ void plot_profile_script(FILE *f, const cli *c, const distribution_series *s)
     fprintf(f, "set arrow from %g,%g to %g,%g nohead dt 3 lc rgb '#777777'\n", xx, yx, xe, ye);
     fprintf(f, "r = %.10g\n", r);
     fprintf(f, "plot (abs(x) < r ? -sqrt(r * r - x * x) : NaN) with lines lw 2 dt 2 lc rgb '#555555' title 'rigid circle r', \\\n");
-    fputs("     data using (", f);
-    write_selection(f, s->terrain, s->slip);
-    fputs(" ? column('radius_m') * sin(column('theta_deg') * pi / 180) : NaN):"
+    fputs("     ", f);
+    write_rows(f, s);
+    fputs("(column('radius_m') * sin(column('theta_deg') * pi / 180)):"
           "(-column('radius_m') * cos(column('theta_deg') * pi / 180)) with lines lw 3 lc rgb '#c0392b' "
           "title 'loaded profile (substitute circle)', \\\n", f);
     fprintf(f, "     '+' using (%g):(%g) with points pt 7 ps 1.5 lc rgb 'black' notitle, "

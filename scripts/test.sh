@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The whole test suite: a gcc Release build, then a clang build under
-# AddressSanitizer + UndefinedBehaviorSanitizer, each running every test.
+# AddressSanitizer + UndefinedBehaviorSanitizer, each running every test,
+# then every fuzz target: its corpus replayed and 30 s of fuzzing each
+# (scripts/fuzz.sh runs them longer).
 set -eu
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -17,3 +19,9 @@ cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILE
 cmake --build build-sanitize -j"$jobs"
 (cd build-sanitize && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j"$jobs")
+
+echo "== clang, libFuzzer targets under ASan + UBSan"
+cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DTT_SANITIZE=ON \
+    -DTT_FUZZ=ON -DTT_FUZZ_SECONDS=30 -DTT_BUILD_TESTS=ON >/dev/null
+cmake --build build-fuzz -j"$jobs" --target fuzz_config fuzz_torque_series fuzz_number fuzz_cli_args
+(cd build-fuzz && ctest -R '^fuzz_' --output-on-failure -j"$jobs")

@@ -26,6 +26,7 @@ static const char usage[] =
     "  --points N            samples per distribution, 2..10001\n"
     "\n" CLI_TERRAIN_HELP CLI_MODEL_HELP
     "  -o FILE               write to FILE (complete or not at all; default stdout)\n"
+    "  --allow-large         run more than 1e6 rows (sweep) or samples (distribution)\n"
     "  --plot FIG            draw the stresses around the wheel to FIG (.png/.svg/.pdf):\n"
     "                        one polar panel per terrain, the slips overlaid, entry, exit\n"
     "                        and maximum-stress angles marked (data to -o FILE or FIG.csv)\n"

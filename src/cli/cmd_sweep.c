@@ -29,6 +29,7 @@ static const char usage[] =
     "  --stage S,...         several stages overlay: e.g. front,return (Figures 2, 3)\n"
     "\n" CLI_TERRAIN_HELP CLI_MODEL_HELP
     "  -o FILE               write to FILE (complete or not at all; default stdout)\n"
+    "  --allow-large         run more than 1e6 rows (sweep) or samples (distribution)\n"
     "  --plot FIG            also draw the sweep to FIG (.png, .svg or .pdf) with gnuplot:\n"
     "                        left W (or z0), right DP against slip; the data goes to -o FILE\n"
     "                        or FIG.csv, the gnuplot script to FIG.gp\n";

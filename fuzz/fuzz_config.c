@@ -21,13 +21,8 @@ int LLVMFuzzerTestOneInput(const unsigned char *data, size_t size)
                 abort();
         tt_terrain_library_free(&lib);
     }
-    static tt_scenario base; /* the built-in default, parsed once (speed) */
-    static int have_base;
-    if (!have_base && tt_scenario_default(&base, &err) != TT_OK)
-        abort();
-    have_base = 1;
     tt_scenario sc;
-    if (tt_scenario_parse_over(&base, text, "fuzz.toml", NULL, &sc, &err) == TT_OK) {
+    if (tt_scenario_parse_over(fuzz_default_scenario(), text, "fuzz.toml", NULL, &sc, &err) == TT_OK) {
         if (tt_scenario_validate(&sc, &err) != TT_OK)
             abort();
         tt_scenario_free(&sc);

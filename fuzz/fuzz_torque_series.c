@@ -13,12 +13,7 @@ int LLVMFuzzerTestOneInput(const unsigned char *data, size_t size)
     if (!text)
         return 0;
     tt_error err;
-    static tt_scenario base; /* the built-in default, parsed once (speed) */
-    static int have_base;
-    if (!have_base && tt_scenario_default(&base, &err) != TT_OK)
-        abort();
-    have_base = 1;
-    tt_scenario sc = base;
+    tt_scenario sc = *fuzz_default_scenario();
     if (tt_scenario_parse_series(&sc, text, "fuzz.csv", &err) == TT_OK) {
         if (sc.torque.count == 0)
             abort();

@@ -137,6 +137,24 @@ static void divergence_is_not_immobilisation(void **state)
     assert_int_equal(s.unstable_steps, 0);
 }
 
+/* the adaptive integrator's step count is not known up front: a budget */
+static void adaptive_run_has_an_evaluation_budget(void **state)
+{
+    (void)state;
+    tt_scenario sc;
+    tt_error err;
+    assert_int_equal(tt_scenario_default(&sc, &err), TT_OK);
+    tt_quarter_car qc;
+    tt_scenario_quarter_car(&sc, &qc);
+    tt_qc_state s;
+    tt_qc_init(&s, sc.speed0, sc.omega0);
+    s.evaluation_limit = 1000;
+    double h = 1e-3;
+    assert_int_equal(tt_qc_advance(&qc, &s, 1e6, 1e-14, 1e-16, &h, &err), TT_NOT_CONVERGED);
+    assert_non_null(strstr(err.message, "limit of 1000 force evaluations"));
+    assert_true(s.evaluations >= 1000 && s.evaluations < 1010 && s.t < 1.0);
+}
+
 static void absurd_tyre_stiffness_refused(void **state)
 {
     (void)state;
@@ -158,6 +176,7 @@ int main(void)
         cmocka_unit_test(scenario_text_and_series),
         cmocka_unit_test(load_balance_judged_by_its_residual),
         cmocka_unit_test(divergence_is_not_immobilisation),
+        cmocka_unit_test(adaptive_run_has_an_evaluation_budget),
         cmocka_unit_test(absurd_tyre_stiffness_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -104,6 +104,7 @@ typedef struct tt_qc_state {
     double y[TT_QC_STATES];
     double r_star;            /* warm start of the pneumatic iteration [m] */
     long evaluations;         /* force evaluations so far */
+    long evaluation_limit;    /* tt_qc_advance stops at this many (0: no limit) */
     long unstable_steps;      /* RK4 steps whose h*lambda passed the stability limit */
     long last_over_step;      /* latest step with h*lambda above the limit (from 1; 0 none) */
     long steps;               /* RK4 steps so far */
@@ -153,7 +154,8 @@ tt_status tt_qc_step(const tt_quarter_car *qc, tt_qc_state *state, double dt, tt
 
 /* Advances to t_end with the adaptive Dormand-Prince 5(4) method under
  * relative and absolute tolerances; *h is the step size to try and is
- * updated.  Statuses as tt_qc_step. */
+ * updated.  Statuses as tt_qc_step, and TT_NOT_CONVERGED (the state valid
+ * at its own time, before t_end) when state->evaluation_limit is reached. */
 tt_status tt_qc_advance(const tt_quarter_car *qc, tt_qc_state *state, double t_end, double rtol,
                         double atol, double *h, tt_error *err);
 

@@ -31,7 +31,8 @@ static const char usage[] =
     "  --mode NAME           coupled | vertical (the vertical loop alone) |\n"
     "                        horizontal (F_x = horizontal_gain * slip, fixed sinkage)\n"
     "  -o FILE               write to FILE (complete or not at all; default stdout)\n"
-    "  --allow-large         run more than 1e6 RK4 steps or CSV rows\n"
+    "  --allow-large         run more than 1e6 RK4 steps or CSV rows, or more than 4e6\n"
+    "                        force evaluations of the adaptive integrator\n"
     "  --plot FIG            draw the time histories to FIG (.png/.svg/.pdf) with gnuplot:\n"
     "                        speeds, sinkages, slip, forces and torques on shared time axes\n"
     "                        (data to -o FILE or FIG.csv, script to FIG.gp)\n"
@@ -262,6 +263,7 @@ static void write_row(FILE *f, const tt_qc_state *s, const tt_qc_output *o)
 static const char *ending(tt_status st)
 {
     return st == TT_OK ? "end time reached" : st == TT_IMMOBILISED ? "immobilised"
+           : st == TT_NOT_CONVERGED ? "stopped at the evaluation limit (--allow-large lifts it)"
            : st == TT_ERR_DIVERGED ? "diverged (numerical)" : "non-finite state";
 }
 
@@ -306,6 +308,8 @@ int cmd_simulate(int argc, char **argv, int dry_run)
     write_header(out.f, &sc);
     tt_qc_state state, last_good;
     tt_qc_init(&state, sc.speed0, sc.omega0);
+    if (!ro.allow_large) /* the adaptive step count is not known up front: a budget */
+        state.evaluation_limit = 4 * CLI_MAX_WORK;
     last_good = state;
     tt_qc_output o;
     tt_error err;
@@ -330,7 +334,7 @@ int cmd_simulate(int argc, char **argv, int dry_run)
                     state.t = j == sub ? t_row : t_prev + j * dt; /* t0 + n h: no drift */
             }
         }
-        if (st == TT_OK || st == TT_IMMOBILISED) {
+        if (st == TT_OK || st == TT_IMMOBILISED || st == TT_NOT_CONVERGED) {
             tt_status so = tt_qc_output_at(&qc, &state, &o, st == TT_OK ? &err : NULL);
             if (so == TT_OK)
                 write_row(out.f, &state, &o);
@@ -343,7 +347,7 @@ int cmd_simulate(int argc, char **argv, int dry_run)
     const char *status = ending(st);
     if (st == TT_OK)
         fprintf(out.f, "# status: end time reached at t = %g s\n", state.t);
-    else if (st == TT_IMMOBILISED)
+    else if (st == TT_IMMOBILISED || st == TT_NOT_CONVERGED)
         fprintf(out.f, "# status: %s\n", err.message);
     else
         fprintf(out.f, "# status: error: %s; last good state at t = %g s is the last row\n", err.message,

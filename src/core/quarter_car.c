@@ -405,6 +405,11 @@ tt_status tt_qc_advance(const tt_quarter_car *qc, tt_qc_state *state, double t_e
     if (st != TT_OK)
         return st;
     while (state->t < t_end) {
+        if (state->evaluation_limit > 0 && state->evaluations >= state->evaluation_limit) {
+            tt_error_set(err, "the run reached its limit of %ld force evaluations at t = %g s",
+                         state->evaluation_limit, state->t);
+            return TT_NOT_CONVERGED;
+        }
         const double remaining = t_end - state->t;
         const int last = *h >= remaining;
         const double step = last ? remaining : *h;

@@ -1,0 +1,75 @@
+"""Golden outputs: the CSV of the README's commands and of examples/*.toml
+agree with the files in tests/golden/ (written by the main of 2026-12-14,
+after issue 8, before the design refactor) to 1e-12 relative, text fields
+identical.  A change meant to alter results regenerates them with --write
+and says so in its note.
+
+Usage: golden_outputs.py TERRATYRE [--write]
+"""
+import os
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+GOLDEN = os.path.join(HERE, "golden")
+RUNS = {
+    "readme_simulate": ["simulate"],
+    "readme_sweep": ["sweep", "--terrain", "LETE sand"],
+    "readme_rubicon": ["sweep", "--terrain", "Rubicon sandy loam"],
+}
+for name in sorted(os.listdir(os.path.join(ROOT, "examples"))):
+    if name.endswith(".toml"):
+        RUNS["example_" + name[:-5]] = ["simulate", os.path.join(ROOT, "examples", name)]
+
+
+def rows(text):
+    """Data rows and the status line (other comments name versions and paths)."""
+    return [l for l in text.splitlines() if not l.startswith("#") or l.startswith("# status:")]
+
+
+def compare(want, got, tol=1e-12):
+    if len(want) != len(got):
+        return f"{len(got)} rows, golden {len(want)}"
+    for n, (a, b) in enumerate(zip(want, got)):
+        fa, fb = a.split(","), b.split(",")
+        if len(fa) != len(fb):
+            return f"row {n}: {len(fb)} fields, golden {len(fa)}"
+        for x, y in zip(fa, fb):
+            try:
+                fx, fy = float(x), float(y)
+            except ValueError:
+                if x != y:
+                    return f"row {n}: text '{y}', golden '{x}'"
+                continue
+            if abs(fx - fy) > tol * max(abs(fx), abs(fy)):
+                return f"row {n}: {fy!r} against golden {fx!r}"
+    return None
+
+
+def main():
+    tt, write = sys.argv[1], "--write" in sys.argv
+    passed = failed = 0
+    with tempfile.TemporaryDirectory() as tmp:
+        for name, args in RUNS.items():
+            out = os.path.join(tmp, name + ".csv")
+            subprocess.run([tt] + args + ["-o", out], check=False, capture_output=True)
+            got = rows(open(out).read())
+            path = os.path.join(GOLDEN, name + ".csv")
+            if write:
+                open(path, "w").write("\n".join(got) + "\n")
+                continue
+            why = compare(rows(open(path).read()), got)
+            if why:
+                failed += 1
+                print(f"FAIL {name}: {why}")
+            else:
+                passed += 1
+    if not write:
+        print(f"golden outputs: {passed} passed, {failed} failed")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -14,7 +14,7 @@ option(TT_FUZZ "Build the libFuzzer targets and run them in the tests (clang, wi
 
 include(GNUInstallDirs)
 
-add_compile_options(-Wall -Wextra -Werror -Wshadow -Wstrict-prototypes)
+add_compile_options(-Wall -Wextra -Werror -Wshadow $<$<COMPILE_LANGUAGE:C>:-Wstrict-prototypes>)
 if(TT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
@@ -37,7 +37,10 @@ add_custom_command(
 set(TT_CORE_SOURCES
   src/core/status.c src/core/error.c src/core/param.c src/core/terrain.c src/core/tyre.c
   src/core/model.c src/core/roots.c src/core/contact.c src/core/pneumatic.c src/core/sinkage.c src/core/quarter_car.c
-  ${CMAKE_CURRENT_BINARY_DIR}/gauss_table.c)
+  src/core/version.c ${CMAKE_CURRENT_BINARY_DIR}/gauss_table.c)
+
+# terratyre/version.h from project(VERSION)
+configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/terratyre/version.h @ONLY)
 
 # The built-in terrain library, compiled in so the tool works with no files
 set(TT_EMBEDDED_TERRAINS ${CMAKE_CURRENT_BINARY_DIR}/embedded_terrains.c)
@@ -52,11 +55,20 @@ add_custom_command(
 set(TT_IO_SOURCES src/io/config_file.c src/io/terrain_library.c src/io/scenario_file.c ${TT_EMBEDDED_TERRAINS})
 
 # The library: core + io, as one object set for the shared and static builds
+# (hidden visibility: the shared library exports only what TT_API marks)
 add_library(tt_objects OBJECT ${TT_CORE_SOURCES} ${TT_IO_SOURCES})
-set_target_properties(tt_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(tt_objects PROPERTIES POSITION_INDEPENDENT_CODE ON C_VISIBILITY_PRESET hidden)
 target_include_directories(tt_objects PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/core ${CMAKE_CURRENT_SOURCE_DIR}/src/io)
+
+# The core alone, linked with nothing but libm: the build checks that the
+# core needs nothing else (tests/core_alone.c links against it)
+add_library(terratyre_core STATIC ${TT_CORE_SOURCES})
+target_include_directories(terratyre_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  ${CMAKE_CURRENT_BINARY_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/core)
+target_link_libraries(terratyre_core PUBLIC m)
 
 add_library(terratyre SHARED $<TARGET_OBJECTS:tt_objects>)
 add_library(terratyre_static STATIC $<TARGET_OBJECTS:tt_objects>)
@@ -64,7 +76,8 @@ set_target_properties(terratyre PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 
 set_target_properties(terratyre_static PROPERTIES OUTPUT_NAME terratyre)
 foreach(lib terratyre terratyre_static)
   target_include_directories(${lib} PUBLIC
-    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${lib} PUBLIC m)
 endforeach()
 
@@ -82,6 +95,8 @@ endif()
 
 # Installation: headers, libraries, pkg-config and CMake package config
 install(DIRECTORY include/terratyre DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/terratyre/version.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/terratyre)
 install(TARGETS terratyre terratyre_static EXPORT terratyreTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -14,6 +14,8 @@
 #ifndef TERRATYRE_CONFIG_FILE_H
 #define TERRATYRE_CONFIG_FILE_H
 
+#include "terratyre/export.h"
+
 #include <stddef.h>
 
 #include "terratyre/status.h"
@@ -54,25 +56,25 @@ typedef struct tt_config {
 } tt_config;
 
 /* Parses text (NUL-terminated).  path names it in messages. */
-tt_status tt_config_parse(const char *text, const char *path, tt_config *out, tt_error *err);
+TT_API tt_status tt_config_parse(const char *text, const char *path, tt_config *out, tt_error *err);
 
 /* Reads a whole text file (at most 64 MiB, no NUL bytes); free() it. */
-tt_status tt_read_text_file(const char *path, char **text, tt_error *err);
+TT_API tt_status tt_read_text_file(const char *path, char **text, tt_error *err);
 
 /* Reads and parses a file. */
-tt_status tt_config_load(const char *path, tt_config *out, tt_error *err);
+TT_API tt_status tt_config_load(const char *path, tt_config *out, tt_error *err);
 
-void tt_config_free(tt_config *config);
+TT_API void tt_config_free(tt_config *config);
 
 /* The entry for key in table, marked used; NULL if absent. */
-tt_config_entry *tt_config_take(tt_config_table *table, const char *key);
+TT_API tt_config_entry *tt_config_take(tt_config_table *table, const char *key);
 
 /* Fails on the first entry no tt_config_take asked for ("unknown key"). */
-tt_status tt_config_check_used(const tt_config *config, const tt_config_table *table,
+TT_API tt_status tt_config_check_used(const tt_config *config, const tt_config_table *table,
                                tt_error *err);
 
 /* "path:line:column: " + message, into err. */
-void tt_config_error_at(tt_error *err, const tt_config *config, int line, int column,
+TT_API void tt_config_error_at(tt_error *err, const tt_config *config, int line, int column,
                         const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 5, 6)))
@@ -81,7 +83,7 @@ void tt_config_error_at(tt_error *err, const tt_config *config, int line, int co
 
 /* Strict number from a whole string (for command-line values too):
  * returns 0 and sets *value, or -1 with a reason in why. */
-int tt_parse_number(const char *text, double *value, const char **why);
+TT_API int tt_parse_number(const char *text, double *value, const char **why);
 
 #ifdef __cplusplus
 }

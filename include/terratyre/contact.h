@@ -3,6 +3,8 @@
 #ifndef TERRATYRE_CONTACT_H
 #define TERRATYRE_CONTACT_H
 
+#include "terratyre/export.h"
+
 #include <stddef.h>
 
 #include "terratyre/model.h"
@@ -44,29 +46,29 @@ typedef struct tt_stress_sample {
 } tt_stress_sample;
 
 /* Speed ratio kappa = v/(r omega) for slip i in [-1, 1] (MODEL.md 4). */
-double tt_slip_speed_ratio(double slip);
+TT_API double tt_slip_speed_ratio(double slip);
 
 /* Forces at hub sinkage z0 [m] (0 < z0 <= sinkage_limit * r) and slip
  * [-] in [-1, 1].  On error out is untouched. */
-tt_status tt_contact_eval(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
+TT_API tt_status tt_contact_eval(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
                           double z0, double slip, tt_contact *out, tt_error *err);
 
 /* As tt_contact_eval, with a warm start for the pneumatic iteration:
  * r_star_guess [m] is a previous answer's r_star (0: none).  The result is
  * the same to the iteration's tolerance; it takes fewer passes. */
-tt_status tt_contact_eval_warm(const tt_terrain *soil, const tt_tyre *tyre,
+TT_API tt_status tt_contact_eval_warm(const tt_terrain *soil, const tt_tyre *tyre,
                                const tt_model *model, double z0, double slip,
                                double r_star_guess, tt_contact *out, tt_error *err);
 
 /* As tt_contact_eval, and samples the stresses at count equally spaced
  * angles from -theta_r to theta_f (count >= 2) on the final profile. */
-tt_status tt_contact_distribution(const tt_terrain *soil, const tt_tyre *tyre,
+TT_API tt_status tt_contact_distribution(const tt_terrain *soil, const tt_tyre *tyre,
                                   const tt_model *model, double z0, double slip, size_t count,
                                   tt_stress_sample *samples, tt_contact *out, tt_error *err);
 
 /* Tractive efficiency DP (1 - i) r / M for driving slip; 0 where it is not
  * defined (M <= 0 or i < 0). */
-double tt_tractive_efficiency(const tt_contact *contact, double slip, double radius);
+TT_API double tt_tractive_efficiency(const tt_contact *contact, double slip, double radius);
 
 #ifdef __cplusplus
 }

@@ -3,6 +3,8 @@
 #ifndef TERRATYRE_MODEL_H
 #define TERRATYRE_MODEL_H
 
+#include "terratyre/export.h"
+
 #include <stddef.h>
 
 #include "terratyre/param.h"
@@ -61,22 +63,22 @@ typedef enum tt_stage {
 #define TT_STAGE_COUNT 5
 
 /* The full model (TT_STAGE_PNEUMATIC) with default numerics. */
-tt_model tt_model_default(void);
+TT_API tt_model tt_model_default(void);
 
 /* The model of one stage with default numerics. */
-tt_model tt_model_stage(tt_stage stage);
-const char *tt_stage_name(tt_stage stage);
-int tt_stage_from_name(const char *name); /* -1 if unknown */
+TT_API tt_model tt_model_stage(tt_stage stage);
+TT_API const char *tt_stage_name(tt_stage stage);
+TT_API int tt_stage_from_name(const char *name); /* -1 if unknown */
 
-const char *tt_pressure_distribution_name(tt_pressure_distribution d);
-const char *tt_exit_angle_name(tt_exit_angle e);
-const char *tt_theta_m_reference_name(tt_theta_m_reference m);
-const char *tt_base_shear_name(tt_base_shear s);
+TT_API const char *tt_pressure_distribution_name(tt_pressure_distribution d);
+TT_API const char *tt_exit_angle_name(tt_exit_angle e);
+TT_API const char *tt_theta_m_reference_name(tt_theta_m_reference m);
+TT_API const char *tt_base_shear_name(tt_base_shear s);
 
 /* Numeric fields of tt_model with ranges (enums and switches are not in it). */
-const tt_param_info *tt_model_params(size_t *count);
+TT_API const tt_param_info *tt_model_params(size_t *count);
 
-tt_status tt_model_validate(const tt_model *model, tt_error *err);
+TT_API tt_status tt_model_validate(const tt_model *model, tt_error *err);
 
 /* Most quadrature nodes per segment the library supports. */
 #define TT_MAX_NODES 64

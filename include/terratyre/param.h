@@ -6,6 +6,8 @@
 #ifndef TERRATYRE_PARAM_H
 #define TERRATYRE_PARAM_H
 
+#include "terratyre/export.h"
+
 #include <stddef.h>
 
 #include "terratyre/status.h"
@@ -32,27 +34,27 @@ typedef struct tt_param_info {
 } tt_param_info;
 
 /* SI value -> the value in shown_unit, and back. */
-double tt_param_to_shown(const tt_param_info *info, double value);
-double tt_param_from_shown(const tt_param_info *info, double shown_value);
+TT_API double tt_param_to_shown(const tt_param_info *info, double value);
+TT_API double tt_param_from_shown(const tt_param_info *info, double shown_value);
 
 /* Checks one value against its description.  On failure writes
  * "<key> = <value> <unit> is outside <range>" to err. */
-tt_status tt_param_check(const tt_param_info *info, double value, tt_error *err);
+TT_API tt_status tt_param_check(const tt_param_info *info, double value, tt_error *err);
 
 /* Checks every field of object that a table of count descriptions names;
  * stops at the first failure. */
-tt_status tt_param_check_all(const tt_param_info *table, size_t count, const void *object,
+TT_API tt_status tt_param_check_all(const tt_param_info *table, size_t count, const void *object,
                              tt_error *err);
 
 /* Reads / writes the field a description points at. */
-double tt_param_get(const tt_param_info *info, const void *object);
-void tt_param_set(const tt_param_info *info, void *object, double value);
+TT_API double tt_param_get(const tt_param_info *info, const void *object);
+TT_API void tt_param_set(const tt_param_info *info, void *object, double value);
 
 /* Finds a description by key in a table of count entries; NULL if absent. */
-const tt_param_info *tt_param_find(const tt_param_info *table, size_t count, const char *key);
+TT_API const tt_param_info *tt_param_find(const tt_param_info *table, size_t count, const char *key);
 
 /* Writes a human range like "(0, 90)" or ">= 0" to buf. */
-void tt_param_range_str(const tt_param_info *info, char *buf, size_t size);
+TT_API void tt_param_range_str(const tt_param_info *info, char *buf, size_t size);
 
 #ifdef __cplusplus
 }

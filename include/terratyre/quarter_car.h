@@ -6,6 +6,8 @@
 #ifndef TERRATYRE_QUARTER_CAR_H
 #define TERRATYRE_QUARTER_CAR_H
 
+#include "terratyre/export.h"
+
 #include <stddef.h>
 
 #include "terratyre/contact.h"
@@ -30,9 +32,9 @@ typedef struct tt_vehicle {
 /* The report's Figure 17 and section 3.5.1: 500 kg, 60 kg, 30 kN/m,
  * 2.5 kN s/m, 1 kg m^2, 1.225 kg/m^3, 0.7 m^2, 0.4, 9.81 m/s^2; slip_speed
  * 0.01 m/s. */
-tt_vehicle tt_vehicle_default(void);
-const tt_param_info *tt_vehicle_params(size_t *count);
-tt_status tt_vehicle_validate(const tt_vehicle *vehicle, tt_error *err);
+TT_API tt_vehicle tt_vehicle_default(void);
+TT_API const tt_param_info *tt_vehicle_params(size_t *count);
+TT_API tt_status tt_vehicle_validate(const tt_vehicle *vehicle, tt_error *err);
 
 typedef enum tt_torque_kind {
     TT_TORQUE_CONSTANT = 0, /* T = value */
@@ -123,21 +125,21 @@ typedef struct tt_qc_output {
     int in_contact;
 } tt_qc_output;
 
-tt_status tt_quarter_car_validate(const tt_quarter_car *qc, tt_error *err);
+TT_API tt_status tt_quarter_car_validate(const tt_quarter_car *qc, tt_error *err);
 
 /* State at t = 0: speed v0 [m/s], wheel speed omega0 [rad/s], both masses at
  * zero with the spring at its free length (the report's initial values). */
-void tt_qc_init(tt_qc_state *state, double v0, double omega0);
+TT_API void tt_qc_init(tt_qc_state *state, double v0, double omega0);
 
 /* Slip [-] from speed v [m/s] and wheel speed omega [rad/s] on a wheel of
  * radius [m]: (r omega - v) / max(|r omega|, |v|, slip_speed), in [-1, 1]. */
-double tt_slip_from_speeds(double v, double omega, double radius, double slip_speed);
+TT_API double tt_slip_from_speeds(double v, double omega, double radius, double slip_speed);
 
 /* The same for the car's tyre and regularisation speed. */
-double tt_qc_slip(const tt_quarter_car *qc, double v, double omega);
+TT_API double tt_qc_slip(const tt_quarter_car *qc, double v, double omega);
 
 /* The applied torque at time t [N m] for the state. */
-double tt_qc_torque(const tt_quarter_car *qc, double t, const double *y);
+TT_API double tt_qc_torque(const tt_quarter_car *qc, double t, const double *y);
 
 /* One fixed step of dt [s] (classical Runge-Kutta 4).  Returns TT_OK;
  * TT_IMMOBILISED when the hub sinkage passes the limit (the state is the
@@ -150,17 +152,17 @@ double tt_qc_torque(const tt_quarter_car *qc, double t, const double *y);
  * the limit or a non-finite state (within TT_QC_DIVERGENCE_WINDOW steps),
  * the verdict is numerical, not physical: TT_ERR_DIVERGED, with the state
  * left at the last good one. */
-tt_status tt_qc_step(const tt_quarter_car *qc, tt_qc_state *state, double dt, tt_error *err);
+TT_API tt_status tt_qc_step(const tt_quarter_car *qc, tt_qc_state *state, double dt, tt_error *err);
 
 /* Advances to t_end with the adaptive Dormand-Prince 5(4) method under
  * relative and absolute tolerances; *h is the step size to try and is
  * updated.  Statuses as tt_qc_step, and TT_NOT_CONVERGED (the state valid
  * at its own time, before t_end) when state->evaluation_limit is reached. */
-tt_status tt_qc_advance(const tt_quarter_car *qc, tt_qc_state *state, double t_end, double rtol,
+TT_API tt_status tt_qc_advance(const tt_quarter_car *qc, tt_qc_state *state, double t_end, double rtol,
                         double atol, double *h, tt_error *err);
 
 /* Forces and outputs at the current state. */
-tt_status tt_qc_output_at(const tt_quarter_car *qc, const tt_qc_state *state, tt_qc_output *out,
+TT_API tt_status tt_qc_output_at(const tt_quarter_car *qc, const tt_qc_state *state, tt_qc_output *out,
                           tt_error *err);
 
 #ifdef __cplusplus

@@ -18,6 +18,8 @@
 #ifndef TERRATYRE_SCENARIO_H
 #define TERRATYRE_SCENARIO_H
 
+#include "terratyre/export.h"
+
 #include "terratyre/quarter_car.h"
 #include "terratyre/terrain_library.h"
 
@@ -46,38 +48,38 @@ typedef struct tt_scenario {
     double rtol, atol;         /* [-], [state units] */
 } tt_scenario;
 
-tt_status tt_scenario_default(tt_scenario *sc, tt_error *err);
+TT_API tt_status tt_scenario_default(tt_scenario *sc, tt_error *err);
 /* Every loader leaves sc safe to pass to tt_scenario_free, even on failure. */
-tt_status tt_scenario_load(const char *path, tt_scenario *sc, tt_error *err);
+TT_API tt_status tt_scenario_load(const char *path, tt_scenario *sc, tt_error *err);
 
 /* A scenario from text; name labels it in messages.  A [torque] file is
  * read relative to base_dir ("" for the working directory); with base_dir
  * NULL the text may not name files. */
-tt_status tt_scenario_parse(const char *text, const char *name, const char *base_dir,
+TT_API tt_status tt_scenario_parse(const char *text, const char *name, const char *base_dir,
                             tt_scenario *sc, tt_error *err);
 
 /* The same, starting from base (without its torque series) instead of the
  * built-in default. */
-tt_status tt_scenario_parse_over(const tt_scenario *base, const char *text, const char *name,
+TT_API tt_status tt_scenario_parse_over(const tt_scenario *base, const char *text, const char *name,
                                  const char *base_dir, tt_scenario *sc, tt_error *err);
-void tt_scenario_free(tt_scenario *sc);
+TT_API void tt_scenario_free(tt_scenario *sc);
 
 /* Numeric run settings (end_time, step, ...) with ranges, for overrides. */
-const tt_param_info *tt_scenario_run_params(size_t *count);
+TT_API const tt_param_info *tt_scenario_run_params(size_t *count);
 
 /* The quarter car the scenario describes (points into sc). */
-void tt_scenario_quarter_car(const tt_scenario *sc, tt_quarter_car *qc);
+TT_API void tt_scenario_quarter_car(const tt_scenario *sc, tt_quarter_car *qc);
 
 /* Reads a torque series CSV (t [s], T [N m] per line, # comments) into
  * arrays owned by sc; errors name file:line. */
-tt_status tt_scenario_load_series(tt_scenario *sc, const char *path, tt_error *err);
+TT_API tt_status tt_scenario_load_series(tt_scenario *sc, const char *path, tt_error *err);
 
 /* The same from text (path labels it in messages).  Times must increase
  * within [0, 1e9] s and torques lie within the [torque] value range. */
-tt_status tt_scenario_parse_series(tt_scenario *sc, const char *text, const char *path,
+TT_API tt_status tt_scenario_parse_series(tt_scenario *sc, const char *text, const char *path,
                                    tt_error *err);
 
-tt_status tt_scenario_validate(const tt_scenario *sc, tt_error *err);
+TT_API tt_status tt_scenario_validate(const tt_scenario *sc, tt_error *err);
 
 #ifdef __cplusplus
 }

@@ -2,6 +2,8 @@
 #ifndef TERRATYRE_SINKAGE_H
 #define TERRATYRE_SINKAGE_H
 
+#include "terratyre/export.h"
+
 #include "terratyre/contact.h"
 
 #ifdef __cplusplus
@@ -22,7 +24,7 @@ typedef struct tt_sinkage {
  * sinkage limit carries the load (out->z0 is then the limit, out->contact
  * the forces there, and out->max_load the largest load carried).
  * guess [m] is a warm start (a previous answer), or 0 for none. */
-tt_status tt_sinkage_solve(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
+TT_API tt_status tt_sinkage_solve(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
                            double load, double slip, double guess, tt_sinkage *out,
                            tt_error *err);
 

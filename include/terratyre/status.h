@@ -6,6 +6,8 @@
 #ifndef TERRATYRE_STATUS_H
 #define TERRATYRE_STATUS_H
 
+#include "terratyre/export.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -33,10 +35,10 @@ typedef struct tt_error {
 } tt_error;
 
 /* A static string describing the status code (never NULL). */
-const char *tt_status_str(tt_status status);
+TT_API const char *tt_status_str(tt_status status);
 
 /* Name of the enum constant, e.g. "TT_IMMOBILISED" (never NULL). */
-const char *tt_status_name(tt_status status);
+TT_API const char *tt_status_name(tt_status status);
 
 #ifdef __cplusplus
 }

@@ -4,6 +4,8 @@
 #ifndef TERRATYRE_TERRAIN_H
 #define TERRATYRE_TERRAIN_H
 
+#include "terratyre/export.h"
+
 #include <stddef.h>
 
 #include "terratyre/param.h"
@@ -39,27 +41,27 @@ typedef struct tt_terrain {
 } tt_terrain;
 
 /* The numeric fields of tt_terrain with units and ranges. */
-const tt_param_info *tt_terrain_params(size_t *count);
+TT_API const tt_param_info *tt_terrain_params(size_t *count);
 
 /* 1 if the law reads the field the description points at. */
-int tt_terrain_param_applies(tt_pressure_law law, const tt_param_info *info);
+TT_API int tt_terrain_param_applies(tt_pressure_law law, const tt_param_info *info);
 
 /* Name of a law ("bekker", "wong-reece", "reece") and its inverse
  * (returns -1 for an unknown name). */
-const char *tt_pressure_law_name(tt_pressure_law law);
-int tt_pressure_law_from_name(const char *name);
+TT_API const char *tt_pressure_law_name(tt_pressure_law law);
+TT_API int tt_pressure_law_from_name(const char *name);
 
 /* Checks every field the law uses (finite, in range).  Fields of the other
  * laws are ignored. */
-tt_status tt_terrain_validate(const tt_terrain *soil, tt_error *err);
+TT_API tt_status tt_terrain_validate(const tt_terrain *soil, tt_error *err);
 
 /* Pressure-sinkage coefficient k for a plate of width b [m]: p = k z^n
  * [N/m^(n+2)].  Fails if k is not positive for this width. */
-tt_status tt_terrain_pressure_coefficient(const tt_terrain *soil, double width, double *k,
+TT_API tt_status tt_terrain_pressure_coefficient(const tt_terrain *soil, double width, double *k,
                                           tt_error *err);
 
 /* Shear strength s = c + p tan(phi) [Pa] at normal pressure p [Pa]. */
-double tt_terrain_shear_strength(const tt_terrain *soil, double pressure);
+TT_API double tt_terrain_shear_strength(const tt_terrain *soil, double pressure);
 
 #ifdef __cplusplus
 }

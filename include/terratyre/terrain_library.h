@@ -4,6 +4,8 @@
 #ifndef TERRATYRE_TERRAIN_LIBRARY_H
 #define TERRATYRE_TERRAIN_LIBRARY_H
 
+#include "terratyre/export.h"
+
 #include <stddef.h>
 
 #include "terratyre/config_file.h"
@@ -39,32 +41,32 @@ typedef struct tt_terrain_library {
 } tt_terrain_library;
 
 /* The 23 built-in terrains (21 of the report's Figure 16, 2 of its Table 1). */
-tt_status tt_terrain_library_builtin(tt_terrain_library *lib, tt_error *err);
+TT_API tt_status tt_terrain_library_builtin(tt_terrain_library *lib, tt_error *err);
 
 /* Reads a terrain file; errors carry file:line:column. */
-tt_status tt_terrain_library_load(const char *path, tt_terrain_library *lib, tt_error *err);
+TT_API tt_status tt_terrain_library_load(const char *path, tt_terrain_library *lib, tt_error *err);
 
 /* Parses terrain-file text; name labels it in messages. */
-tt_status tt_terrain_library_parse(const char *text, const char *name, tt_terrain_library *lib,
+TT_API tt_status tt_terrain_library_parse(const char *text, const char *name, tt_terrain_library *lib,
                                    tt_error *err);
 
-void tt_terrain_library_free(tt_terrain_library *lib);
+TT_API void tt_terrain_library_free(tt_terrain_library *lib);
 
 /* Finds a terrain by name, ignoring case, spaces, '-' and '_'. */
-const tt_terrain_entry *tt_terrain_library_find(const tt_terrain_library *lib, const char *name);
+TT_API const tt_terrain_entry *tt_terrain_library_find(const tt_terrain_library *lib, const char *name);
 
 /* Sets one value, "key=value" in SI units (phi in degrees), marks it
  * overridden and validates it. */
-tt_status tt_terrain_entry_override(tt_terrain_entry *entry, const char *assignment,
+TT_API tt_status tt_terrain_entry_override(tt_terrain_entry *entry, const char *assignment,
                                     tt_error *err);
 
 /* Fills a terrain from a config table (a [[terrain]] record or a
  * scenario's [terrain] section), taking defaults from [assumed] if given. */
-tt_status tt_terrain_entry_from_table(const tt_config *config, tt_config_table *table,
+TT_API tt_status tt_terrain_entry_from_table(const tt_config *config, tt_config_table *table,
                                       tt_config_table *assumed, tt_terrain_entry *entry,
                                       tt_error *err);
 
-const char *tt_provenance_name(tt_provenance p);
+TT_API const char *tt_provenance_name(tt_provenance p);
 
 #ifdef __cplusplus
 }

@@ -10,7 +10,6 @@
 #include "terratyre/status.h"
 #include "terratyre/terrain.h"
 #include "terratyre/tyre.h"
-
-#define TERRATYRE_VERSION "0.1.0"
+#include "terratyre/version.h"
 
 #endif

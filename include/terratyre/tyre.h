@@ -2,6 +2,8 @@
 #ifndef TERRATYRE_TYRE_H
 #define TERRATYRE_TYRE_H
 
+#include "terratyre/export.h"
+
 #include <stddef.h>
 
 #include "terratyre/param.h"
@@ -23,11 +25,11 @@ typedef struct tt_tyre {
 /* The report's tyre (Figure 17): r 0.4 m, b 0.3 m, t 0.03 m, a 0.4,
  * mu 0.5, and k_t = 350 kN/m (the report gives none; typical of an
  * off-road tyre this size, inside the 326-411 kN/m of public HMMWV data). */
-tt_tyre tt_tyre_default(void);
+TT_API tt_tyre tt_tyre_default(void);
 
-const tt_param_info *tt_tyre_params(size_t *count);
+TT_API const tt_param_info *tt_tyre_params(size_t *count);
 
-tt_status tt_tyre_validate(const tt_tyre *tyre, tt_error *err);
+TT_API tt_status tt_tyre_validate(const tt_tyre *tyre, tt_error *err);
 
 #ifdef __cplusplus
 }

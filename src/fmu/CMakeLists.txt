@@ -5,7 +5,8 @@ foreach(model tyre quarter_car)
   add_library(${id} MODULE fmu_instance.c fmu_${model}.c $<TARGET_OBJECTS:tt_objects>)
   set_target_properties(${id} PROPERTIES PREFIX "" OUTPUT_NAME ${id}
     LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fmu/${id}/binaries/linux64)
-  target_include_directories(${id} PRIVATE ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${id} PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include
+    ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_options(${id} PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map)
   if(NOT TT_SANITIZE) # the sanitizer runtime comes from the host executable
     target_link_options(${id} PRIVATE -Wl,--no-undefined)

@@ -319,9 +319,34 @@ static void rejects_bad_input_with_a_message(void **state)
     tt_terrain_library_free(&lib);
 }
 
+/* the kinematics struct is the one entry point: the old calls are wrappers */
+static void kinematics_entry_point(void **state)
+{
+    (void)state;
+    tt_terrain_library lib = test_library();
+    const tt_terrain *soil = test_terrain(&lib, "LETE sand");
+    const tt_tyre tyre = tt_tyre_default();
+    const tt_model model = tt_model_default();
+    tt_contact a, b;
+    tt_kinematics kin = tt_kinematics_at(0.04, 0.3);
+    assert_int_equal(tt_contact_evaluate(soil, &tyre, &model, &kin, &a, NULL), TT_OK);
+    assert_int_equal(tt_contact_eval(soil, &tyre, &model, 0.04, 0.3, &b, NULL), TT_OK);
+    assert_memory_equal(&a, &b, sizeof a);
+    kin.r_star_guess = a.r_star;
+    assert_int_equal(tt_contact_evaluate(soil, &tyre, &model, &kin, &a, NULL), TT_OK);
+    assert_int_equal(tt_contact_eval_warm(soil, &tyre, &model, 0.04, 0.3, b.r_star, &b, NULL), TT_OK);
+    assert_memory_equal(&a, &b, sizeof a);
+    tt_error err;
+    kin.slip_angle = 0.1;
+    assert_int_equal(tt_contact_evaluate(soil, &tyre, &model, &kin, &a, &err), TT_ERR_INVALID);
+    assert_non_null(strstr(err.message, "not modelled yet"));
+    tt_terrain_library_free(&lib);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(kinematics_entry_point),
         cmocka_unit_test(sinkage_approaches_bekker_closed_form),
         cmocka_unit_test(sinkage_approaches_the_exact_small_angle_limit),
         cmocka_unit_test(pressure_continuous_and_zero_at_the_ends),

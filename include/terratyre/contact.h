@@ -45,17 +45,36 @@ typedef struct tt_stress_sample {
     double lug_shear;    /* shear stress on the lug tips [Pa] (0 without tread) */
 } tt_stress_sample;
 
+/* The wheel's motion and the ground under it: every input of a contact
+ * evaluation that is not a parameter.  Fields that later models read are
+ * here already; today they must hold their neutral values. */
+typedef struct tt_kinematics {
+    double hub_sinkage;  /* z0 [m], 0 < z0 <= sinkage_limit * r */
+    double slip;         /* longitudinal slip i [-] in [-1, 1] */
+    double slip_angle;   /* beta [rad]: must be 0 (no lateral model yet) */
+    double ground_slope; /* alpha [rad], uphill positive: must be 0 (level ground) */
+    double r_star_guess; /* warm start of the pneumatic iteration [m], 0 for none */
+    const void *terrain_state; /* a pre-loaded (rutted) soil: must be NULL (virgin soil) */
+} tt_kinematics;
+
+/* Kinematics at hub sinkage z0 [m] and slip [-], everything else neutral. */
+TT_API tt_kinematics tt_kinematics_at(double z0, double slip);
+
+/* Forces for the motion kin.  On error out is untouched. */
+TT_API tt_status tt_contact_evaluate(const tt_terrain *soil, const tt_tyre *tyre,
+                                     const tt_model *model, const tt_kinematics *kin,
+                                     tt_contact *out, tt_error *err);
+
 /* Speed ratio kappa = v/(r omega) for slip i in [-1, 1] (MODEL.md 4). */
 TT_API double tt_slip_speed_ratio(double slip);
 
-/* Forces at hub sinkage z0 [m] (0 < z0 <= sinkage_limit * r) and slip
- * [-] in [-1, 1].  On error out is untouched. */
+/* tt_contact_evaluate at hub sinkage z0 [m] and slip [-]. */
 TT_API tt_status tt_contact_eval(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
                           double z0, double slip, tt_contact *out, tt_error *err);
 
-/* As tt_contact_eval, with a warm start for the pneumatic iteration:
- * r_star_guess [m] is a previous answer's r_star (0: none).  The result is
- * the same to the iteration's tolerance; it takes fewer passes. */
+/* The same with a warm start for the pneumatic iteration: r_star_guess
+ * [m] is a previous answer's r_star (0: none).  The result is the same to
+ * the iteration's tolerance; it takes fewer passes. */
 TT_API tt_status tt_contact_eval_warm(const tt_terrain *soil, const tt_tyre *tyre,
                                const tt_model *model, double z0, double slip,
                                double r_star_guess, tt_contact *out, tt_error *err);

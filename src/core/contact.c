@@ -589,19 +589,39 @@ static tt_status evaluate(const tt_terrain *soil, const tt_tyre *tyre, const tt_
     return st;
 }
 
+tt_kinematics tt_kinematics_at(double z0, double slip)
+{
+    const tt_kinematics kin = {z0, slip, 0.0, 0.0, 0.0, NULL};
+    return kin;
+}
+
+tt_status tt_contact_evaluate(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
+                              const tt_kinematics *kin, tt_contact *out, tt_error *err)
+{
+    if (kin->slip_angle != 0.0 || kin->ground_slope != 0.0 || kin->terrain_state) {
+        tt_error_set(err, "slip angle %g rad, ground slope %g rad and a pre-loaded terrain state "
+                          "are not modelled yet: they must be 0, 0 and NULL",
+                     kin->slip_angle, kin->ground_slope);
+        return TT_ERR_INVALID;
+    }
+    tt_shape s;
+    return evaluate(soil, tyre, model, kin->hub_sinkage, kin->slip, kin->r_star_guess, &s, out, err);
+}
+
 tt_status tt_contact_eval(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
                           double z0, double slip, tt_contact *out, tt_error *err)
 {
-    tt_shape s;
-    return evaluate(soil, tyre, model, z0, slip, 0.0, &s, out, err);
+    const tt_kinematics kin = tt_kinematics_at(z0, slip);
+    return tt_contact_evaluate(soil, tyre, model, &kin, out, err);
 }
 
 tt_status tt_contact_eval_warm(const tt_terrain *soil, const tt_tyre *tyre,
                                const tt_model *model, double z0, double slip,
                                double r_star_guess, tt_contact *out, tt_error *err)
 {
-    tt_shape s;
-    return evaluate(soil, tyre, model, z0, slip, r_star_guess, &s, out, err);
+    tt_kinematics kin = tt_kinematics_at(z0, slip);
+    kin.r_star_guess = r_star_guess;
+    return tt_contact_evaluate(soil, tyre, model, &kin, out, err);
 }
 
 tt_status tt_contact_distribution(const tt_terrain *soil, const tt_tyre *tyre,

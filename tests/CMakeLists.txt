@@ -31,6 +31,9 @@ endforeach()
 add_executable(core_alone core_alone.c)
 target_link_libraries(core_alone PRIVATE terratyre_core)
 add_test(NAME core_alone COMMAND core_alone)
+add_test(NAME core_call_graph
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/core_call_graph.py $<TARGET_OBJECTS:terratyre_core>
+  COMMAND_EXPAND_LISTS)
 add_test(NAME exported_symbols
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/exported_symbols.sh $<TARGET_FILE:terratyre>
           ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include)

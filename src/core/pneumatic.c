@@ -10,7 +10,7 @@
  * report's loop) converges linearly. */
 #include <math.h>
 
-#include "contact_internal.h"
+#include "pneumatic.h"
 #include "roots.h"
 
 static void set_circle(tt_shape *s, double r_star)

@@ -1,8 +1,10 @@
-/* Internal: the loaded shape of one contact evaluation and its integration.
- * Shared by contact.c (rigid wheel, stresses, quadrature) and pneumatic.c
- * (substitute circle and its fixed point). */
-#ifndef TT_CORE_CONTACT_INTERNAL_H
-#define TT_CORE_CONTACT_INTERNAL_H
+/* Internal: the loaded shape of one contact evaluation (set up once per
+ * call) and its geometry: the loaded radius along a ray, the depth of the
+ * rim and of the lug tips, the return distribution's unloading line. */
+#ifndef TT_CORE_SHAPE_H
+#define TT_CORE_SHAPE_H
+
+#include <math.h>
 
 #include "terratyre/contact.h"
 
@@ -28,25 +30,23 @@ typedef struct tt_shape {
     double ret_zu, ret_zx, ret_pu, ret_zu_lug, ret_zx_lug, ret_pu_lug;
 } tt_shape;
 
-/* Integrated resultants of one shape, before multiplying by the width. */
-typedef struct tt_resultants {
-    double W, DP, M, thrust, compaction, area;
-} tt_resultants;
 
-/* Loaded radius of the rim along the ray at theta. */
-double tt_shape_radius(const tt_shape *s, double theta);
+/* p = k z^n of the pressure-sinkage law (0 above the surface). */
+static inline double tt_shape_pressure_at_depth(const tt_shape *s, double z)
+{
+    return z > 0.0 ? s->k * exp(s->n * log(z)) : 0.0;
+}
+
+/* Loaded radius along the ray (sin, -cos) = (sn, -cs). */
+double tt_shape_ray_radius(const tt_shape *s, double sn, double cs);
+
+/* Depth below the undisturbed surface of the rim (base) and of the lug
+ * tips at loaded radius R along a ray with cosine cs. */
+double tt_shape_depth_base(const tt_shape *s, double R, double cs);
+double tt_shape_depth_lug(const tt_shape *s, double R, double cs);
 
 /* Updates the return distribution's unloading line for the current profile. */
 void tt_shape_update_return(tt_shape *s);
-
-/* Integrates the stresses over the contact of the current profile. */
-void tt_shape_integrate(const tt_shape *s, tt_resultants *out);
-
-/* Pneumatic stage: iterates the substitute circle from a warm start
- * guess = r* [m] (> r), or from the rigid wheel (guess 0).  Leaves s on the
- * final profile. */
-tt_status tt_pneumatic_solve(tt_shape *s, double stiffness, double guess, tt_resultants *out,
-                             int *passes, int *converged);
 
 /* Geometry of the final profile for the contact report. */
 void tt_shape_profile_metrics(const tt_shape *s, double *soil_sinkage, double *contact_length);

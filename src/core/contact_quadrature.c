@@ -1,0 +1,292 @@
+/* The resultants of the stresses over the contact.
+ *
+ * Quadrature: the contact is cut at every kink of the integrand (BDC for
+ * the return distribution, theta_m, the zero of the shear displacement when
+ * braking, and where the lug shear switches between rubber friction and soil
+ * strength).  Each piece gets a Gauss-Legendre rule; at the ends where the
+ * pressure vanishes like (distance)^n the nodes are graded as u^beta,
+ * which turns the endpoint singularity into a smooth integrand. */
+#include <math.h>
+#include <string.h>
+
+#include "contact_quadrature.h"
+#include "quadrature.h"
+#include "roots.h"
+#include "stress.h"
+
+#define MAX_CROSSINGS 4
+
+static void accumulate(const tt_shape *s, const tt_point *pt, double w, tt_resultants *acc)
+{
+    const double wb = s->tread ? (1.0 - s->a) * w : w;
+    const double wl = s->tread ? s->a * w : 0.0;
+    const double Rb = pt->R, Rl = pt->R_lug;
+    const double cs = pt->cs, sn = pt->sn;
+    acc->W += wb * Rb * (pt->p * cs + pt->tau * sn) + wl * Rl * (pt->p_lug * cs + pt->tau_lug * sn);
+    acc->DP += wb * Rb * (pt->tau * cs - pt->p * sn) + wl * Rl * (pt->tau_lug * cs - pt->p_lug * sn);
+    acc->M += wb * Rb * Rb * pt->tau + wl * Rl * Rl * pt->tau_lug;
+    acc->thrust += wb * Rb * pt->tau * cs + wl * Rl * pt->tau_lug * cs;
+    acc->compaction += wb * Rb * pt->p * sn + wl * Rl * pt->p_lug * sn;
+    acc->area += w * Rb;
+}
+
+static void add_resultants(tt_resultants *acc, const tt_resultants *part)
+{
+    acc->W += part->W;
+    acc->DP += part->DP;
+    acc->M += part->M;
+    acc->thrust += part->thrust;
+    acc->compaction += part->compaction;
+    acc->area += part->area;
+}
+
+/* A segment of the contact, parametrised by u in [0, 1]: linearly, or
+ * graded as u^beta toward an end where the pressure vanishes like a
+ * power (its integrand is then smooth in u).  Cuts inside a segment are
+ * made in u, so a piece next to such an end keeps the grading. */
+typedef enum map_kind { MAP_LINEAR, MAP_GRADED_LO, MAP_GRADED_HI } map_kind;
+
+typedef struct segment {
+    double a, b;
+    map_kind kind;
+} segment;
+
+static double segment_theta(const tt_shape *s, const segment *g, double u, double *dtheta_du)
+{
+    const double h = g->b - g->a;
+    if (g->kind == MAP_LINEAR) {
+        *dtheta_du = h;
+        return g->a + h * u;
+    }
+    double ub1 = u * u; /* u^(beta-1), beta = 3 or 4 */
+    if (s->grading == 4)
+        ub1 *= u;
+    *dtheta_du = s->grading * h * ub1;
+    const double ub = ub1 * u;
+    return g->kind == MAP_GRADED_LO ? g->a + h * ub : g->b - h * ub;
+}
+
+static double segment_u(const tt_shape *s, const segment *g, double theta)
+{
+    const double t = (theta - g->a) / (g->b - g->a);
+    if (g->kind == MAP_LINEAR)
+        return t;
+    return pow(g->kind == MAP_GRADED_LO ? t : 1.0 - t, 1.0 / s->grading);
+}
+
+/* Sign of the lug-shear branch indicator at u, for crossing detection.  At
+ * a graded end both branches vanish, so the limit is read just inside. */
+static double cross_sample(const tt_shape *s, const segment *g, double u)
+{
+    if (g->kind != MAP_LINEAR && u == 0.0)
+        u = 1e-4;
+    double dtheta;
+    tt_point pt;
+    tt_stress_at(s, segment_theta(s, g, u, &dtheta), &pt);
+    return pt.cross;
+}
+
+static int sign_change(double a, double b)
+{
+    return (a > 0.0 && b < 0.0) || (a < 0.0 && b > 0.0);
+}
+
+static void add_bracket(double (*crossings)[2], int *found, int max, double lo, double hi)
+{
+    if (*found < max) {
+        crossings[*found][0] = lo;
+        crossings[*found][1] = hi;
+        ++*found;
+    }
+}
+
+/* Gauss-Legendre over [u0, u1] of a segment.  Records up to max_crossings
+ * u-brackets where the lug shear changes branch; returns how many.  A sign
+ * change between samples (the ends and the nodes) is a bracket; so is a
+ * pair of crossings hiding between three samples, found where the parabola
+ * through them dips across zero and the indicator does there too. */
+static int integrate_piece(const tt_shape *s, const segment *g, double u0, double u1,
+                           tt_resultants *acc, double (*crossings)[2], int max_crossings)
+{
+    const int nodes = s->model->nodes;
+    const double *x = tt_gauss_rule_nodes(nodes);
+    const double *w = tt_gauss_rule_weights(nodes);
+    const double du = u1 - u0;
+    double su[TT_MAX_NODES + 2], sc[TT_MAX_NODES + 2];
+    for (int i = 0; i < nodes; ++i) {
+        const double u = u0 + du * x[i];
+        double dtheta;
+        const double theta = segment_theta(s, g, u, &dtheta);
+        tt_point pt;
+        tt_stress_at(s, theta, &pt);
+        accumulate(s, &pt, w[i] * du * dtheta, acc);
+        su[i + 1] = u;
+        sc[i + 1] = pt.cross;
+    }
+    if (max_crossings <= 0)
+        return 0;
+    const int m = nodes + 2;
+    su[0] = u0;
+    sc[0] = cross_sample(s, g, u0);
+    su[m - 1] = u1;
+    sc[m - 1] = cross_sample(s, g, u1);
+    int found = 0;
+    for (int i = 0; i + 1 < m; ++i) {
+        if (sign_change(sc[i], sc[i + 1])) {
+            add_bracket(crossings, &found, max_crossings, su[i], su[i + 1]);
+            continue;
+        }
+        if (i + 2 >= m || sign_change(sc[i + 1], sc[i + 2]))
+            continue;
+        /* vertex of the parabola through samples i, i+1, i+2 */
+        const double h1 = su[i + 1] - su[i], h2 = su[i + 2] - su[i + 1];
+        const double d1 = (sc[i + 1] - sc[i]) / h1, d2 = (sc[i + 2] - sc[i + 1]) / h2;
+        const double curv = (d2 - d1) / (h1 + h2);
+        if (curv == 0.0 || (curv > 0.0) != (sc[i + 1] > 0.0))
+            continue;
+        const double uv = 0.5 * (su[i] + su[i + 1]) - d1 / (2.0 * curv);
+        if (!(uv > su[i] && uv < su[i + 2]))
+            continue;
+        const double pv = sc[i + 1] + (uv - su[i + 1]) * (d1 + curv * (uv - su[i]));
+        if (!sign_change(pv, sc[i + 1]) && pv != 0.0)
+            continue;
+        const double cv = cross_sample(s, g, uv);
+        if (sign_change(cv, sc[i + 1])) {
+            const int k = uv < su[i + 1] ? i : i + 1;
+            add_bracket(crossings, &found, max_crossings, su[k], uv);
+            add_bracket(crossings, &found, max_crossings, uv, su[k + 1]);
+        }
+    }
+    return found;
+}
+
+typedef struct crossing_ctx {
+    const tt_shape *s;
+    const segment *g;
+} crossing_ctx;
+
+static double cross_at(double u, void *ctx)
+{
+    const crossing_ctx *c = ctx;
+    return cross_sample(c->s, c->g, u);
+}
+
+static void sort_small(double *v, int n)
+{
+    for (int i = 1; i < n; ++i)
+        for (int j = i; j > 0 && v[j - 1] > v[j]; --j) {
+            const double t = v[j];
+            v[j] = v[j - 1];
+            v[j - 1] = t;
+        }
+}
+
+/* [u0, u1] of a segment, cut again where the lug shear changes branch. */
+static void integrate_range(const tt_shape *s, const segment *g, double u0, double u1,
+                            tt_resultants *acc)
+{
+    tt_resultants part = {0};
+    double brackets[MAX_CROSSINGS][2];
+    const int found =
+        integrate_piece(s, g, u0, u1, &part, brackets, s->tread ? MAX_CROSSINGS : 0);
+    if (found == 0) {
+        add_resultants(acc, &part);
+        return;
+    }
+    crossing_ctx ctx = {s, g};
+    double cuts[MAX_CROSSINGS + 2];
+    int n = 0;
+    cuts[n++] = u0;
+    for (int i = 0; i < found; ++i) {
+        const double lo = brackets[i][0], hi = brackets[i][1];
+        cuts[n++] = tt_root_brent(cross_at, &ctx, lo, hi, cross_at(lo, &ctx), cross_at(hi, &ctx),
+                                  1e-10, 0.0, 60)
+                        .x;
+    }
+    sort_small(cuts + 1, found);
+    cuts[n++] = u1;
+    for (int i = 0; i + 1 < n; ++i)
+        if (cuts[i + 1] > cuts[i])
+            integrate_piece(s, g, cuts[i], cuts[i + 1], acc, NULL, 0);
+}
+
+/* Angles where the shear displacement changes sign inside the contact
+ * (only when braking, kappa > 1).  slip_arc is monotone between -theta_c,
+ * theta_c = acos(1/kappa), so each monotone piece holds at most one root;
+ * the piece ending at theta_f (where the arc is 0) holds none inside. */
+static double arc_at(double theta, void *ctx)
+{
+    return tt_slip_arc((const tt_shape *)ctx, theta, sin(theta));
+}
+
+static int shear_reversals(const tt_shape *s, double *roots)
+{
+    if (s->locked || !(s->kappa > 1.0))
+        return 0;
+    const double tc = acos(1.0 / s->kappa);
+    double ends[4];
+    int n = 0;
+    ends[n++] = s->lo;
+    if (-tc > s->lo && -tc < s->theta_f)
+        ends[n++] = -tc;
+    if (tc > s->lo && tc < s->theta_f)
+        ends[n++] = tc;
+    ends[n++] = s->theta_f;
+    int found = 0;
+    for (int i = 0; i + 2 < n; ++i) { /* every piece but the one ending at theta_f */
+        const double u = ends[i], v = ends[i + 1];
+        const double fu = arc_at(u, (void *)s), fv = arc_at(v, (void *)s);
+        if ((fu < 0.0 && fv > 0.0) || (fu > 0.0 && fv < 0.0))
+            roots[found++] = tt_root_brent(arc_at, (void *)s, u, v, fu, fv, 1e-15, 0.0, 80).x;
+    }
+    return found;
+}
+
+/* The segments between the kinks known in advance: BDC (return
+ * distribution) and theta_m (Wong-Reece).  p vanishes like a power at
+ * theta_f and at the rear end of the Wong-Reece rear region, whose
+ * equivalent angle is theta_f there. */
+static int contact_segments(const tt_shape *s, segment *seg)
+{
+    int n = 0;
+    switch (s->model->pressure) {
+    case TT_PRESSURE_BEKKER_FRONT:
+        break;
+    case TT_PRESSURE_BEKKER_RETURN:
+        if (s->lo < 0.0)
+            seg[n++] = (segment){s->lo, 0.0, MAP_LINEAR};
+        seg[n++] = (segment){0.0, s->theta_f, MAP_GRADED_HI};
+        return n;
+    case TT_PRESSURE_WONG_REECE:
+        if (s->theta_m > s->lo)
+            seg[n++] = (segment){s->lo, s->theta_m, MAP_GRADED_LO};
+        if (s->theta_m < s->theta_f)
+            seg[n++] = (segment){s->theta_m, s->theta_f, MAP_GRADED_HI};
+        return n;
+    }
+    seg[n++] = (segment){s->lo, s->theta_f, MAP_GRADED_HI};
+    return n;
+}
+
+void tt_shape_integrate(const tt_shape *s, tt_resultants *out)
+{
+    segment seg[2];
+    const int count = contact_segments(s, seg);
+    double reversals[2];
+    const int nrev = shear_reversals(s, reversals);
+    memset(out, 0, sizeof *out);
+    for (int k = 0; k < count; ++k) {
+        double cuts[4];
+        int n = 0;
+        cuts[n++] = 0.0;
+        for (int i = 0; i < nrev; ++i)
+            if (reversals[i] > seg[k].a && reversals[i] < seg[k].b)
+                cuts[n++] = segment_u(s, &seg[k], reversals[i]);
+        sort_small(cuts + 1, n - 1);
+        cuts[n++] = 1.0;
+        for (int i = 0; i + 1 < n; ++i)
+            if (cuts[i + 1] > cuts[i])
+                integrate_range(s, &seg[k], cuts[i], cuts[i + 1], out);
+    }
+}
+

@@ -1,0 +1,15 @@
+/* Internal: the stresses integrated over the contact of a shape. */
+#ifndef TT_CORE_CONTACT_QUADRATURE_H
+#define TT_CORE_CONTACT_QUADRATURE_H
+
+#include "shape.h"
+
+/* Integrated resultants of one shape, before multiplying by the width. */
+typedef struct tt_resultants {
+    double W, DP, M, thrust, compaction, area;
+} tt_resultants;
+
+/* Integrates the stresses over the contact of the current profile. */
+void tt_shape_integrate(const tt_shape *s, tt_resultants *out);
+
+#endif

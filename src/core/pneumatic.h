@@ -1,0 +1,12 @@
+/* Internal: the pneumatic stage, the substitute circle (MODEL.md section 8). */
+#ifndef TT_CORE_PNEUMATIC_H
+#define TT_CORE_PNEUMATIC_H
+
+#include "contact_quadrature.h"
+
+/* Iterates the substitute circle from a warm start guess = r* [m] (> r),
+ * or from the rigid wheel (guess 0).  Leaves s on the final profile. */
+tt_status tt_pneumatic_solve(tt_shape *s, double stiffness, double guess, tt_resultants *out,
+                             int *passes, int *converged);
+
+#endif

@@ -1,0 +1,55 @@
+/* The loaded shape's geometry (MODEL.md sections 5, 6 and 8). */
+#include "shape.h"
+
+/* Radius along the ray (sin, -cos) to the substitute circle; the hub is
+ * inside it so there is one root.  The two forms avoid cancellation. */
+double tt_shape_ray_radius(const tt_shape *s, double sn, double cs)
+{
+    if (!s->deformed)
+        return s->r;
+    const double ec = sn * s->cx - cs * s->cy;
+    const double root = sqrt(ec * ec - s->cc);
+    const double rho = ec <= 0.0 ? -s->cc / (root - ec) : ec + root;
+    return rho < s->r ? rho : s->r;
+}
+
+double tt_shape_depth_base(const tt_shape *s, double R, double cs)
+{
+    return s->deformed ? R * cs - s->r * s->cos_f : s->r * (cs - s->cos_f);
+}
+
+double tt_shape_depth_lug(const tt_shape *s, double R, double cs)
+{
+    return (R + s->t) * cs - (s->r + s->t) * s->cos_f;
+}
+
+void tt_shape_update_return(tt_shape *s)
+{
+    const double R0 = tt_shape_ray_radius(s, 0.0, 1.0);
+    const double sr = sin(-s->theta_r), cr = cos(s->theta_r);
+    const double Rx = tt_shape_ray_radius(s, sr, cr);
+    s->ret_zu = tt_shape_depth_base(s, R0, 1.0);
+    s->ret_zx = tt_shape_depth_base(s, Rx, cr);
+    s->ret_pu = tt_shape_pressure_at_depth(s, s->ret_zu);
+    s->ret_zu_lug = tt_shape_depth_lug(s, R0, 1.0);
+    s->ret_zx_lug = tt_shape_depth_lug(s, Rx, cr);
+    s->ret_pu_lug = tt_shape_pressure_at_depth(s, s->ret_zu_lug);
+}
+
+void tt_shape_profile_metrics(const tt_shape *s, double *soil_sinkage, double *contact_length)
+{
+    if (!s->deformed) {
+        *soil_sinkage = s->z0;
+        *contact_length = s->r * (s->theta_f - s->lo);
+        return;
+    }
+    const double ex = s->r * s->sin_f, ey = -s->r * s->cos_f;
+    const double xx = -s->r * sin(s->theta_r), xy = -s->r * cos(s->theta_r);
+    const double chord = hypot(ex - xx, ey - xy);
+    *contact_length = 2.0 * s->r_star * asin(fmin(1.0, chord / (2.0 * s->r_star)));
+    if (s->cx >= xx && s->cx <= ex)
+        *soil_sinkage = -(s->cy - s->r_star) - s->r * s->cos_f;
+    else
+        *soil_sinkage = fmax(0.0, -xy - s->r * s->cos_f);
+}
+

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Every example scenario runs to its end time and writes a complete CSV.
+# Every example scenario runs to its end time and writes a complete CSV, with
+# no warning (no unconverged contact evaluation, no unstable RK4 step).
 set -u
 tt=$1
 dir=$2
@@ -9,7 +10,7 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 for f in "$dir"/*.toml; do
     if "$tt" simulate "$f" -o "$out/run.csv" 2>"$out/err" && grep -q "^# status: end time reached" "$out/run.csv" &&
-       ! grep -qi nan "$out/run.csv"; then
+       ! grep -qi nan "$out/run.csv" && ! grep -q "warning" "$out/err"; then
         pass=$((pass + 1))
         echo "ok: $(basename "$f"): $(cat "$out/err")"
     else

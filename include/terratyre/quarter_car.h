@@ -101,6 +101,12 @@ enum {
     TT_QC_STATES
 };
 
+/* What a run met that it could not make exact, counted instead of dropped. */
+typedef struct tt_qc_counters {
+    long contact_not_converged; /* contact evaluations that returned TT_NOT_CONVERGED */
+    long pass_limit;            /* ... that used the model's pneumatic_max_passes */
+} tt_qc_counters;
+
 typedef struct tt_qc_state {
     double t;                 /* time [s] */
     double y[TT_QC_STATES];
@@ -112,6 +118,7 @@ typedef struct tt_qc_state {
     long steps;               /* RK4 steps so far */
     long unstable_run;        /* consecutive steps with h*lambda above the limit */
     double max_h_lambda;      /* largest step x stiffness estimate seen [-] */
+    tt_qc_counters counters;
 } tt_qc_state;
 
 /* Forces and derived values at a state. */
@@ -160,6 +167,20 @@ TT_API tt_status tt_qc_step(const tt_quarter_car *qc, tt_qc_state *state, double
  * at its own time, before t_end) when state->evaluation_limit is reached. */
 TT_API tt_status tt_qc_advance(const tt_quarter_car *qc, tt_qc_state *state, double t_end, double rtol,
                         double atol, double *h, tt_error *err);
+
+/* How tt_qc_run integrates: RK4 with sub-steps no longer than step [s],
+ * or (adaptive) Dormand-Prince 5(4) under rtol [-] and atol [state units]. */
+typedef struct tt_qc_integrator {
+    int adaptive;
+    double step, rtol, atol;
+} tt_qc_integrator;
+
+/* Advances the state from its time to t_end [s]; the library owns the time
+ * (RK4: equal sub-steps, t0 + j dt, the end exactly).  *h is the adaptive
+ * step to try (updated; unused by RK4).  Statuses as tt_qc_step and
+ * tt_qc_advance. */
+TT_API tt_status tt_qc_run(const tt_quarter_car *qc, tt_qc_state *state, double t_end,
+                           const tt_qc_integrator *integrator, double *h, tt_error *err);
 
 /* Forces and outputs at the current state. */
 TT_API tt_status tt_qc_output_at(const tt_quarter_car *qc, const tt_qc_state *state, tt_qc_output *out,

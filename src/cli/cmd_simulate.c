@@ -318,22 +318,12 @@ int cmd_simulate(int argc, char **argv, int dry_run)
         write_row(out.f, &state, &o);
     const long rows = (long)rows_wanted;
     double h = sc.step;
+    const tt_qc_integrator integrator = {sc.adaptive, sc.step, sc.rtol, sc.atol};
     clock_t c0 = clock();
     for (long k = 1; k <= rows && st == TT_OK; ++k) {
         last_good = state;
-        const double t_prev = (k - 1) * sc.output_interval;
         const double t_row = k == rows ? sc.end_time : k * sc.output_interval; /* a short last row */
-        if (sc.adaptive) {
-            st = tt_qc_advance(&qc, &state, t_row, sc.rtol, sc.atol, &h, &err);
-        } else {
-            const long sub = (long)fmax(1.0, ceil((t_row - t_prev) / sc.step - 1e-9));
-            const double dt = (t_row - t_prev) / sub;
-            for (long j = 1; j <= sub && st == TT_OK; ++j) {
-                st = tt_qc_step(&qc, &state, dt, &err);
-                if (st >= 0)
-                    state.t = j == sub ? t_row : t_prev + j * dt; /* t0 + n h: no drift */
-            }
-        }
+        st = tt_qc_run(&qc, &state, t_row, &integrator, &h, &err);
         if (st == TT_OK || st == TT_IMMOBILISED || st == TT_NOT_CONVERGED) {
             tt_status so = tt_qc_output_at(&qc, &state, &o, st == TT_OK ? &err : NULL);
             if (so == TT_OK)
@@ -361,6 +351,10 @@ int cmd_simulate(int argc, char **argv, int dry_run)
             tt_qc_slip(&qc, fin->y[TT_QC_V], fin->y[TT_QC_OMEGA]) > 0.99 ? " (wheel spinning, car stalled)" : "",
             fin->y[TT_QC_XW], fin->y[TT_QC_XQ],
             fin->evaluations, wall, wall > 0 ? fin->t / wall : INFINITY);
+    if (fin->counters.contact_not_converged > 0 || fin->counters.pass_limit > 0)
+        fprintf(stderr, "terratyre simulate: warning: %ld contact evaluations did not converge (%ld at "
+                        "the pneumatic pass limit); raise --model pneumatic_max_passes\n",
+                fin->counters.contact_not_converged, fin->counters.pass_limit);
     if (fin->unstable_steps > 0)
         fprintf(stderr, "terratyre simulate: warning: %ld RK4 steps were beyond the stability limit "
                         "(step x stiffness up to %.3g, stable below %.3g): the results are not to be "

@@ -1,101 +1,18 @@
-/* Quarter car (MODEL.md section 11): equations of motion, the fixed-step
- * Runge-Kutta 4 step and the adaptive Dormand-Prince 5(4) integrator.
- * The work and loss integrals are carried as extra states, so the energy
- * books are closed by the same integrator that moves the car. */
+/* Quarter car (MODEL.md section 11): the equations of motion over the
+ * contact forces, and the fixed-step and adaptive integration of them
+ * (src/core/ode.c).  The work and loss integrals are carried as extra
+ * states, so the energy books are closed by the same integrator that moves
+ * the car. */
 #include "terratyre/quarter_car.h"
 
 #include <math.h>
 #include <string.h>
 
 #include "error.h"
+#include "ode.h"
+#include "torque_input.h"
 
-#define FIELD(name) offsetof(tt_vehicle, name)
-
-static const tt_param_info params[] = {
-    {"body_mass", "kg", FIELD(body_mass), 0.0, 1e6, TT_PARAM_LO_OPEN, "quarter-car body mass M_q", NULL, 0},
-    {"wheel_mass", "kg", FIELD(wheel_mass), 0.0, 1e6, TT_PARAM_LO_OPEN, "wheel mass M_w", NULL, 0},
-    {"spring", "N/m", FIELD(spring), 0.0, 1e9, TT_PARAM_LO_OPEN, "suspension stiffness K_z", NULL, 0},
-    {"damper", "N s/m", FIELD(damper), 0.0, 1e8, 0, "suspension damping C_z", NULL, 0},
-    {"inertia", "kg m^2", FIELD(inertia), 0.0, 1e4, TT_PARAM_LO_OPEN, "wheel spin inertia I", NULL, 0},
-    {"air_density", "kg/m^3", FIELD(air_density), 0.0, 100.0, 0, "air density", NULL, 0},
-    {"frontal_area", "m^2", FIELD(frontal_area), 0.0, 100.0, 0, "frontal area A", NULL, 0},
-    {"drag_coefficient", "-", FIELD(drag_coefficient), 0.0, 10.0, 0, "drag coefficient C_d", NULL, 0},
-    {"gravity", "m/s^2", FIELD(gravity), 0.0, 100.0, 0, "gravitational acceleration", NULL, 0},
-    {"slip_speed", "m/s", FIELD(slip_speed), 0.0, 10.0, TT_PARAM_LO_OPEN,
-     "speed below which the slip is regularised", NULL, 0},
-};
-
-tt_vehicle tt_vehicle_default(void)
-{
-    const tt_vehicle v = {
-        .body_mass = 500.0,
-        .wheel_mass = 60.0,
-        .spring = 30e3,
-        .damper = 2.5e3,
-        .inertia = 1.0,
-        .air_density = 1.225,
-        .frontal_area = 0.7,
-        .drag_coefficient = 0.4,
-        .gravity = 9.81,
-        .slip_speed = 0.01,
-    };
-    return v;
-}
-
-const tt_param_info *tt_vehicle_params(size_t *count)
-{
-    if (count)
-        *count = sizeof params / sizeof params[0];
-    return params;
-}
-
-tt_status tt_vehicle_validate(const tt_vehicle *vehicle, tt_error *err)
-{
-    return tt_param_check_all(params, sizeof params / sizeof params[0], vehicle, err);
-}
-
-static tt_status validate_torque(const tt_torque_input *in, tt_error *err)
-{
-    if (!isfinite(in->value) || !isfinite(in->rate) || !isfinite(in->target_slip) ||
-        !isfinite(in->kp) || !isfinite(in->ki)) {
-        tt_error_set(err, "torque input values must be finite numbers");
-        return TT_ERR_INVALID;
-    }
-    switch (in->kind) {
-    case TT_TORQUE_CONSTANT:
-        return TT_OK;
-    case TT_TORQUE_RAMP:
-    case TT_TORQUE_TRACTION:
-        if (!(in->limit > 0.0) || !isfinite(in->limit)) {
-            tt_error_set(err, "torque limit = %g N m must be a positive finite torque", in->limit);
-            return TT_ERR_INVALID;
-        }
-        if (in->kind == TT_TORQUE_TRACTION && !(in->target_slip > -1.0 && in->target_slip < 1.0)) {
-            tt_error_set(err, "target slip = %g is outside (-1, 1)", in->target_slip);
-            return TT_ERR_INVALID;
-        }
-        return TT_OK;
-    case TT_TORQUE_SERIES:
-        if (in->count < 1 || !in->times || !in->torques) {
-            tt_error_set(err, "a torque series needs at least one (time, torque) point");
-            return TT_ERR_INVALID;
-        }
-        for (size_t i = 0; i < in->count; ++i) {
-            if (!isfinite(in->times[i]) || !isfinite(in->torques[i])) {
-                tt_error_set(err, "torque series point %zu is not finite", i + 1);
-                return TT_ERR_INVALID;
-            }
-            if (i > 0 && !(in->times[i] > in->times[i - 1])) {
-                tt_error_set(err, "torque series times must increase: point %zu (t = %g s) follows t = %g s",
-                             i + 1, in->times[i], in->times[i - 1]);
-                return TT_ERR_INVALID;
-            }
-        }
-        return TT_OK;
-    }
-    tt_error_set(err, "torque kind %d is not constant, ramp, series or traction", (int)in->kind);
-    return TT_ERR_INVALID;
-}
+_Static_assert(TT_QC_STATES <= TT_ODE_MAX_STATES, "the integrators hold every state");
 
 tt_status tt_quarter_car_validate(const tt_quarter_car *qc, tt_error *err)
 {
@@ -107,7 +24,7 @@ tt_status tt_quarter_car_validate(const tt_quarter_car *qc, tt_error *err)
     if (st == TT_OK)
         st = tt_vehicle_validate(&qc->vehicle, err);
     if (st == TT_OK)
-        st = validate_torque(&qc->torque, err);
+        st = tt_torque_validate(&qc->torque, err);
     if (st != TT_OK)
         return st;
     if ((unsigned)qc->mode > TT_QC_HORIZONTAL || (unsigned)qc->wheel_torque > TT_WHEEL_TORQUE_FX_R) {
@@ -145,50 +62,10 @@ double tt_qc_slip(const tt_quarter_car *qc, double v, double omega)
     return tt_slip_from_speeds(v, omega, qc->tyre->radius, qc->vehicle.slip_speed);
 }
 
-static double series_torque(const tt_torque_input *in, double t)
-{
-    if (t <= in->times[0])
-        return in->torques[0];
-    if (t >= in->times[in->count - 1])
-        return in->torques[in->count - 1];
-    size_t lo = 0, hi = in->count - 1;
-    while (hi - lo > 1) {
-        const size_t mid = (lo + hi) / 2;
-        if (in->times[mid] <= t)
-            lo = mid;
-        else
-            hi = mid;
-    }
-    const double f = (t - in->times[lo]) / (in->times[hi] - in->times[lo]);
-    return in->torques[lo] + f * (in->torques[hi] - in->torques[lo]);
-}
-
-/* controller torque before clamping */
-static double traction_demand(const tt_quarter_car *qc, const double *y, double slip)
-{
-    const tt_torque_input *in = &qc->torque;
-    return in->kp * (in->target_slip - slip) + in->ki * y[TT_QC_SLIP_INTEGRAL];
-}
-
-static double torque_at(const tt_quarter_car *qc, double t, const double *y, double slip)
-{
-    const tt_torque_input *in = &qc->torque;
-    switch (in->kind) {
-    case TT_TORQUE_CONSTANT:
-        return in->value;
-    case TT_TORQUE_RAMP:
-        return fmin(in->value + in->rate * t, in->limit);
-    case TT_TORQUE_SERIES:
-        return series_torque(in, t);
-    case TT_TORQUE_TRACTION:
-        return fmin(fmax(traction_demand(qc, y, slip), 0.0), in->limit);
-    }
-    return 0.0;
-}
-
 double tt_qc_torque(const tt_quarter_car *qc, double t, const double *y)
 {
-    return torque_at(qc, t, y, tt_qc_slip(qc, y[TT_QC_V], y[TT_QC_OMEGA]));
+    return tt_torque_value(&qc->torque, t, y[TT_QC_SLIP_INTEGRAL],
+                           tt_qc_slip(qc, y[TT_QC_V], y[TT_QC_OMEGA]));
 }
 
 typedef struct forces {
@@ -197,9 +74,10 @@ typedef struct forces {
     int in_contact;
 } forces;
 
-/* Right-hand side.  r_star is the warm start, updated. */
+/* Right-hand side.  r_star is the warm start, updated; counts what the
+ * contact evaluation could not converge. */
 static tt_status derivatives(const tt_quarter_car *qc, double t, const double *y, double *r_star,
-                             double *dy, forces *f, tt_error *err)
+                             double *dy, forces *f, tt_qc_counters *count, tt_error *err)
 {
     const tt_vehicle *veh = &qc->vehicle;
     const double r = qc->tyre->radius;
@@ -218,6 +96,10 @@ static tt_status derivatives(const tt_quarter_car *qc, double t, const double *y
                                                   *r_star, &f->contact, err);
         if (st < 0)
             return st;
+        if (count) {
+            count->contact_not_converged += st == TT_NOT_CONVERGED;
+            count->pass_limit += f->contact.passes >= qc->model->pneumatic_max_passes;
+        }
         f->in_contact = 1;
         f->Fz = f->contact.W;
         /* The compaction resistance resists motion: below slip_speed it fades
@@ -235,7 +117,7 @@ static tt_status derivatives(const tt_quarter_car *qc, double t, const double *y
     const double vw = y[TT_QC_VW], vq = y[TT_QC_VQ];
     const double mass = veh->body_mass + veh->wheel_mass;
     f->drag = 0.5 * veh->air_density * veh->frontal_area * veh->drag_coefficient * v * fabs(v);
-    f->torque = torque_at(qc, t, y, f->slip);
+    f->torque = tt_torque_value(&qc->torque, t, y[TT_QC_SLIP_INTEGRAL], f->slip);
 
     memset(dy, 0, TT_QC_STATES * sizeof dy[0]);
     if (qc->mode != TT_QC_VERTICAL) {
@@ -257,7 +139,7 @@ static tt_status derivatives(const tt_quarter_car *qc, double t, const double *y
     if (qc->torque.kind == TT_TORQUE_TRACTION) {
         /* conditional integration: no wind-up while the torque is saturated */
         const double e = qc->torque.target_slip - f->slip;
-        const double demand = traction_demand(qc, y, f->slip);
+        const double demand = tt_torque_demand(&qc->torque, y[TT_QC_SLIP_INTEGRAL], f->slip);
         const int saturated = (demand >= qc->torque.limit && e > 0.0) || (demand <= 0.0 && e < 0.0);
         dy[TT_QC_SLIP_INTEGRAL] = saturated ? 0.0 : e;
     }
@@ -296,16 +178,34 @@ static tt_status check_immobilised(const tt_quarter_car *qc, const tt_qc_state *
     return TT_OK;
 }
 
-/* lambda ~ |k3 - k2| / |y3 - y2| over the mechanical states, y3 - y2 = dt/2 (k2 - k1) */
-static double stiffness_estimate(double k[4][TT_QC_STATES], double dt)
+/* The integrators' view of the car: the warm start travels with the calls. */
+typedef struct qc_system {
+    const tt_quarter_car *qc;
+    tt_qc_state *state;
+    double r_star;
+    forces f;
+} qc_system;
+
+static tt_status system_rhs(void *ctx, double t, const double *y, double *dy, tt_error *err)
 {
-    double num = 0.0, den = 0.0;
-    for (int i = TT_QC_V; i <= TT_QC_VQ; ++i) {
-        const double a = k[2][i] - k[1][i], b = 0.5 * dt * (k[1][i] - k[0][i]);
-        num += a * a;
-        den += b * b;
-    }
-    return den > 0.0 ? sqrt(num / den) : 0.0;
+    qc_system *sys = ctx;
+    return derivatives(sys->qc, t, y, &sys->r_star, dy, &sys->f, &sys->state->counters, err);
+}
+
+static tt_status system_accept(void *ctx, double t, const double *y, tt_error *err)
+{
+    (void)t;
+    (void)y; /* the state's own arrays, already updated */
+    qc_system *sys = ctx;
+    sys->state->r_star = sys->r_star;
+    return check_immobilised(sys->qc, sys->state, err);
+}
+
+static tt_ode_problem problem_of(qc_system *sys)
+{
+    const tt_ode_problem p = {TT_QC_STATES, system_rhs, system_accept, sys, &sys->state->evaluations,
+                              sys->state->evaluation_limit, TT_QC_V, TT_QC_VQ};
+    return p;
 }
 
 /* A verdict after steps beyond the stability limit is the integrator's. */
@@ -327,26 +227,15 @@ tt_status tt_qc_step(const tt_quarter_car *qc, tt_qc_state *state, double dt, tt
         tt_error_set(err, "step dt = %g s must be a positive time", dt);
         return TT_ERR_INVALID;
     }
-    double k[4][TT_QC_STATES], tmp[TT_QC_STATES];
-    double r_star = state->r_star;
-    const double *y = state->y;
+    qc_system sys = {.qc = qc, .state = state, .r_star = state->r_star};
+    const tt_ode_problem p = problem_of(&sys);
     const double t = state->t;
-    static const double c[4] = {0.0, 0.5, 0.5, 1.0};
-    forces f;
-    for (int stage = 0; stage < 4; ++stage) {
-        const double *in = y;
-        if (stage > 0) {
-            for (int i = 0; i < TT_QC_STATES; ++i)
-                tmp[i] = y[i] + c[stage] * dt * k[stage - 1][i];
-            in = tmp;
-        }
-        const tt_status st = derivatives(qc, t + c[stage] * dt, in, &r_star, k[stage], &f, err);
-        state->evaluations++;
-        if (st != TT_OK)
-            return st == TT_IMMOBILISED || st == TT_ERR_NONFINITE ? diverged_or(st, state, dt, t, err) : st;
-    }
-    const double h_lambda = dt * stiffness_estimate(k, dt);
+    double y[TT_QC_STATES], h_lambda;
+    tt_status st = tt_ode_rk4_step(&p, t, state->y, dt, y, &h_lambda, err);
+    if (st != TT_OK)
+        return st == TT_IMMOBILISED || st == TT_ERR_NONFINITE ? diverged_or(st, state, dt, t, err) : st;
     tt_qc_state next = *state;
+    memcpy(next.y, y, sizeof y);
     next.steps++;
     if (h_lambda > next.max_h_lambda)
         next.max_h_lambda = h_lambda;
@@ -356,15 +245,13 @@ tt_status tt_qc_step(const tt_quarter_car *qc, tt_qc_state *state, double dt, tt
         next.last_over_step = next.steps;
     if (next.unstable_run >= TT_QC_UNSTABLE_RUN)
         next.unstable_steps++;
-    for (int i = 0; i < TT_QC_STATES; ++i)
-        next.y[i] = y[i] + dt / 6.0 * (k[0][i] + 2.0 * k[1][i] + 2.0 * k[2][i] + k[3][i]);
     if (!finite_state(next.y)) {
         tt_error_set(err, "the state became non-finite in the step from t = %g s", t);
         return diverged_or(TT_ERR_NONFINITE, &next, dt, t, err);
     }
     next.t = t + dt;
-    next.r_star = r_star;
-    const tt_status st = check_immobilised(qc, &next, err);
+    next.r_star = sys.r_star;
+    st = check_immobilised(qc, &next, err);
     if (st == TT_IMMOBILISED && diverged_or(st, &next, dt, t, err) == TT_ERR_DIVERGED) {
         state->unstable_steps = next.unstable_steps;
         state->last_over_step = next.last_over_step;
@@ -375,20 +262,6 @@ tt_status tt_qc_step(const tt_quarter_car *qc, tt_qc_state *state, double dt, tt
     return st;
 }
 
-static const double dp_c[7] = {0.0, 1.0 / 5, 3.0 / 10, 4.0 / 5, 8.0 / 9, 1.0, 1.0};
-static const double dp_a[7][6] = {
-    {0},
-    {1.0 / 5},
-    {3.0 / 40, 9.0 / 40},
-    {44.0 / 45, -56.0 / 15, 32.0 / 9},
-    {19372.0 / 6561, -25360.0 / 2187, 64448.0 / 6561, -212.0 / 729},
-    {9017.0 / 3168, -355.0 / 33, 46732.0 / 5247, 49.0 / 176, -5103.0 / 18656},
-    {35.0 / 384, 0.0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84},
-};
-/* fifth order minus embedded fourth order weights */
-static const double dp_e[7] = {71.0 / 57600, 0.0, -71.0 / 16695, 71.0 / 1920, -17253.0 / 339200,
-                               22.0 / 525, -1.0 / 40};
-
 tt_status tt_qc_advance(const tt_quarter_car *qc, tt_qc_state *state, double t_end, double rtol,
                         double atol, double *h, tt_error *err)
 {
@@ -397,71 +270,35 @@ tt_status tt_qc_advance(const tt_quarter_car *qc, tt_qc_state *state, double t_e
                      rtol, atol, *h);
         return TT_ERR_INVALID;
     }
-    double k[7][TT_QC_STATES], tmp[TT_QC_STATES];
-    forces f;
-    double r_star = state->r_star;
-    tt_status st = derivatives(qc, state->t, state->y, &r_star, k[0], &f, err);
-    state->evaluations++;
-    if (st != TT_OK)
-        return st;
-    while (state->t < t_end) {
-        if (state->evaluation_limit > 0 && state->evaluations >= state->evaluation_limit) {
-            tt_error_set(err, "the run reached its limit of %ld force evaluations at t = %g s",
-                         state->evaluation_limit, state->t);
-            return TT_NOT_CONVERGED;
-        }
-        const double remaining = t_end - state->t;
-        const int last = *h >= remaining;
-        const double step = last ? remaining : *h;
-        tt_status stage_st = TT_OK;
-        for (int s = 1; s < 7 && stage_st == TT_OK; ++s) {
-            for (int i = 0; i < TT_QC_STATES; ++i) {
-                double acc = 0.0;
-                for (int j = 0; j < s; ++j)
-                    acc += dp_a[s][j] * k[j][i];
-                tmp[i] = state->y[i] + step * acc;
-            }
-            stage_st = derivatives(qc, state->t + dp_c[s] * step, tmp, &r_star, k[s], &f, NULL);
-            state->evaluations++;
-        }
-        double error = INFINITY;
-        if (stage_st == TT_OK) {
-            double sum = 0.0;
-            for (int i = 0; i < TT_QC_STATES; ++i) {
-                double e = 0.0;
-                for (int j = 0; j < 7; ++j)
-                    e += dp_e[j] * k[j][i];
-                const double scale = atol + rtol * fmax(fabs(state->y[i]), fabs(tmp[i]));
-                sum += (step * e / scale) * (step * e / scale);
-            }
-            error = sqrt(sum / TT_QC_STATES);
-        }
-        if (!(error <= 1.0)) { /* reject: a stage left the domain or the error is too large */
-            *h = step * (isfinite(error) ? fmax(0.2, 0.9 * pow(error, -0.2)) : 0.25);
-            if (*h < 1e-12 * fmax(1.0, fabs(state->t))) {
-                if (stage_st == TT_OK || stage_st == TT_IMMOBILISED) {
-                    tt_error_set(err, "immobilised at t = %.6g s: the hub sinkage runs past the "
-                                      "tyre radius (step size collapsed)", state->t);
-                    return TT_IMMOBILISED;
-                }
-                tt_error_set(err, "the adaptive step collapsed at t = %g s", state->t);
-                return TT_ERR_NONFINITE;
-            }
-            continue;
-        }
-        /* accept; the 7th stage is the derivative at the new point (FSAL) */
-        memcpy(state->y, tmp, sizeof tmp);
-        memcpy(k[0], k[6], sizeof k[0]);
-        state->t = last ? t_end : state->t + step;
-        state->r_star = r_star;
-        const double grow = error > 0.0 ? fmin(5.0, 0.9 * pow(error, -0.2)) : 5.0;
-        if (!last)
-            *h = step * grow;
-        st = check_immobilised(qc, state, err);
-        if (st != TT_OK)
-            return st;
+    qc_system sys = {.qc = qc, .state = state, .r_star = state->r_star};
+    const tt_ode_problem p = problem_of(&sys);
+    return tt_ode_dp5_advance(&p, &state->t, state->y, t_end, rtol, atol, h, err);
+}
+
+tt_status tt_qc_run(const tt_quarter_car *qc, tt_qc_state *state, double t_end,
+                    const tt_qc_integrator *integrator, double *h, tt_error *err)
+{
+    if (!(t_end >= state->t) || !isfinite(t_end)) {
+        tt_error_set(err, "the run's end t = %g s is before its state's time %g s", t_end, state->t);
+        return TT_ERR_INVALID;
     }
-    return TT_OK;
+    if (integrator->adaptive)
+        return tt_qc_advance(qc, state, t_end, integrator->rtol, integrator->atol, h, err);
+    if (!(integrator->step > 0.0)) {
+        tt_error_set(err, "step = %g s must be a positive time", integrator->step);
+        return TT_ERR_INVALID;
+    }
+    /* equal sub-steps no longer than step; time t0 + j dt, the end exactly */
+    const double t0 = state->t, span = t_end - t0;
+    const long n = (long)fmax(1.0, ceil(span / integrator->step - 1e-9));
+    const double dt = span / (double)n;
+    tt_status st = TT_OK;
+    for (long j = 1; j <= n && st == TT_OK && span > 0.0; ++j) {
+        st = tt_qc_step(qc, state, dt, err);
+        if (st >= 0)
+            state->t = j == n ? t_end : t0 + (double)j * dt;
+    }
+    return st;
 }
 
 tt_status tt_qc_output_at(const tt_quarter_car *qc, const tt_qc_state *state, tt_qc_output *out,
@@ -470,7 +307,7 @@ tt_status tt_qc_output_at(const tt_quarter_car *qc, const tt_qc_state *state, tt
     double dy[TT_QC_STATES];
     double r_star = state->r_star;
     forces f;
-    const tt_status st = derivatives(qc, state->t, state->y, &r_star, dy, &f, err);
+    const tt_status st = derivatives(qc, state->t, state->y, &r_star, dy, &f, NULL, err);
     if (st != TT_OK)
         return st;
     const double *y = state->y;

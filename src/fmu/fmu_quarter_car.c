@@ -112,7 +112,7 @@ static fmi2Status initialize(fmu_instance *inst)
 static fmi2Status step(fmu_instance *inst, double t, double h)
 {
     inst->qc.torque.value = inst->real[TORQUE_IN];
-    /* equal sub-steps no longer than `step`; time as t + j dt (no drift) */
+    /* equal sub-steps no longer than `step` (tt_qc_run owns the time) */
     const double steps = fmax(1.0, ceil(h / inst->real[STEP] - 1e-9));
     if (steps > MAX_SUBSTEPS) {
         fmu_log(inst, fmi2Error, "logStatusError",
@@ -120,23 +120,19 @@ static fmi2Status step(fmu_instance *inst, double t, double h)
                 h, steps, inst->real[STEP], MAX_SUBSTEPS);
         return fmi2Error;
     }
-    const long n = (long)steps;
-    const double dt = h / (double)n;
+    const tt_qc_integrator rk4 = {0, inst->real[STEP], 0.0, 0.0};
+    double unused = 0.0;
     tt_error err;
-    for (long j = 1; j <= n; ++j) {
-        const tt_status st = tt_qc_step(&inst->qc, &inst->qstate, dt, &err);
-        if (st >= 0)
-            inst->qstate.t = t + (double)j * dt;
-        if (st == TT_IMMOBILISED) {
-            inst->terminated = 1;
-            fmu_log(inst, fmi2Discard, "logEvents", "%s", err.message);
-            outputs(inst);
-            return fmi2Discard;
-        }
-        if (st != TT_OK) {
-            fmu_log(inst, fmi2Error, "logStatusError", "%s", err.message);
-            return fmi2Error;
-        }
+    const tt_status st = tt_qc_run(&inst->qc, &inst->qstate, t + h, &rk4, &unused, &err);
+    if (st == TT_IMMOBILISED) {
+        inst->terminated = 1;
+        fmu_log(inst, fmi2Discard, "logEvents", "%s", err.message);
+        outputs(inst);
+        return fmi2Discard;
+    }
+    if (st != TT_OK) {
+        fmu_log(inst, fmi2Error, "logStatusError", "%s", err.message);
+        return fmi2Error;
     }
     return outputs(inst);
 }

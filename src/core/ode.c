@@ -1,0 +1,126 @@
+/* Explicit Runge-Kutta integrators: the classical RK4 step and the
+ * adaptive Dormand-Prince 5(4) pair with FSAL. */
+#include "ode.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "error.h"
+
+static tt_status eval(const tt_ode_problem *p, double t, const double *y, double *dy, tt_error *err)
+{
+    (*p->evaluations)++;
+    return p->rhs(p->ctx, t, y, dy, err);
+}
+
+tt_status tt_ode_rk4_step(const tt_ode_problem *p, double t, const double *y, double dt, double *next,
+                          double *h_lambda, tt_error *err)
+{
+    static const double c[4] = {0.0, 0.5, 0.5, 1.0};
+    double k[4][TT_ODE_MAX_STATES], tmp[TT_ODE_MAX_STATES];
+    for (int stage = 0; stage < 4; ++stage) {
+        const double *in = y;
+        if (stage > 0) {
+            for (int i = 0; i < p->n; ++i)
+                tmp[i] = y[i] + c[stage] * dt * k[stage - 1][i];
+            in = tmp;
+        }
+        const tt_status st = eval(p, t + c[stage] * dt, in, k[stage], err);
+        if (st != TT_OK)
+            return st;
+    }
+    /* lambda ~ |k3 - k2| / |y3 - y2|, y3 - y2 = dt/2 (k2 - k1) */
+    double num = 0.0, den = 0.0;
+    for (int i = p->stiff_lo; i <= p->stiff_hi; ++i) {
+        const double a = k[2][i] - k[1][i], b = 0.5 * dt * (k[1][i] - k[0][i]);
+        num += a * a;
+        den += b * b;
+    }
+    *h_lambda = dt * (den > 0.0 ? sqrt(num / den) : 0.0);
+    for (int i = 0; i < p->n; ++i)
+        next[i] = y[i] + dt / 6.0 * (k[0][i] + 2.0 * k[1][i] + 2.0 * k[2][i] + k[3][i]);
+    return TT_OK;
+}
+
+static const double dp_c[7] = {0.0, 1.0 / 5, 3.0 / 10, 4.0 / 5, 8.0 / 9, 1.0, 1.0};
+static const double dp_a[7][6] = {
+    {0},
+    {1.0 / 5},
+    {3.0 / 40, 9.0 / 40},
+    {44.0 / 45, -56.0 / 15, 32.0 / 9},
+    {19372.0 / 6561, -25360.0 / 2187, 64448.0 / 6561, -212.0 / 729},
+    {9017.0 / 3168, -355.0 / 33, 46732.0 / 5247, 49.0 / 176, -5103.0 / 18656},
+    {35.0 / 384, 0.0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84},
+};
+/* 5th minus 4th order weights */
+static const double dp_e[7] = {71.0 / 57600, 0.0, -71.0 / 16695, 71.0 / 1920, -17253.0 / 339200,
+                               22.0 / 525, -1.0 / 40};
+
+/* The scaled error norm of a step whose stages are k (INFINITY when a stage failed). */
+static double step_error(const tt_ode_problem *p, double k[7][TT_ODE_MAX_STATES], const double *y,
+                         const double *next, double step, double rtol, double atol)
+{
+    double sum = 0.0;
+    for (int i = 0; i < p->n; ++i) {
+        double e = 0.0;
+        for (int j = 0; j < 7; ++j)
+            e += dp_e[j] * k[j][i];
+        const double scale = atol + rtol * fmax(fabs(y[i]), fabs(next[i]));
+        sum += (step * e / scale) * (step * e / scale);
+    }
+    return sqrt(sum / p->n);
+}
+
+tt_status tt_ode_dp5_advance(const tt_ode_problem *p, double *t, double *y, double t_end, double rtol,
+                             double atol, double *h, tt_error *err)
+{
+    double k[7][TT_ODE_MAX_STATES], tmp[TT_ODE_MAX_STATES];
+    tt_status st = eval(p, *t, y, k[0], err);
+    if (st != TT_OK)
+        return st;
+    while (*t < t_end) {
+        if (p->evaluation_limit > 0 && *p->evaluations >= p->evaluation_limit) {
+            tt_error_set(err, "the run reached its limit of %ld force evaluations at t = %g s",
+                         p->evaluation_limit, *t);
+            return TT_NOT_CONVERGED;
+        }
+        const double remaining = t_end - *t;
+        const int last = *h >= remaining;
+        const double step = last ? remaining : *h;
+        tt_status stage_st = TT_OK;
+        for (int s = 1; s < 7 && stage_st == TT_OK; ++s) {
+            for (int i = 0; i < p->n; ++i) {
+                double acc = 0.0;
+                for (int j = 0; j < s; ++j)
+                    acc += dp_a[s][j] * k[j][i];
+                tmp[i] = y[i] + step * acc;
+            }
+            stage_st = eval(p, *t + dp_c[s] * step, tmp, k[s], NULL);
+        }
+        const double error = stage_st == TT_OK ? step_error(p, k, y, tmp, step, rtol, atol) : INFINITY;
+        if (!(error <= 1.0)) { /* reject: a stage left the domain or the error is too large */
+            *h = step * (isfinite(error) ? fmax(0.2, 0.9 * pow(error, -0.2)) : 0.25);
+            if (*h < 1e-12 * fmax(1.0, fabs(*t))) {
+                if (stage_st == TT_OK || stage_st == TT_IMMOBILISED) {
+                    tt_error_set(err, "immobilised at t = %.6g s: the hub sinkage runs past the "
+                                      "tyre radius (step size collapsed)", *t);
+                    return TT_IMMOBILISED;
+                }
+                tt_error_set(err, "the adaptive step collapsed at t = %g s", *t);
+                return TT_ERR_NONFINITE;
+            }
+            continue;
+        }
+        /* accept; the 7th stage is the derivative at the new point (FSAL) */
+        memcpy(y, tmp, (size_t)p->n * sizeof y[0]);
+        memcpy(k[0], k[6], sizeof k[0]);
+        *t = last ? t_end : *t + step;
+        const double grow = error > 0.0 ? fmin(5.0, 0.9 * pow(error, -0.2)) : 5.0;
+        if (!last)
+            *h = step * grow;
+        st = p->accept(p->ctx, *t, y, err);
+        if (st != TT_OK)
+            return st;
+    }
+    return TT_OK;
+}

@@ -73,6 +73,45 @@ static int own_option(void *ctx, const char *name, const char *value)
     return 0;
 }
 
+/* One terrain and slip: the sinkage (given, or load-balanced), the
+ * stresses at n angles written as rows, and the series for the figures.
+ * A status < 0 has been said. */
+static tt_status one_series(const cli *c, const options *o, int t, double slip, size_t n,
+                            tt_stress_sample *samples, distribution_series *ds, FILE *f)
+{
+    const tt_terrain_entry *e = &c->terrains[t];
+    double z0 = o->value;
+    tt_error err;
+    tt_status st = TT_OK;
+    if (o->by_load) {
+        tt_sinkage sink;
+        st = tt_sinkage_solve(&e->soil, &c->tyre, &c->models[0], o->value, slip, 0.0, &sink, &err);
+        if (st == TT_IMMOBILISED)
+            cli_error("%s at slip %g: %s; showing the stresses at the sinkage limit", e->name, slip,
+                      err.message);
+        z0 = sink.z0;
+    }
+    tt_contact res;
+    if (st >= 0)
+        st = tt_contact_distribution(&e->soil, &c->tyre, &c->models[0], z0, slip, n, samples, &res, &err);
+    if (st < 0) {
+        cli_error("%s at slip %g: %s", e->name, slip, err.message);
+        return st;
+    }
+    *ds = (distribution_series){e->name, slip, z0, res.W, res.theta_f, res.theta_r, res.theta_m,
+                                res.r_star, 0.0, 0, (long)n};
+    const double deg = 180.0 / M_PI;
+    for (size_t i = 0; i < n; ++i) {
+        const tt_stress_sample *s = &samples[i];
+        ds->p_max = fmax(ds->p_max, fmax(s->pressure, fabs(s->shear)));
+        escape_csv(f, e->name);
+        fprintf(f, ",%.6g,%.10g,%.10g,%.8g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.8g,%.8g,%.8g\n", slip, z0,
+                res.W, s->theta * deg, s->radius, s->depth, s->pressure, s->shear, s->lug_pressure,
+                s->lug_shear, res.theta_f * deg, res.theta_r * deg, res.theta_m * deg);
+    }
+    return st;
+}
+
 int cmd_distribution(int argc, char **argv, int dry_run)
 {
     options o;
@@ -142,50 +181,16 @@ int cmd_distribution(int argc, char **argv, int dry_run)
           "lug_shear_Pa,theta_f_deg,theta_r_deg,theta_m_deg\n",
           out.f);
     int ok = 1;
-    for (int t = 0; t < c.terrain_count && ok; ++t) {
+    for (int t = 0; t < c.terrain_count && ok; ++t)
         for (int k = 0; k < o.slip_count && ok; ++k) {
-            const double slip = o.slips[k];
-            double z0 = o.value;
-            tt_error err;
-            tt_status st = TT_OK;
-            if (o.by_load) {
-                tt_sinkage sink;
-                st = tt_sinkage_solve(&c.terrains[t].soil, &c.tyre, &c.models[0], o.value, slip,
-                                      0.0, &sink, &err);
-                if (st == TT_IMMOBILISED)
-                    cli_error("%s at slip %g: %s; showing the stresses at the sinkage limit",
-                              c.terrains[t].name, slip, err.message);
-                z0 = sink.z0;
-            }
-            tt_contact res;
-            if (st >= 0)
-                st = tt_contact_distribution(&c.terrains[t].soil, &c.tyre, &c.models[0], z0, slip,
-                                             n, samples, &res, &err);
+            const tt_status st = one_series(&c, &o, t, o.slips[k], n, samples, &series[nseries], out.f);
+            series[nseries].first_row = (long)nseries * (long)n;
+            ++nseries;
             if (st < 0) {
-                cli_error("%s at slip %g: %s", c.terrains[t].name, slip, err.message);
                 ok = 0;
                 rc = st == TT_ERR_NONFINITE ? EXIT_MODEL : EXIT_USAGE;
-                break;
-            }
-            const double deg = 180.0 / M_PI;
-            {
-                distribution_series *ds = &series[nseries++];
-                *ds = (distribution_series){c.terrains[t].name, slip, z0, res.W, res.theta_f,
-                                            res.theta_r, res.theta_m, res.r_star, 0.0,
-                                            (long)(nseries - 1) * (long)n, (long)n};
-                for (size_t i = 0; i < n; ++i)
-                    ds->p_max = fmax(ds->p_max, fmax(samples[i].pressure, fabs(samples[i].shear)));
-            }
-            for (size_t i = 0; i < n; ++i) {
-                const tt_stress_sample *s = &samples[i];
-                escape_csv(out.f, c.terrains[t].name);
-                fprintf(out.f, ",%.6g,%.10g,%.10g,%.8g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.8g,%.8g,%.8g\n",
-                        slip, z0, res.W, s->theta * deg, s->radius, s->depth,
-                        s->pressure, s->shear, s->lug_pressure, s->lug_shear, res.theta_f * deg,
-                        res.theta_r * deg, res.theta_m * deg);
             }
         }
-    }
     if (cli_output_close(&out, ok) != 0 && ok)
         rc = EXIT_USAGE;
     if (rc == EXIT_OK && o.plot) {

@@ -259,6 +259,48 @@ static void write_row(FILE *f, const tt_qc_state *s, const tt_qc_output *o)
             s->y[TT_QC_E_DAMPER], s->y[TT_QC_E_SOIL]);
 }
 
+/* The run's summary on stderr, with a warning for anything inexact. */
+static void print_summary(const tt_quarter_car *qc, const tt_qc_state *fin, const char *status, double wall)
+{
+    const double slip = tt_qc_slip(qc, fin->y[TT_QC_V], fin->y[TT_QC_OMEGA]);
+    fprintf(stderr,
+            "terratyre simulate: %s; t = %.4g s, speed %.4g m/s, wheel %.4g rad/s, slip %.3f%s, hub sinkage "
+            "%.4g m, body %.4g m; %ld force evaluations, wall %.3g s (%.0fx real time)\n",
+            status, fin->t, fin->y[TT_QC_V], fin->y[TT_QC_OMEGA], slip,
+            slip > 0.99 ? " (wheel spinning, car stalled)" : "", fin->y[TT_QC_XW], fin->y[TT_QC_XQ],
+            fin->evaluations, wall, wall > 0 ? fin->t / wall : INFINITY);
+    if (fin->counters.contact_not_converged > 0 || fin->counters.pass_limit > 0)
+        fprintf(stderr, "terratyre simulate: warning: %ld contact evaluations did not converge (%ld at "
+                        "the pneumatic pass limit); raise --model pneumatic_max_passes\n",
+                fin->counters.contact_not_converged, fin->counters.pass_limit);
+    if (fin->unstable_steps > 0)
+        fprintf(stderr, "terratyre simulate: warning: %ld RK4 steps were beyond the stability limit "
+                        "(step x stiffness up to %.3g, stable below %.3g): the results are not to be "
+                        "trusted; use a smaller --dt or --integrator adaptive\n",
+                fin->unstable_steps, fin->max_h_lambda, TT_QC_RK4_STABILITY);
+}
+
+/* The time histories' figure, titled with what drove the run. */
+static int draw(const tt_scenario *sc, plot_request *plot, const char *status)
+{
+    char title[512], drive[160];
+    if (sc->mode == TT_QC_VERTICAL)
+        snprintf(drive, sizeof drive, "vertical loop only: slip 0, no forward motion");
+    else if (sc->mode == TT_QC_HORIZONTAL)
+        snprintf(drive, sizeof drive, "horizontal loop only: F_x = %g N x slip; torque %g N m",
+                 sc->horizontal_gain, sc->torque.value);
+    else
+        snprintf(drive, sizeof drive, "torque %s %g N m",
+                 (const char *[]){"constant", "ramp from", "series from", "traction control up to"}[sc->torque.kind],
+                 sc->torque.kind == TT_TORQUE_TRACTION ? sc->torque.limit : sc->torque.value);
+    snprintf(title, sizeof title, "%s, %s, %s; %s; %s", sc->terrain.name, sc->stage,
+             sc->wheel_torque == TT_WHEEL_TORQUE_SHEAR ? "M_y = shear torque" : "M_y = F_x r", drive, status);
+    FILE *script = plot_begin(plot, "terratyre simulate");
+    if (script)
+        plot_simulate_script(script, title, sc->tyre.radius);
+    return script && plot_finish(plot, script) == 0 ? 0 : -1;
+}
+
 /* The status word of a run's end. */
 static const char *ending(tt_status st)
 {
@@ -344,45 +386,12 @@ int cmd_simulate(int argc, char **argv, int dry_run)
                 last_good.t);
     const int written = cli_output_close(&out, 1) == 0;
     const tt_qc_state *fin = st < 0 ? &last_good : &state;
-    fprintf(stderr,
-            "terratyre simulate: %s; t = %.4g s, speed %.4g m/s, wheel %.4g rad/s, slip %.3f%s, hub sinkage "
-            "%.4g m, body %.4g m; %ld force evaluations, wall %.3g s (%.0fx real time)\n",
-            status, fin->t, fin->y[TT_QC_V], fin->y[TT_QC_OMEGA], tt_qc_slip(&qc, fin->y[TT_QC_V], fin->y[TT_QC_OMEGA]),
-            tt_qc_slip(&qc, fin->y[TT_QC_V], fin->y[TT_QC_OMEGA]) > 0.99 ? " (wheel spinning, car stalled)" : "",
-            fin->y[TT_QC_XW], fin->y[TT_QC_XQ],
-            fin->evaluations, wall, wall > 0 ? fin->t / wall : INFINITY);
-    if (fin->counters.contact_not_converged > 0 || fin->counters.pass_limit > 0)
-        fprintf(stderr, "terratyre simulate: warning: %ld contact evaluations did not converge (%ld at "
-                        "the pneumatic pass limit); raise --model pneumatic_max_passes\n",
-                fin->counters.contact_not_converged, fin->counters.pass_limit);
-    if (fin->unstable_steps > 0)
-        fprintf(stderr, "terratyre simulate: warning: %ld RK4 steps were beyond the stability limit "
-                        "(step x stiffness up to %.3g, stable below %.3g): the results are not to be "
-                        "trusted; use a smaller --dt or --integrator adaptive\n",
-                fin->unstable_steps, fin->max_h_lambda, TT_QC_RK4_STABILITY);
+    print_summary(&qc, fin, status, wall);
     if (st != TT_OK)
         cli_error("%s", err.message);
     int rc = !written ? EXIT_USAGE : st == TT_OK ? EXIT_OK : EXIT_MODEL;
-    if (written && plot_path) {
-        char title[512], drive[160];
-        if (sc.mode == TT_QC_VERTICAL)
-            snprintf(drive, sizeof drive, "vertical loop only: slip 0, no forward motion");
-        else if (sc.mode == TT_QC_HORIZONTAL)
-            snprintf(drive, sizeof drive, "horizontal loop only: F_x = %g N x slip; torque %g N m",
-                     sc.horizontal_gain, sc.torque.value);
-        else
-            snprintf(drive, sizeof drive, "torque %s %g N m",
-                     (const char *[]){"constant", "ramp from", "series from", "traction control up to"}[sc.torque.kind],
-                     sc.torque.kind == TT_TORQUE_TRACTION ? sc.torque.limit : sc.torque.value);
-        snprintf(title, sizeof title, "%s, %s, %s; %s; %s", sc.terrain.name, sc.stage,
-                 sc.wheel_torque == TT_WHEEL_TORQUE_SHEAR ? "M_y = shear torque" : "M_y = F_x r", drive,
-                 status);
-        FILE *script = plot_begin(&plot, "terratyre simulate");
-        if (script)
-            plot_simulate_script(script, title, sc.tyre.radius);
-        if ((!script || plot_finish(&plot, script) != 0) && rc == EXIT_OK)
-            rc = EXIT_MODEL;
-    }
+    if (written && plot_path && draw(&sc, &plot, status) != 0 && rc == EXIT_OK)
+        rc = EXIT_MODEL;
     tt_scenario_free(&sc);
     return rc;
 }

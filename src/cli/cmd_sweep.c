@@ -101,6 +101,46 @@ static int own_option(void *ctx, const char *name, const char *value)
     return 0;
 }
 
+/* One chain of rows: a terrain, stage and load (or sinkage) over every
+ * slip, each load balance warm-started from the last.  -1 on an error. */
+static int sweep_chain(const cli *c, const options *o, int t, int m, int v, FILE *f, long *done,
+                       long total)
+{
+    double guess = 0.0;
+    for (int k = 0; k < o->slip_count; ++k) {
+        const double slip = o->slips[k];
+        tt_error err;
+        cli_row row = {c->terrains[t].name, c->model_labels[m], "ok", o->values[v],
+                       slip, o->values[v], NULL, 1, 0.0};
+        tt_status st;
+        tt_contact contact;
+        tt_sinkage sink;
+        if (o->by_sinkage) {
+            st = tt_contact_eval(&c->terrains[t].soil, &c->tyre, &c->models[m], o->values[v], slip,
+                                 &contact, &err);
+            row.contact = &contact;
+            row.load = contact.W;
+            row.max_load = contact.W;
+        } else {
+            st = tt_sinkage_solve(&c->terrains[t].soil, &c->tyre, &c->models[m], o->values[v], slip,
+                                  guess, &sink, &err);
+            row.contact = &sink.contact;
+            row.z0 = sink.z0;
+            row.evaluations = sink.evaluations;
+            row.max_load = sink.max_load;
+            guess = st == TT_OK ? sink.z0 : 0.0; /* warm start along the sweep */
+        }
+        if (st < 0) {
+            cli_error("%s at slip %g: %s", c->terrains[t].name, slip, err.message);
+            return -1;
+        }
+        row.status = cli_status_word(st);
+        cli_write_row(f, &row, c->tyre.radius);
+        cli_progress("sweep", ++*done, total);
+    }
+    return 0;
+}
+
 int cmd_sweep(int argc, char **argv, int dry_run)
 {
     options *o = calloc(1, sizeof *o);
@@ -161,45 +201,10 @@ int cmd_sweep(int argc, char **argv, int dry_run)
     const long total = (long)c->terrain_count * c->model_count * o->value_count * o->slip_count;
     long done = 0;
     int ok = 1;
-    for (int t = 0; t < c->terrain_count && ok; ++t) {
-        for (int m = 0; m < c->model_count && ok; ++m) {
-            for (int v = 0; v < o->value_count && ok; ++v) {
-                double guess = 0.0;
-                for (int k = 0; k < o->slip_count && ok; ++k) {
-                    const double slip = o->slips[k];
-                    tt_error err;
-                    cli_row row = {c->terrains[t].name, c->model_labels[m], "ok", o->values[v],
-                                   slip, o->values[v], NULL, 1, 0.0};
-                    tt_status st;
-                    tt_contact contact;
-                    tt_sinkage sink;
-                    if (o->by_sinkage) {
-                        st = tt_contact_eval(&c->terrains[t].soil, &c->tyre, &c->models[m],
-                                             o->values[v], slip, &contact, &err);
-                        row.contact = &contact;
-                        row.load = contact.W;
-                        row.max_load = contact.W;
-                    } else {
-                        st = tt_sinkage_solve(&c->terrains[t].soil, &c->tyre, &c->models[m],
-                                              o->values[v], slip, guess, &sink, &err);
-                        row.contact = &sink.contact;
-                        row.z0 = sink.z0;
-                        row.evaluations = sink.evaluations;
-                        row.max_load = sink.max_load;
-                        guess = st == TT_OK ? sink.z0 : 0.0; /* warm start along the sweep */
-                    }
-                    if (st < 0) {
-                        cli_error("%s at slip %g: %s", c->terrains[t].name, slip, err.message);
-                        ok = 0;
-                        break;
-                    }
-                    row.status = cli_status_word(st);
-                    cli_write_row(out.f, &row, c->tyre.radius);
-                    cli_progress("sweep", ++done, total);
-                }
-            }
-        }
-    }
+    for (int t = 0; t < c->terrain_count && ok; ++t)
+        for (int m = 0; m < c->model_count && ok; ++m)
+            for (int v = 0; v < o->value_count && ok; ++v)
+                ok = sweep_chain(c, o, t, m, v, out.f, &done, total) == 0;
     if (cli_output_close(&out, ok) != 0 || !ok)
         rc = ok ? EXIT_USAGE : EXIT_MODEL;
     if (rc == EXIT_OK && o->plot) {

@@ -35,7 +35,7 @@ add_custom_command(
   COMMENT "Generating Gauss-Legendre tables")
 
 set(TT_CORE_SOURCES
-  src/core/status.c src/core/error.c src/core/param.c src/core/terrain.c src/core/tyre.c
+  src/core/status.c src/core/error.c src/core/param.c src/core/choice.c src/core/pressure_law.c src/core/terrain.c src/core/tyre.c
   src/core/model.c src/core/roots.c src/core/shape.c src/core/stress.c src/core/contact_quadrature.c src/core/contact.c src/core/pneumatic.c src/core/sinkage.c src/core/vehicle.c src/core/torque_input.c src/core/ode.c src/core/quarter_car.c
   src/core/version.c ${CMAKE_CURRENT_BINARY_DIR}/gauss_table.c)
 

@@ -343,10 +343,57 @@ static void kinematics_entry_point(void **state)
     tt_terrain_library_free(&lib);
 }
 
+/* The slip-dependent exponent law: n1 = 0 is the Bekker law bit for bit;
+ * n1 > 0 is the Bekker law with n = n0 + n1 |i| at each slip. */
+static void bekker_slip_law(void **state)
+{
+    (void)state;
+    tt_terrain_library lib = test_library();
+    const tt_tyre tyre = tt_tyre_default();
+    int compared = 0;
+    for (size_t t = 0; t < lib.count; ++t) {
+        const tt_terrain *plain = &lib.entries[t].soil;
+        if (plain->law != TT_LAW_BEKKER)
+            continue;
+        for (int stage = 0; stage < TT_STAGE_COUNT; ++stage) {
+            const tt_model model = tt_model_stage((tt_stage)stage);
+            for (double slip = -0.6; slip <= 0.91; slip += 0.3) {
+                tt_terrain with = *plain;
+                with.law = TT_LAW_BEKKER_SLIP;
+                with.n1 = 0.0;
+                tt_contact a, b;
+                assert_int_equal(tt_contact_eval(plain, &tyre, &model, 0.04, slip, &a, NULL), TT_OK);
+                assert_int_equal(tt_contact_eval(&with, &tyre, &model, 0.04, slip, &b, NULL), TT_OK);
+                assert_memory_equal(&a, &b, sizeof a);
+                with.n1 = 0.3;
+                tt_terrain shifted = *plain;
+                shifted.n = plain->n + 0.3 * fabs(slip);
+                assert_int_equal(tt_contact_eval(&with, &tyre, &model, 0.04, slip, &a, NULL), TT_OK);
+                assert_int_equal(tt_contact_eval(&shifted, &tyre, &model, 0.04, slip, &b, NULL), TT_OK);
+                assert_memory_equal(&a, &b, sizeof a);
+                ++compared;
+            }
+        }
+    }
+    assert_true(compared >= 5 * 20 * 5);
+    /* in a terrain file: n1 is required by the law, and only read by it */
+    const char *text = "[[terrain]]\nname = \"digging sand\"\nunits = \"SI\"\nlaw = \"bekker-slip\"\n"
+                       "n = 1.1\nn1 = 0.2\nkc = 900\nkphi = 1.5e6\nc = 1e3\nphi = 28\nK = 0.02\n"
+                       "k0 = 0\nAu = 5e8\nc1 = 0.43\nc2 = 0.32\n";
+    tt_terrain_library one;
+    tt_error err;
+    assert_int_equal(tt_terrain_library_parse(text, "t.toml", &one, &err), TT_OK);
+    assert_int_equal(one.entries[0].soil.law, TT_LAW_BEKKER_SLIP);
+    assert_double_equal(tt_terrain_exponent(&one.entries[0].soil, -0.5), 1.2, 1e-15);
+    tt_terrain_library_free(&one);
+    tt_terrain_library_free(&lib);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(kinematics_entry_point),
+        cmocka_unit_test(bekker_slip_law),
         cmocka_unit_test(sinkage_approaches_bekker_closed_form),
         cmocka_unit_test(sinkage_approaches_the_exact_small_angle_limit),
         cmocka_unit_test(pressure_continuous_and_zero_at_the_ends),

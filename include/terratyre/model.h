@@ -3,6 +3,7 @@
 #ifndef TERRATYRE_MODEL_H
 #define TERRATYRE_MODEL_H
 
+#include "terratyre/choice.h"
 #include "terratyre/export.h"
 
 #include <stddef.h>
@@ -14,27 +15,45 @@
 extern "C" {
 #endif
 
-typedef enum tt_pressure_distribution {
-    TT_PRESSURE_BEKKER_FRONT = 0,  /* p(z) on [0, theta_f], nothing behind BDC */
-    TT_PRESSURE_BEKKER_RETURN = 1, /* plus elastic unloading behind BDC */
-    TT_PRESSURE_WONG_REECE = 2     /* shifted maximum at theta_m (S 6-9) */
-} tt_pressure_distribution;
+/* Each model choice is one list: name, the name files and the command line
+ * use, and a description.  The enum, its count, the names and the lookup
+ * all come from it (terratyre/choice.h). */
+#define TT_PRESSURE_LIST(X)                                                                  \
+    X(TT_PRESSURE_BEKKER_FRONT, "bekker-front", "Bekker p(z) on [0, theta_f], nothing behind BDC") \
+    X(TT_PRESSURE_BEKKER_RETURN, "bekker-return", "Bekker plus elastic unloading behind BDC")     \
+    X(TT_PRESSURE_WONG_REECE, "wong-reece", "shifted maximum at theta_m (S 6-9)")
 
-typedef enum tt_exit_angle {
-    TT_EXIT_NONE = 0,   /* theta_r = 0 */
-    TT_EXIT_RETURN = 1, /* closed form from k0/Au elastic return */
-    TT_EXIT_LAMBDA = 2  /* theta_r = acos(1 - lambda z0 / r) */
-} tt_exit_angle;
+#define TT_EXIT_LIST(X)                                                                      \
+    X(TT_EXIT_NONE, "none", "theta_r = 0")                                                   \
+    X(TT_EXIT_RETURN, "return", "closed form from the k0/Au elastic return")                 \
+    X(TT_EXIT_LAMBDA, "lambda", "theta_r = acos(1 - lambda z0 / r)")
 
-typedef enum tt_theta_m_reference {
-    TT_THETA_M_TOTAL = 0, /* (c1 + c2 i)(theta_f + theta_r) - theta_r (the report) */
-    TT_THETA_M_ENTRY = 1  /* (c1 + c2 i) theta_f (classic Wong-Reece) */
-} tt_theta_m_reference;
+#define TT_THETA_M_LIST(X)                                                                   \
+    X(TT_THETA_M_TOTAL, "total", "(c1 + c2 i)(theta_f + theta_r) - theta_r (the report)")    \
+    X(TT_THETA_M_ENTRY, "entry", "(c1 + c2 i) theta_f (classic Wong-Reece)")
 
-typedef enum tt_base_shear {
-    TT_BASE_SHEAR_JANOSI = 0, /* soil-on-soil with the Janosi factor */
-    TT_BASE_SHEAR_LITERAL = 1 /* the report's S 16: c + p tan(phi), no factor */
-} tt_base_shear;
+#define TT_BASE_SHEAR_LIST(X)                                                                \
+    X(TT_BASE_SHEAR_JANOSI, "janosi", "soil-on-soil with the Janosi factor")                 \
+    X(TT_BASE_SHEAR_LITERAL, "literal", "the report's S 16: c + p tan(phi), no factor")
+
+/* The report's stages, cumulative. */
+#define TT_STAGE_LIST(X)                                                                     \
+    X(TT_STAGE_FRONT, "front", "Bekker, front only")                                         \
+    X(TT_STAGE_RETURN, "return", "Bekker with elastic return")                               \
+    X(TT_STAGE_WONG_REECE, "wong-reece", "Wong-Reece shifted maximum")                       \
+    X(TT_STAGE_TREAD, "tread", "Wong-Reece + lugs (rigid)")                                  \
+    X(TT_STAGE_PNEUMATIC, "full", "full model (pneumatic, lugs)")
+
+typedef enum tt_pressure_distribution { TT_PRESSURE_LIST(TT_CHOICE_ENUM) } tt_pressure_distribution;
+#define TT_PRESSURE_COUNT TT_CHOICE_COUNT_OF(TT_PRESSURE_LIST)
+typedef enum tt_exit_angle { TT_EXIT_LIST(TT_CHOICE_ENUM) } tt_exit_angle;
+#define TT_EXIT_COUNT TT_CHOICE_COUNT_OF(TT_EXIT_LIST)
+typedef enum tt_theta_m_reference { TT_THETA_M_LIST(TT_CHOICE_ENUM) } tt_theta_m_reference;
+#define TT_THETA_M_COUNT TT_CHOICE_COUNT_OF(TT_THETA_M_LIST)
+typedef enum tt_base_shear { TT_BASE_SHEAR_LIST(TT_CHOICE_ENUM) } tt_base_shear;
+#define TT_BASE_SHEAR_COUNT TT_CHOICE_COUNT_OF(TT_BASE_SHEAR_LIST)
+typedef enum tt_stage { TT_STAGE_LIST(TT_CHOICE_ENUM) } tt_stage;
+#define TT_STAGE_COUNT TT_CHOICE_COUNT_OF(TT_STAGE_LIST)
 
 typedef struct tt_model {
     tt_pressure_distribution pressure;
@@ -52,15 +71,6 @@ typedef struct tt_model {
     double sinkage_tol;      /* load balance: relative tolerance on W [-] */
 } tt_model;
 
-/* The report's stages, cumulative. */
-typedef enum tt_stage {
-    TT_STAGE_FRONT = 0,     /* Bekker front only, rigid, no tread */
-    TT_STAGE_RETURN = 1,    /* Bekker with elastic return */
-    TT_STAGE_WONG_REECE = 2,/* Wong-Reece shifted maximum, return exit */
-    TT_STAGE_TREAD = 3,     /* + lugs (Harnisch) */
-    TT_STAGE_PNEUMATIC = 4  /* + pneumatic substitute circle: the full model */
-} tt_stage;
-#define TT_STAGE_COUNT 5
 
 /* The full model (TT_STAGE_PNEUMATIC) with default numerics. */
 TT_API tt_model tt_model_default(void);

@@ -6,6 +6,7 @@
 #ifndef TERRATYRE_QUARTER_CAR_H
 #define TERRATYRE_QUARTER_CAR_H
 
+#include "terratyre/choice.h"
 #include "terratyre/export.h"
 
 #include <stddef.h>
@@ -36,12 +37,16 @@ TT_API tt_vehicle tt_vehicle_default(void);
 TT_API const tt_param_info *tt_vehicle_params(size_t *count);
 TT_API tt_status tt_vehicle_validate(const tt_vehicle *vehicle, tt_error *err);
 
+#define TT_TORQUE_KIND_LIST(X) \
+    X(TT_TORQUE_CONSTANT, "constant", "T = value") \
+    X(TT_TORQUE_RAMP, "ramp", "T = value + rate t, capped at limit") \
+    X(TT_TORQUE_SERIES, "series", "piecewise linear through (times, torques), held outside") \
+    X(TT_TORQUE_TRACTION, "traction", "PI on slip: T = kp e + ki integral(e), e = target - slip, in [0, limit]")
+
 typedef enum tt_torque_kind {
-    TT_TORQUE_CONSTANT = 0, /* T = value */
-    TT_TORQUE_RAMP = 1,     /* T = value + rate t, capped at limit */
-    TT_TORQUE_SERIES = 2,   /* piecewise linear through (times, torques), held outside */
-    TT_TORQUE_TRACTION = 3  /* PI on slip: T = kp e + ki integral(e), e = target - slip, in [0, limit] */
+    TT_TORQUE_KIND_LIST(TT_CHOICE_ENUM)
 } tt_torque_kind;
+#define TT_TORQUE_KIND_COUNT TT_CHOICE_COUNT_OF(TT_TORQUE_KIND_LIST)
 
 typedef struct tt_torque_input {
     tt_torque_kind kind;
@@ -56,16 +61,24 @@ typedef struct tt_torque_input {
     double ki;             /* controller integral gain [N m/s] per unit slip */
 } tt_torque_input;
 
+#define TT_QC_MODE_LIST(X) \
+    X(TT_QC_COUPLED, "coupled", "the full model") \
+    X(TT_QC_VERTICAL, "vertical", "vertical loop only: slip 0, no forward motion") \
+    X(TT_QC_HORIZONTAL, "horizontal", "horizontal loop only: F_x = gain * slip, M_y = F_x r")
+
 typedef enum tt_qc_mode {
-    TT_QC_COUPLED = 0,   /* the full model */
-    TT_QC_VERTICAL = 1,  /* vertical loop only: slip 0, no forward motion */
-    TT_QC_HORIZONTAL = 2 /* horizontal loop only: F_x = gain * slip, M_y = F_x r */
+    TT_QC_MODE_LIST(TT_CHOICE_ENUM)
 } tt_qc_mode;
+#define TT_QC_MODE_COUNT TT_CHOICE_COUNT_OF(TT_QC_MODE_LIST)
+
+#define TT_WHEEL_TORQUE_LIST(X) \
+    X(TT_WHEEL_TORQUE_SHEAR, "shear", "M_y = the shear torque M (default)") \
+    X(TT_WHEEL_TORQUE_FX_R, "fx-r", "M_y = F_x r, the report's eq. 33")
 
 typedef enum tt_wheel_torque {
-    TT_WHEEL_TORQUE_SHEAR = 0, /* M_y = the shear torque M (default) */
-    TT_WHEEL_TORQUE_FX_R = 1   /* M_y = F_x r, the report's eq. 33 */
+    TT_WHEEL_TORQUE_LIST(TT_CHOICE_ENUM)
 } tt_wheel_torque;
+#define TT_WHEEL_TORQUE_COUNT TT_CHOICE_COUNT_OF(TT_WHEEL_TORQUE_LIST)
 
 typedef struct tt_quarter_car {
     const tt_terrain *soil;
@@ -168,10 +181,19 @@ TT_API tt_status tt_qc_step(const tt_quarter_car *qc, tt_qc_state *state, double
 TT_API tt_status tt_qc_advance(const tt_quarter_car *qc, tt_qc_state *state, double t_end, double rtol,
                         double atol, double *h, tt_error *err);
 
+#define TT_INTEGRATOR_LIST(X)                                                                \
+    X(TT_INTEGRATOR_RK4, "rk4", "classical Runge-Kutta 4 at a fixed step")                   \
+    X(TT_INTEGRATOR_ADAPTIVE, "adaptive", "Dormand-Prince 5(4) with error control")
+
+typedef enum tt_integrator {
+    TT_INTEGRATOR_LIST(TT_CHOICE_ENUM)
+} tt_integrator;
+#define TT_INTEGRATOR_COUNT TT_CHOICE_COUNT_OF(TT_INTEGRATOR_LIST)
+
 /* How tt_qc_run integrates: RK4 with sub-steps no longer than step [s],
  * or (adaptive) Dormand-Prince 5(4) under rtol [-] and atol [state units]. */
 typedef struct tt_qc_integrator {
-    int adaptive;
+    int adaptive; /* a tt_integrator */
     double step, rtol, atol;
 } tt_qc_integrator;
 

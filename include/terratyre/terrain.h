@@ -4,6 +4,7 @@
 #ifndef TERRATYRE_TERRAIN_H
 #define TERRATYRE_TERRAIN_H
 
+#include "terratyre/choice.h"
 #include "terratyre/export.h"
 
 #include <stddef.h>
@@ -15,15 +16,25 @@
 extern "C" {
 #endif
 
+/* Pressure-sinkage laws; each one's coefficient and the fields it reads
+ * are its row in src/core/pressure_law.c. */
+#define TT_LAW_LIST(X)                                                                       \
+    X(TT_LAW_BEKKER, "bekker", "p = (kc/b + kphi) z^n")                                      \
+    X(TT_LAW_WONG_REECE, "wong-reece", "p = (k1 + b k2) (z/b)^n")                            \
+    X(TT_LAW_REECE, "reece", "p = (c kc' + gamma b kphi') (z/b)^n")                     \
+    X(TT_LAW_BEKKER_SLIP, "bekker-slip", "Bekker with n = n + n1 |i| (Ishigami et al. 2007)")
+
 typedef enum tt_pressure_law {
-    TT_LAW_BEKKER = 0,     /* p = (kc/b + kphi) z^n */
-    TT_LAW_WONG_REECE = 1, /* p = (k1 + b k2) (z/b)^n */
-    TT_LAW_REECE = 2       /* p = (c kc' + gamma b kphi') (z/b)^n */
+    TT_LAW_LIST(TT_CHOICE_ENUM)
 } tt_pressure_law;
+#define TT_LAW_COUNT TT_CHOICE_COUNT_OF(TT_LAW_LIST)
+
+#define TT_TERRAIN_PARAM_MAX 32 /* terrain parameters tt_terrain_params may list */
 
 typedef struct tt_terrain {
     tt_pressure_law law;
-    double n;          /* sinkage exponent [-], > 0 */
+    double n;          /* sinkage exponent [-], > 0 (n0 of the bekker-slip law) */
+    double n1;         /* growth of the exponent with |slip| [-] (bekker-slip law) */
     double kc;         /* Bekker cohesive modulus [N/m^(n+1)] (Bekker law) */
     double kphi;       /* Bekker frictional modulus [N/m^(n+2)] (Bekker law) */
     double k1;         /* Wong-Reece 1967 pressure coefficient [Pa] */
@@ -50,6 +61,9 @@ TT_API int tt_terrain_param_applies(tt_pressure_law law, const tt_param_info *in
  * (returns -1 for an unknown name). */
 TT_API const char *tt_pressure_law_name(tt_pressure_law law);
 TT_API int tt_pressure_law_from_name(const char *name);
+
+/* The sinkage exponent at slip [-]: n, or n + n1 |slip| for bekker-slip. */
+TT_API double tt_terrain_exponent(const tt_terrain *soil, double slip);
 
 /* Checks every field the law uses (finite, in range).  Fields of the other
  * laws are ignored. */

@@ -15,7 +15,6 @@
 extern "C" {
 #endif
 
-#define TT_TERRAIN_PARAM_COUNT 15
 
 typedef enum tt_provenance {
     TT_PROVENANCE_MEASURED = 0, /* given in the terrain's record, from its source */
@@ -32,7 +31,7 @@ typedef struct tt_terrain_entry {
     int has_moisture;
     double moisture;           /* moisture content [%] (when has_moisture) */
     tt_terrain soil;           /* SI */
-    tt_provenance provenance[TT_TERRAIN_PARAM_COUNT]; /* by tt_terrain_params() index */
+    tt_provenance provenance[TT_TERRAIN_PARAM_MAX]; /* by tt_terrain_params() index */
 } tt_terrain_entry;
 
 typedef struct tt_terrain_library {

@@ -46,7 +46,7 @@ static tt_status shape_setup(const tt_terrain *soil, const tt_tyre *tyre, const 
     if (st != TT_OK)
         return st;
     s->model = model;
-    s->n = soil->n;
+    s->n = tt_terrain_exponent(soil, slip);
     s->c = soil->c;
     s->tan_phi = tan(soil->phi);
     s->K = soil->K;

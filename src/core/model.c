@@ -78,52 +78,42 @@ tt_model tt_model_default(void)
     return tt_model_stage(TT_STAGE_PNEUMATIC);
 }
 
-static const char *const stage_names[TT_STAGE_COUNT] = {"front", "return", "wong-reece", "tread",
-                                                        "full"};
-
 const char *tt_stage_name(tt_stage stage)
 {
-    return (unsigned)stage < TT_STAGE_COUNT ? stage_names[stage] : "unknown";
+    return tt_choice_name(tt_choice(TT_CHOICE_STAGE), (int)stage);
 }
 
 int tt_stage_from_name(const char *name)
 {
-    for (int i = 0; i < TT_STAGE_COUNT; ++i)
-        if (strcmp(stage_names[i], name) == 0)
-            return i;
-    if (strcmp(name, "pneumatic") == 0)
+    if (strcmp(name, "pneumatic") == 0) /* an alias of full */
         return TT_STAGE_PNEUMATIC;
-    return -1;
+    return tt_choice_lookup(tt_choice(TT_CHOICE_STAGE), name);
 }
 
 const char *tt_pressure_distribution_name(tt_pressure_distribution d)
 {
-    static const char *const names[] = {"bekker-front", "bekker-return", "wong-reece"};
-    return (unsigned)d < 3 ? names[d] : "unknown";
+    return tt_choice_name(tt_choice(TT_CHOICE_PRESSURE), (int)d);
 }
 
 const char *tt_exit_angle_name(tt_exit_angle e)
 {
-    static const char *const names[] = {"none", "return", "lambda"};
-    return (unsigned)e < 3 ? names[e] : "unknown";
+    return tt_choice_name(tt_choice(TT_CHOICE_EXIT), (int)e);
 }
 
 const char *tt_theta_m_reference_name(tt_theta_m_reference m)
 {
-    static const char *const names[] = {"total", "entry"};
-    return (unsigned)m < 2 ? names[m] : "unknown";
+    return tt_choice_name(tt_choice(TT_CHOICE_THETA_M), (int)m);
 }
 
 const char *tt_base_shear_name(tt_base_shear s)
 {
-    static const char *const names[] = {"janosi", "literal"};
-    return (unsigned)s < 2 ? names[s] : "unknown";
+    return tt_choice_name(tt_choice(TT_CHOICE_BASE_SHEAR), (int)s);
 }
 
 tt_status tt_model_validate(const tt_model *m, tt_error *err)
 {
-    if ((unsigned)m->pressure > TT_PRESSURE_WONG_REECE || (unsigned)m->exit > TT_EXIT_LAMBDA ||
-        (unsigned)m->theta_m > TT_THETA_M_ENTRY || (unsigned)m->base_shear > TT_BASE_SHEAR_LITERAL) {
+    if ((unsigned)m->pressure >= TT_PRESSURE_COUNT || (unsigned)m->exit >= TT_EXIT_COUNT ||
+        (unsigned)m->theta_m >= TT_THETA_M_COUNT || (unsigned)m->base_shear >= TT_BASE_SHEAR_COUNT) {
         tt_error_set(err, "model has an unknown pressure distribution, exit angle, theta_m "
                           "reference or base shear setting");
         return TT_ERR_INVALID;

@@ -5,15 +5,10 @@
 #include <string.h>
 
 #include "error.h"
+#include "pressure_law.h"
 
 #define DEG (180.0 / M_PI)
 #define FIELD(name) offsetof(tt_terrain, name)
-
-/* Law masks: which fields each pressure law reads. */
-#define ALL_LAWS 7u
-#define BEKKER (1u << TT_LAW_BEKKER)
-#define WONG_REECE (1u << TT_LAW_WONG_REECE)
-#define REECE (1u << TT_LAW_REECE)
 
 static const tt_param_info params[] = {
     {"n", "-", FIELD(n), 0.0, 5.0, TT_PARAM_LO_OPEN, "sinkage exponent", NULL, 0},
@@ -34,15 +29,11 @@ static const tt_param_info params[] = {
      NULL, 0},
     {"c1", "-", FIELD(c1), 0.0, 1.0, 0, "Wong-Reece maximum-stress coefficient", NULL, 0},
     {"c2", "-", FIELD(c2), -1.0, 1.0, 0, "Wong-Reece maximum-stress slip coefficient", NULL, 0},
+    {"n1", "-", FIELD(n1), -1.0, 5.0, 0, "growth of the sinkage exponent with |slip|", NULL, 0},
 };
 
-static const unsigned param_laws[] = {
-    ALL_LAWS, BEKKER, BEKKER, WONG_REECE, WONG_REECE, REECE, REECE, ALL_LAWS,
-    ALL_LAWS, ALL_LAWS, ALL_LAWS, ALL_LAWS, ALL_LAWS, ALL_LAWS, ALL_LAWS,
-};
-
-_Static_assert(sizeof params / sizeof params[0] == sizeof param_laws / sizeof param_laws[0],
-               "one law mask per terrain parameter");
+_Static_assert(sizeof params / sizeof params[0] <= TT_TERRAIN_PARAM_MAX,
+               "TT_TERRAIN_PARAM_MAX holds every terrain parameter");
 
 const tt_param_info *tt_terrain_params(size_t *count)
 {
@@ -56,31 +47,31 @@ int tt_terrain_param_applies(tt_pressure_law law, const tt_param_info *info)
     const ptrdiff_t i = info - params;
     if (i < 0 || (size_t)i >= sizeof params / sizeof params[0])
         return 0;
-    return (param_laws[i] >> law) & 1u;
+    return tt_law_claims(law, info->key) != 0;
 }
-
-static const char *const law_names[] = {"bekker", "wong-reece", "reece"};
 
 const char *tt_pressure_law_name(tt_pressure_law law)
 {
-    if ((unsigned)law < sizeof law_names / sizeof law_names[0])
-        return law_names[law];
-    return "unknown";
+    return tt_choice_name(tt_choice(TT_CHOICE_LAW), (int)law);
 }
 
 int tt_pressure_law_from_name(const char *name)
 {
-    for (size_t i = 0; i < sizeof law_names / sizeof law_names[0]; ++i)
-        if (strcmp(law_names[i], name) == 0)
-            return (int)i;
-    return -1;
+    return tt_choice_lookup(tt_choice(TT_CHOICE_LAW), name);
+}
+
+double tt_terrain_exponent(const tt_terrain *soil, double slip)
+{
+    const tt_law_row *row = tt_law_row_of(soil->law);
+    return row ? row->exponent(soil, slip) : soil->n;
 }
 
 tt_status tt_terrain_validate(const tt_terrain *soil, tt_error *err)
 {
-    if ((unsigned)soil->law > TT_LAW_REECE) {
-        tt_error_set(err, "pressure law %d is not one of bekker, wong-reece, reece",
-                     (int)soil->law);
+    if ((unsigned)soil->law >= TT_LAW_COUNT) {
+        char names[256];
+        tt_choice_names(tt_choice(TT_CHOICE_LAW), ", ", names, sizeof names);
+        tt_error_set(err, "pressure law %d is not one of %s", (int)soil->law, names);
         return TT_ERR_INVALID;
     }
     for (size_t i = 0; i < sizeof params / sizeof params[0]; ++i) {
@@ -96,19 +87,8 @@ tt_status tt_terrain_validate(const tt_terrain *soil, tt_error *err)
 tt_status tt_terrain_pressure_coefficient(const tt_terrain *soil, double width, double *k,
                                           tt_error *err)
 {
-    double value = 0.0;
-    switch (soil->law) {
-    case TT_LAW_BEKKER:
-        value = soil->kc / width + soil->kphi;
-        break;
-    case TT_LAW_WONG_REECE:
-        value = (soil->k1 + width * soil->k2) / pow(width, soil->n);
-        break;
-    case TT_LAW_REECE:
-        value = (soil->c * soil->kc_prime + soil->gamma * width * soil->kphi_prime) /
-                pow(width, soil->n);
-        break;
-    }
+    const tt_law_row *row = tt_law_row_of(soil->law);
+    const double value = row ? row->coefficient(soil, width) : 0.0;
     if (!(value > 0.0) || !isfinite(value)) {
         tt_error_set(err,
                      "the %s pressure law gives a pressure coefficient of %g N/m^(n+2) for a "

@@ -8,7 +8,6 @@
 
 #include "embedded_data.h"
 
-_Static_assert(TT_TERRAIN_PARAM_COUNT == 15, "keep TT_TERRAIN_PARAM_COUNT in step with terrain.c");
 
 const char *tt_provenance_name(tt_provenance p)
 {
@@ -23,14 +22,13 @@ static void set_message(tt_error *err, const char *fmt, const char *a, const cha
 }
 
 /* Factor from a unit system's unit of key to SI (phi excepted: degrees). */
-static int unit_factor(const char *system, const char *key, double n, double *factor)
+static int unit_factor(const char *system, const tt_param_info *info, double n, double *factor)
 {
-    static const char *const dimensionless[] = {"n", "c1", "c2", "kc_prime", "kphi_prime"};
-    for (size_t i = 0; i < sizeof dimensionless / sizeof dimensionless[0]; ++i)
-        if (strcmp(key, dimensionless[i]) == 0) {
-            *factor = 1.0;
-            return 0;
-        }
+    const char *key = info->key;
+    if (strcmp(info->unit, "-") == 0) { /* dimensionless in every system */
+        *factor = 1.0;
+        return 0;
+    }
     if (strcmp(system, "SI") == 0) {
         *factor = 1.0;
     } else if (strcmp(system, "kN-kPa") == 0) {
@@ -123,7 +121,7 @@ static int read_param(const tt_config *config, tt_config_table *table, const cha
         si = tt_param_from_shown(info, e->number);
     } else {
         double factor = 1.0;
-        unit_factor(units, info->key, n, &factor);
+        unit_factor(units, info, n, &factor);
         si = e->number * factor;
     }
     tt_error why;
@@ -158,10 +156,10 @@ tt_status tt_terrain_entry_from_table(const tt_config *config, tt_config_table *
     const int law_id = tt_pressure_law_from_name(law);
     if (law_id < 0) {
         const tt_config_entry *e = tt_config_take(table, "law");
+        char names[256];
+        tt_choice_names(tt_choice(TT_CHOICE_LAW), "\", \"", names, sizeof names);
         tt_config_error_at(err, config, e->line, e->column,
-                           "law = \"%s\" is not a pressure law (allowed: \"bekker\", "
-                           "\"wong-reece\", \"reece\")",
-                           law);
+                           "law = \"%s\" is not a pressure law (allowed: \"%s\")", law, names);
         return TT_ERR_INVALID;
     }
     x.soil.law = (tt_pressure_law)law_id;

@@ -1,5 +1,6 @@
 #include "cli.h"
 #include "escape.h"
+#include "help.h"
 
 #include <errno.h>
 #include <stdarg.h>
@@ -85,17 +86,18 @@ static int on_off(const char *option, const char *v, int *out)
     return -1;
 }
 
-static int choice(const char *option, const char *v, const char *const *names, int count, int *out)
+/* v must name a value of the choice; *out gets it */
+int cli_choice(const char *option, const char *v, tt_choice_id id, int *out)
 {
-    for (int i = 0; i < count; ++i)
-        if (strcmp(v, names[i]) == 0) {
-            *out = i;
-            return 0;
-        }
-    fprintf(stderr, "terratyre: %s '%s' is not one of: ", option, v);
-    for (int i = 0; i < count; ++i)
-        fprintf(stderr, "%s%s", i ? ", " : "", names[i]);
-    fputc('\n', stderr);
+    const tt_choice_info *c = tt_choice(id);
+    const int value = tt_choice_lookup(c, v);
+    if (value >= 0) {
+        *out = value;
+        return 0;
+    }
+    char names[256];
+    tt_choice_names(c, ", ", names, sizeof names);
+    cli_error("%s '%s' is not one of: %s", option, v, names);
     return -1;
 }
 
@@ -177,10 +179,6 @@ static const char *const common_value_options =
 
 static int take_common(raw_options *r, cli *c, const char *name, const char *v)
 {
-    static const char *const pressures[] = {"bekker-front", "bekker-return", "wong-reece"};
-    static const char *const exits[] = {"none", "return", "lambda"};
-    static const char *const refs[] = {"total", "entry"};
-    static const char *const shears[] = {"janosi", "literal"};
     if (strcmp(name, "--terrain") == 0)
         r->terrain = v;
     else if (strcmp(name, "--terrain-file") == 0)
@@ -194,13 +192,13 @@ static int take_common(raw_options *r, cli *c, const char *name, const char *v)
     else if (strcmp(name, "--stage") == 0)
         r->stage = v;
     else if (strcmp(name, "--pressure") == 0)
-        return choice(name, v, pressures, 3, &r->pressure);
+        return cli_choice(name, v, TT_CHOICE_PRESSURE, &r->pressure);
     else if (strcmp(name, "--exit") == 0)
-        return choice(name, v, exits, 3, &r->exit);
+        return cli_choice(name, v, TT_CHOICE_EXIT, &r->exit);
     else if (strcmp(name, "--theta-m") == 0)
-        return choice(name, v, refs, 2, &r->theta_m);
+        return cli_choice(name, v, TT_CHOICE_THETA_M, &r->theta_m);
     else if (strcmp(name, "--base-shear") == 0)
-        return choice(name, v, shears, 2, &r->base_shear);
+        return cli_choice(name, v, TT_CHOICE_BASE_SHEAR, &r->base_shear);
     else if (strcmp(name, "--tread") == 0)
         return on_off(name, v, &r->tread);
     else if (strcmp(name, "--pneumatic") == 0)
@@ -304,11 +302,9 @@ static int select_terrains(cli *c, const raw_options *r, const cli_spec *spec)
 static int choose_stage(void *ctx, const char *name)
 {
     cli *c = ctx;
-    const int stage = tt_stage_from_name(name);
-    if (stage < 0) {
-        cli_error("--stage '%s' is not one of: front, return, wong-reece, tread, full", name);
+    int stage = tt_stage_from_name(name); /* the names, and the alias pneumatic */
+    if (stage < 0 && cli_choice("--stage", name, TT_CHOICE_STAGE, &stage) != 0)
         return -1;
-    }
     if (c->model_count >= TT_STAGE_COUNT) {
         cli_error("--stage: at most %d stages", TT_STAGE_COUNT);
         return -1;
@@ -368,7 +364,7 @@ static int parse_arguments(cli *c, raw_options *r, int argc, char **argv, const 
     for (int i = 0; i < argc; ++i) {
         const char *arg = argv[i];
         if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
-            fputs(spec->usage, stdout);
+            cli_print_usage(stdout, spec->usage);
             c->help = 1;
             return 1;
         }

@@ -50,6 +50,9 @@ typedef struct cli_spec {
 int cli_parse(cli *c, int argc, char **argv, const cli_spec *spec);
 void cli_free(cli *c);
 
+/* v must name a value of choice id: *out gets it, or the names are said. */
+int cli_choice(const char *option, const char *v, tt_choice_id id, int *out);
+
 /* Strict number from an option value; prints the error. */
 int cli_number(const char *option, const char *text, double lo, double hi, double *out);
 

@@ -3,7 +3,7 @@
 #include <string.h>
 
 #include "cli.h"
-#include "common_help.h"
+#include "help.h"
 
 static const char usage[] =
     "usage: terratyre contact --sinkage Z [--slip I] [options] [--csv] [-o FILE]\n"
@@ -11,7 +11,7 @@ static const char usage[] =
     "Forces on the wheel at hub sinkage Z [m] (0 < Z <= r) and slip I in [-1, 1]\n"
     "(default 0): vertical load, drawbar pull, shear torque, thrust, compaction\n"
     "resistance, the contact angles and, with the pneumatic stage, the substitute radius.\n"
-    "\n" CLI_TERRAIN_HELP CLI_MODEL_HELP
+    "\n" CLI_COMMON_HELP
     "output:\n"
     "  --csv                 CSV with a commented header instead of the readable block\n"
     "  -o FILE               write to FILE (complete or not at all)\n";

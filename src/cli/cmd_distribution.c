@@ -5,7 +5,7 @@
 
 #include "cli.h"
 #include "escape.h"
-#include "common_help.h"
+#include "help.h"
 #include "plot.h"
 
 #define MAX_POINTS 10001
@@ -24,7 +24,7 @@ static const char usage[] =
     "  --load W              vertical load [N] (solve the sinkage at each slip)\n"
     "  --slip I,...          slips (default 0)\n"
     "  --points N            samples per distribution, 2..10001\n"
-    "\n" CLI_TERRAIN_HELP CLI_MODEL_HELP
+    "\n" CLI_COMMON_HELP
     "  -o FILE               write to FILE (complete or not at all; default stdout)\n"
     "  --allow-large         run more than 1e6 rows (sweep) or samples (distribution)\n"
     "  --plot FIG            draw the stresses around the wheel to FIG (.png/.svg/.pdf):\n"

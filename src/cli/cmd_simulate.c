@@ -6,6 +6,7 @@
 
 #include "cli.h"
 #include "escape.h"
+#include "help.h"
 #include "plot.h"
 #include "terratyre/scenario.h"
 
@@ -97,9 +98,9 @@ static int take_option(tt_scenario *sc, run_options *ro, const char *opt, const 
 {
     int rc = 0;
     if (strcmp(opt, "--stage") == 0) {
-        const int stage = tt_stage_from_name(val);
-        if (stage < 0)
-            return cli_error("--stage '%s' is not one of: front, return, wong-reece, tread, full", val), -1;
+        int stage = tt_stage_from_name(val);
+        if (stage < 0 && cli_choice(opt, val, TT_CHOICE_STAGE, &stage) != 0)
+            return -1;
         sc->model = tt_model_stage((tt_stage)stage);
         snprintf(sc->stage, sizeof sc->stage, "%s", tt_stage_name((tt_stage)stage));
     } else if (strcmp(opt, "--torque") == 0) {
@@ -118,18 +119,11 @@ static int take_option(tt_scenario *sc, run_options *ro, const char *opt, const 
     } else if (strcmp(opt, "--atol") == 0) {
         rc = apply_run_param(sc, opt, "atol", val);
     } else if (strcmp(opt, "--integrator") == 0) {
-        if (strcmp(val, "rk4") != 0 && strcmp(val, "adaptive") != 0)
-            return cli_error("--integrator '%s' must be rk4 or adaptive", val), -1;
-        sc->adaptive = strcmp(val, "adaptive") == 0;
+        rc = cli_choice(opt, val, TT_CHOICE_INTEGRATOR, &sc->adaptive);
     } else if (strcmp(opt, "--mode") == 0) {
-        static const char *const modes[] = {"coupled", "vertical", "horizontal"};
-        int found = -1;
-        for (int k = 0; k < 3; ++k)
-            if (strcmp(val, modes[k]) == 0)
-                found = k;
-        if (found < 0)
-            return cli_error("--mode '%s' must be coupled, vertical or horizontal", val), -1;
-        sc->mode = (tt_qc_mode)found;
+        int mode = 0;
+        rc = cli_choice(opt, val, TT_CHOICE_QC_MODE, &mode);
+        sc->mode = (tt_qc_mode)mode;
     } else if (strcmp(opt, "--plot") == 0) {
         ro->plot = val;
     } else if (strcmp(opt, "-o") == 0 || strcmp(opt, "--output") == 0) {
@@ -162,7 +156,7 @@ static int parse_args(int argc, char **argv, tt_scenario *sc, run_options *ro)
     for (; i < argc && rc == 0; ++i) {
         const char *opt = argv[i];
         if (strcmp(opt, "--help") == 0 || strcmp(opt, "-h") == 0) {
-            fputs(usage, stdout);
+            cli_print_usage(stdout, usage);
             free(sets);
             return 1;
         }
@@ -202,12 +196,11 @@ static int parse_args(int argc, char **argv, tt_scenario *sc, run_options *ro)
 
 static void write_header(FILE *f, const tt_scenario *sc)
 {
-    static const char *const modes[] = {"coupled", "vertical loop only", "horizontal loop only"};
-    static const char *const kinds[] = {"constant", "ramp", "series", "traction control"};
     fprintf(f, "# terratyre %s simulate: quarter-car time history\n", TERRATYRE_VERSION);
     fputs("# scenario: ", f);
     escape_comment(f, sc->source);
-    fprintf(f, "; mode %s\n", modes[sc->mode]);
+    fprintf(f, "; mode %s (%s)\n", tt_choice_name(tt_choice(TT_CHOICE_QC_MODE), (int)sc->mode),
+            tt_choice(TT_CHOICE_QC_MODE)->descriptions[sc->mode]);
     cli c;
     memset(&c, 0, sizeof c);
     c.command = "simulate";
@@ -226,14 +219,16 @@ static void write_header(FILE *f, const tt_scenario *sc)
             v->body_mass, v->wheel_mass, v->spring, v->damper, v->inertia, v->air_density,
             v->frontal_area, v->drag_coefficient, v->gravity,
             sc->wheel_torque == TT_WHEEL_TORQUE_SHEAR ? "M (shear torque)" : "F_x r (report eq. 33)");
-    fprintf(f, "# torque: %s value=%g N m rate=%g N m/s limit=%g N m", kinds[sc->torque.kind],
+    fprintf(f, "# torque: %s value=%g N m rate=%g N m/s limit=%g N m",
+            tt_choice_name(tt_choice(TT_CHOICE_TORQUE_KIND), (int)sc->torque.kind),
             sc->torque.value, sc->torque.rate, sc->torque.limit);
     if (sc->torque.kind == TT_TORQUE_SERIES)
         fprintf(f, " (%zu points)", sc->torque.count);
     if (sc->torque.kind == TT_TORQUE_TRACTION)
         fprintf(f, " target_slip=%g kp=%g ki=%g", sc->torque.target_slip, sc->torque.kp, sc->torque.ki);
     fprintf(f, "\n# run: v0=%g m/s omega0=%g rad/s end_time=%g s output_interval=%g s integrator=%s",
-            sc->speed0, sc->omega0, sc->end_time, sc->output_interval, sc->adaptive ? "adaptive" : "rk4");
+            sc->speed0, sc->omega0, sc->end_time, sc->output_interval,
+            tt_choice_name(tt_choice(TT_CHOICE_INTEGRATOR), sc->adaptive));
     if (sc->adaptive)
         fprintf(f, " rtol=%g atol=%g\n", sc->rtol, sc->atol);
     else

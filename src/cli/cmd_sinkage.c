@@ -2,7 +2,7 @@
 #include <string.h>
 
 #include "cli.h"
-#include "common_help.h"
+#include "help.h"
 
 static const char usage[] =
     "usage: terratyre sinkage --load W [--slip I] [options] [--csv] [-o FILE]\n"
@@ -11,7 +11,7 @@ static const char usage[] =
     "and the forces there.  If no sinkage up to the sinkage limit carries the load the\n"
     "wheel is immobilised: the answer says so, gives the largest load carried within the\n"
     "limit, and the exit status is 1.\n"
-    "\n" CLI_TERRAIN_HELP CLI_MODEL_HELP
+    "\n" CLI_COMMON_HELP
     "output:\n"
     "  --csv                 CSV with a commented header instead of the readable block\n"
     "  -o FILE               write to FILE (complete or not at all)\n";

@@ -4,7 +4,7 @@
 #include <string.h>
 
 #include "cli.h"
-#include "common_help.h"
+#include "help.h"
 #include "plot.h"
 
 #define MAX_SLIPS 2001
@@ -27,7 +27,7 @@ static const char usage[] =
     "  --sinkage Z,...       hub sinkages [m] instead of loads\n"
     "  --slip FROM:TO:STEP   slip range (default 0:0.9:0.01, 91 slips), or a list\n"
     "  --stage S,...         several stages overlay: e.g. front,return (Figures 2, 3)\n"
-    "\n" CLI_TERRAIN_HELP CLI_MODEL_HELP
+    "\n" CLI_COMMON_HELP
     "  -o FILE               write to FILE (complete or not at all; default stdout)\n"
     "  --allow-large         run more than 1e6 rows (sweep) or samples (distribution)\n"
     "  --plot FIG            also draw the sweep to FIG (.png, .svg or .pdf) with gnuplot:\n"

@@ -4,7 +4,7 @@
 
 #include "cli.h"
 #include "escape.h"
-#include "common_help.h"
+#include "help.h"
 
 static const char usage[] =
     "usage: terratyre terrains [--terrain-file FILE] [--csv] [--show NAME]\n"

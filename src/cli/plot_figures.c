@@ -16,17 +16,9 @@ static void caption_tyre(FILE *f, const tt_tyre *t)
 
 static const char *describe_stage(const char *label)
 {
-    static const struct {
-        const char *name, *text;
-    } stages[] = {{"front", "Bekker, front only"},
-                  {"return", "Bekker with elastic return"},
-                  {"wong-reece", "Wong-Reece shifted maximum"},
-                  {"tread", "Wong-Reece + lugs (rigid)"},
-                  {"full", "full model (pneumatic, lugs)"}};
-    for (size_t i = 0; i < sizeof stages / sizeof stages[0]; ++i)
-        if (strcmp(label, stages[i].name) == 0)
-            return stages[i].text;
-    return label;
+    const tt_choice_info *stages = tt_choice(TT_CHOICE_STAGE);
+    const int stage = tt_choice_lookup(stages, label);
+    return stage >= 0 ? stages->descriptions[stage] : label;
 }
 
 void plot_sweep_script(FILE *f, const sweep_plot *p)

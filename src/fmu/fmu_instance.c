@@ -444,6 +444,15 @@ fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t 
     return fmi2OK;
 }
 
+/* Logs a string parameter that is not one of its choice's names; 0. */
+static int choice_refused(fmu_instance *inst, const fmu_variable *v, const char *text, tt_choice_id id)
+{
+    char names[256];
+    tt_choice_names(tt_choice(id), ", ", names, sizeof names);
+    fmu_log(inst, fmi2Error, CATEGORY_ERROR, "%s: '%s' is not one of %s", v->name, text, names);
+    return 0;
+}
+
 static int set_text(fmu_instance *inst, const fmu_variable *v, const char *text)
 {
     if (!text || strlen(text) >= FMU_TEXT_SIZE) {
@@ -462,12 +471,9 @@ static int set_text(fmu_instance *inst, const fmu_variable *v, const char *text)
         }
         break;
     case FMU_TEXT_STAGE: {
-        const int stage = tt_stage_from_name(text);
-        if (stage < 0) {
-            fmu_log(inst, fmi2Error, CATEGORY_ERROR,
-                    "%s: '%s' is not one of front, return, wong-reece, tread, full", v->name, text);
-            return 0;
-        }
+        const int stage = tt_choice_lookup(tt_choice(TT_CHOICE_STAGE), text);
+        if (stage < 0)
+            return choice_refused(inst, v, text, TT_CHOICE_STAGE);
         /* the stage sets the switches; the numeric settings stay */
         const tt_model m = tt_model_stage((tt_stage)stage);
         inst->tmodel.pressure = m.pressure;
@@ -479,10 +485,8 @@ static int set_text(fmu_instance *inst, const fmu_variable *v, const char *text)
         break;
     }
     case FMU_TEXT_WHEEL_TORQUE:
-        if (strcmp(text, "shear") != 0 && strcmp(text, "fx-r") != 0) {
-            fmu_log(inst, fmi2Error, CATEGORY_ERROR, "%s: '%s' must be shear or fx-r", v->name, text);
-            return 0;
-        }
+        if (tt_choice_lookup(tt_choice(TT_CHOICE_WHEEL_TORQUE), text) < 0)
+            return choice_refused(inst, v, text, TT_CHOICE_WHEEL_TORQUE);
         break;
     }
     snprintf(inst->text[v->slot], FMU_TEXT_SIZE, "%s", text);

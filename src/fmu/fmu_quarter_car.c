@@ -94,8 +94,8 @@ static fmi2Status initialize(fmu_instance *inst)
     qc->torque.value = inst->real[TORQUE_IN];
     qc->torque.limit = 1e7;
     qc->mode = TT_QC_COUPLED;
-    qc->wheel_torque = strcmp(inst->text[FMU_TEXT_WHEEL_TORQUE], "fx-r") == 0 ? TT_WHEEL_TORQUE_FX_R
-                                                                             : TT_WHEEL_TORQUE_SHEAR;
+    qc->wheel_torque = (tt_wheel_torque)tt_choice_lookup(tt_choice(TT_CHOICE_WHEEL_TORQUE),
+                                                         inst->text[FMU_TEXT_WHEEL_TORQUE]);
     tt_error err;
     if (tt_quarter_car_validate(qc, &err) != TT_OK) {
         fmu_log(inst, fmi2Error, "logStatusError", "%s", err.message);

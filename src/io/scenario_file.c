@@ -107,26 +107,22 @@ static tt_status apply_params(const tt_config *config, tt_config_table *table,
     return TT_OK;
 }
 
-/* a string key that must be one of names[]; *out untouched when absent */
-static tt_status take_choice(const tt_config *config, tt_config_table *table, const char *key,
-                             const char *const *names, int count, int *out, tt_error *err)
+/* a string key that must name a value of the choice; *out untouched when absent */
+static tt_status take_choice(const tt_config *config, tt_config_table *table, tt_choice_id id,
+                             int *out, tt_error *err)
 {
-    tt_config_entry *e = tt_config_take(table, key);
+    const tt_choice_info *c = tt_choice(id);
+    tt_config_entry *e = tt_config_take(table, c->key);
     if (!e)
         return TT_OK;
-    if (e->type == TT_VALUE_STRING)
-        for (int i = 0; i < count; ++i)
-            if (strcmp(e->text, names[i]) == 0) {
-                *out = i;
-                return TT_OK;
-            }
-    char list[256] = "";
-    for (int i = 0; i < count; ++i) {
-        strcat(list, i ? ", \"" : "\"");
-        strcat(list, names[i]);
-        strcat(list, "\"");
+    const int value = e->type == TT_VALUE_STRING ? tt_choice_lookup(c, e->text) : -1;
+    if (value >= 0) {
+        *out = value;
+        return TT_OK;
     }
-    tt_config_error_at(err, config, e->line, e->column, "%s must be one of %s", key, list);
+    char names[256];
+    tt_choice_names(c, "\", \"", names, sizeof names);
+    tt_config_error_at(err, config, e->line, e->column, "%s must be one of \"%s\"", c->key, names);
     return TT_ERR_INVALID;
 }
 
@@ -190,27 +186,21 @@ static tt_status read_terrain(const tt_config *config, tt_config_table *t, tt_sc
 static tt_status read_model(const tt_config *config, tt_config_table *t, tt_scenario *sc,
                             tt_error *err)
 {
-    static const char *const stages[] = {"front", "return", "wong-reece", "tread", "full"};
-    static const char *const pressures[] = {"bekker-front", "bekker-return", "wong-reece"};
-    static const char *const exits[] = {"none", "return", "lambda"};
-    static const char *const refs[] = {"total", "entry"};
-    static const char *const shears[] = {"janosi", "literal"};
-    static const char *const wheel[] = {"shear", "fx-r"};
     int stage = -1;
-    tt_status st = take_choice(config, t, "stage", stages, 5, &stage, err);
+    tt_status st = take_choice(config, t, TT_CHOICE_STAGE, &stage, err);
     if (st != TT_OK)
         return st;
     if (stage >= 0) {
         sc->model = tt_model_stage((tt_stage)stage);
-        snprintf(sc->stage, sizeof sc->stage, "%s", stages[stage]);
+        snprintf(sc->stage, sizeof sc->stage, "%s", tt_stage_name((tt_stage)stage));
     }
     int v[6] = {(int)sc->model.pressure, (int)sc->model.exit, (int)sc->model.theta_m,
                 (int)sc->model.base_shear, (int)sc->wheel_torque, 0};
-    if ((st = take_choice(config, t, "pressure", pressures, 3, &v[0], err)) != TT_OK ||
-        (st = take_choice(config, t, "exit", exits, 3, &v[1], err)) != TT_OK ||
-        (st = take_choice(config, t, "theta_m", refs, 2, &v[2], err)) != TT_OK ||
-        (st = take_choice(config, t, "base_shear", shears, 2, &v[3], err)) != TT_OK ||
-        (st = take_choice(config, t, "wheel_torque", wheel, 2, &v[4], err)) != TT_OK ||
+    if ((st = take_choice(config, t, TT_CHOICE_PRESSURE, &v[0], err)) != TT_OK ||
+        (st = take_choice(config, t, TT_CHOICE_EXIT, &v[1], err)) != TT_OK ||
+        (st = take_choice(config, t, TT_CHOICE_THETA_M, &v[2], err)) != TT_OK ||
+        (st = take_choice(config, t, TT_CHOICE_BASE_SHEAR, &v[3], err)) != TT_OK ||
+        (st = take_choice(config, t, TT_CHOICE_WHEEL_TORQUE, &v[4], err)) != TT_OK ||
         (st = take_bool(config, t, "tread", &sc->model.tread, err)) != TT_OK ||
         (st = take_bool(config, t, "pneumatic", &sc->model.pneumatic, err)) != TT_OK)
         return st;
@@ -227,9 +217,8 @@ static tt_status read_model(const tt_config *config, tt_config_table *t, tt_scen
 static tt_status read_torque(const tt_config *config, tt_config_table *t, tt_scenario *sc,
                              const char *base_dir, tt_error *err)
 {
-    static const char *const kinds[] = {"constant", "ramp", "series", "traction"};
     int kind = (int)sc->torque.kind;
-    tt_status st = take_choice(config, t, "kind", kinds, 4, &kind, err);
+    tt_status st = take_choice(config, t, TT_CHOICE_TORQUE_KIND, &kind, err);
     if (st != TT_OK)
         return st;
     sc->torque.kind = (tt_torque_kind)kind;
@@ -273,12 +262,10 @@ static tt_status read_torque(const tt_config *config, tt_config_table *t, tt_sce
 static tt_status read_run(const tt_config *config, tt_config_table *t, tt_scenario *sc,
                           tt_error *err)
 {
-    static const char *const integrators[] = {"rk4", "adaptive"};
-    static const char *const modes[] = {"coupled", "vertical", "horizontal"};
     int mode = (int)sc->mode;
-    tt_status st = take_choice(config, t, "integrator", integrators, 2, &sc->adaptive, err);
+    tt_status st = take_choice(config, t, TT_CHOICE_INTEGRATOR, &sc->adaptive, err);
     if (st == TT_OK)
-        st = take_choice(config, t, "mode", modes, 3, &mode, err);
+        st = take_choice(config, t, TT_CHOICE_QC_MODE, &mode, err);
     if (st != TT_OK)
         return st;
     sc->mode = (tt_qc_mode)mode;

@@ -8,6 +8,12 @@ foreach(name test_terrain_library test_contact test_sinkage test_quarter_car tes
   add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
 
+# every choice name accepted by the CLI, the readers and the help (the CLI objects in dry-run mode)
+add_executable(test_choices test_choices.c $<TARGET_OBJECTS:tt_cli_objects>)
+target_include_directories(test_choices PRIVATE ${CMOCKA_INCLUDE_DIR})
+target_link_libraries(test_choices PRIVATE tt_cli_objects terratyre_static ${CMOCKA_LIBRARY} m)
+add_test(NAME test_choices COMMAND test_choices)
+
 # every public header compiles alone as C11 and as C++17 (a build failure is the test)
 enable_language(CXX)
 file(GLOB TT_PUBLIC_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/include/terratyre/*.h)

@@ -410,6 +410,28 @@ static void bad_parameters(const api *f, const description *d)
     const fmi2String moon = "moon dust";
     CHECK(f->SetString(c, &terrain, 1, &moon) == fmi2Error, "unknown terrain refused");
     CHECK(strstr(log.last, "unknown terrain 'moon dust'") != NULL, "logged: %s", log.last);
+    /* the string parameters take exactly their choice's names */
+    const struct {
+        const char *variable;
+        tt_choice_id id;
+    } strings[] = {{"stage", TT_CHOICE_STAGE}, {"wheel_torque", TT_CHOICE_WHEEL_TORQUE}};
+    for (size_t k = 0; k < sizeof strings / sizeof strings[0]; ++k) {
+        int found = 0;
+        for (int i = 0; i < d->count; ++i)
+            found |= strcmp(d->vars[i].name, strings[k].variable) == 0;
+        if (!found)
+            continue; /* wheel_torque is the quarter car's */
+        const fmi2ValueReference ref = vr_of(d, strings[k].variable);
+        const tt_choice_info *ch = tt_choice(strings[k].id);
+        for (int i = 0; i < ch->count; ++i) {
+            const fmi2String name = ch->names[i];
+            CHECK(f->SetString(c, &ref, 1, &name) == fmi2OK, "%s = %s accepted", strings[k].variable, name);
+        }
+        const fmi2String wrong = "not-a-name";
+        CHECK(f->SetString(c, &ref, 1, &wrong) == fmi2Error, "%s = not-a-name refused", strings[k].variable);
+        const fmi2String back = ch->names[strings[k].id == TT_CHOICE_STAGE ? TT_STAGE_PNEUMATIC : 0];
+        f->SetString(c, &ref, 1, &back);
+    }
     const double nan_value = NAN;
     CHECK(f->SetReal(c, &width, 1, &nan_value) == fmi2Error, "NaN refused: %s", log.last);
     const fmi2ValueReference bogus = 9999;

@@ -7,7 +7,6 @@
 #include <stdlib.h>
 
 #include "cli.h"
-#include "help.h"
 #include "terratyre/scenario.h"
 #include "test_support.h"
 
@@ -113,12 +112,12 @@ static void help_shows_the_names_and_the_library_defaults(void **state)
     char *text = NULL;
     size_t size = 0;
     FILE *f = open_memstream(&text, &size);
-    cli_print_usage(f, "usage\n" CLI_COMMON_HELP "end\n");
+    const cli_spec spec = {"usage\n", 0, 0, NULL, 0, NULL, NULL};
+    cli_print_help(f, &spec);
     fclose(f);
     for (size_t k = 0; k < sizeof cli_choices / sizeof cli_choices[0]; ++k) {
         char names[256];
-        tt_choice_names(tt_choice(cli_choices[k].id), cli_choices[k].id == TT_CHOICE_BASE_SHEAR ? "|" : " | ",
-                        names, sizeof names);
+        tt_choice_names(tt_choice(cli_choices[k].id), "|", names, sizeof names);
         if (strcmp(cli_choices[k].command, "contact") == 0 && !strstr(text, names)) {
             print_error("help lacks '%s'\n", names);
             fail();
@@ -127,7 +126,7 @@ static void help_shows_the_names_and_the_library_defaults(void **state)
     const tt_model m = tt_model_default();
     const tt_tyre t = tt_tyre_default();
     char want[4][64];
-    snprintf(want[0], sizeof want[0], "(default %d)", m.nodes);
+    snprintf(want[0], sizeof want[0], "segment (default %d)", m.nodes);
     snprintf(want[1], sizeof want[1], "nodes=%d", m.nodes);
     snprintf(want[2], sizeof want[2], "stiffness=%g", t.stiffness);
     snprintf(want[3], sizeof want[3], "sinkage_tol=%g", m.sinkage_tol);

@@ -1,6 +1,6 @@
 #include "cli.h"
 #include "escape.h"
-#include "help.h"
+#include "options.h"
 
 #include <errno.h>
 #include <stdarg.h>
@@ -72,20 +72,6 @@ int cli_check_work(const cli *c, double work, const char *what)
     return -1;
 }
 
-static int on_off(const char *option, const char *v, int *out)
-{
-    if (strcmp(v, "on") == 0 || strcmp(v, "1") == 0 || strcmp(v, "yes") == 0) {
-        *out = 1;
-        return 0;
-    }
-    if (strcmp(v, "off") == 0 || strcmp(v, "0") == 0 || strcmp(v, "no") == 0) {
-        *out = 0;
-        return 0;
-    }
-    cli_error("%s '%s' must be on or off", option, v);
-    return -1;
-}
-
 /* v must name a value of the choice; *out gets it */
 int cli_choice(const char *option, const char *v, tt_choice_id id, int *out)
 {
@@ -144,78 +130,84 @@ static int assign_param(const char *option, const char *text, const tt_param_inf
     return assign_value(option, info, eq + 1, object);
 }
 
-/* Repeatable options, in the order given (arrays of argc entries). */
-typedef struct raw_options {
-    const char *terrain, *terrain_file, *stage;
-    const char **sets, **tyre, **model_sets;
-    int set_count, tyre_count, model_set_count;
-    /* switches applied to every stage's model, -1 when not given */
-    int pressure, exit, theta_m, tread, base_shear, pneumatic;
-    const char *lambda, *passes, *nodes, *sinkage_limit;
-} raw_options;
 
-static int check_choices(cli *c, const raw_options *r, const cli_spec *spec);
+enum {
+    OPT_TERRAIN = 1, OPT_TERRAIN_FILE, OPT_SET, OPT_TYRE, OPT_MODEL, OPT_STAGE, OPT_PRESSURE, OPT_EXIT,
+    OPT_LAMBDA, OPT_THETA_M, OPT_TREAD, OPT_BASE_SHEAR, OPT_PNEUMATIC, OPT_PASSES, OPT_NODES,
+    OPT_SINKAGE_LIMIT, OPT_OUTPUT, OPT_CSV, OPT_ALLOW_LARGE
+};
 
-/* word is one of the space-separated names of list (exactly). */
-static int has_word(const char *list, const char *word)
+/* The options every model command shares. */
+static const cli_option common_rows[] = {
+    {"terrain", NULL, CLI_HEADING, 0, 0, 0, CLI_NO_TABLE, NULL, "", 0},
+    {"--terrain", "NAME", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL,
+     "library terrain (default \"LETE sand\"; case, spaces, - and _ are ignored);\n"
+     "sweep and distribution: NAME,NAME,... or all", OPT_TERRAIN},
+    {"--terrain-file", "FILE", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL,
+     "read the library from FILE instead of the built-in one", OPT_TERRAIN_FILE},
+    {"--set", "KEY=VALUE", CLI_ASSIGN, 0, 0, 0, CLI_TERRAIN_TABLE, NULL,
+     "override a terrain value (SI, phi in degrees), on every terrain chosen:", OPT_SET},
+    {"tyre", NULL, CLI_HEADING, 0, 0, 0, CLI_NO_TABLE, NULL, "", 0},
+    {"--tyre", "KEY=VALUE", CLI_ASSIGN, 0, 0, 0, CLI_TYRE_TABLE, NULL,
+     "a tyre value (SI); the defaults:", OPT_TYRE},
+    {"model (a stage, then switches that change it)", NULL, CLI_HEADING, 0, 0, 0, CLI_NO_TABLE, NULL, "", 0},
+    {"--stage", NULL, CLI_CHOICES, 0, 0, TT_CHOICE_STAGE, CLI_NO_TABLE, NULL,
+     "the report's stage (default full); sweep: several, comma-separated", OPT_STAGE},
+    {"--pressure", NULL, CLI_CHOICE, 0, 0, TT_CHOICE_PRESSURE, CLI_NO_TABLE, NULL, "pressure distribution", OPT_PRESSURE},
+    {"--exit", NULL, CLI_CHOICE, 0, 0, TT_CHOICE_EXIT, CLI_NO_TABLE, NULL, "exit angle", OPT_EXIT},
+    {"--lambda", "X", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, "lambda", "rear sinkage ratio (sets --exit lambda)", OPT_LAMBDA},
+    {"--theta-m", NULL, CLI_CHOICE, 0, 0, TT_CHOICE_THETA_M, CLI_NO_TABLE, NULL,
+     "reference of the maximum-stress angle", OPT_THETA_M},
+    {"--tread", NULL, CLI_SWITCH, 0, 0, 0, CLI_NO_TABLE, NULL, "lug tips and base (Harnisch)", OPT_TREAD},
+    {"--base-shear", NULL, CLI_CHOICE, 0, 0, TT_CHOICE_BASE_SHEAR, CLI_NO_TABLE, NULL, "shear on the tread base", OPT_BASE_SHEAR},
+    {"--pneumatic", NULL, CLI_SWITCH, 0, 0, 0, CLI_NO_TABLE, NULL, "substitute-circle pneumatic tyre", OPT_PNEUMATIC},
+    {"--passes", "N", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, "pneumatic_passes",
+     "pneumatic passes: 0 converges, 3 is the report's loop", OPT_PASSES},
+    {"--nodes", "N", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, "nodes", "Gauss-Legendre nodes per contact segment", OPT_NODES},
+    {"--sinkage-limit", "F", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, "sinkage_limit",
+     "largest hub sinkage as a fraction of r", OPT_SINKAGE_LIMIT},
+    {"--model", "KEY=VALUE", CLI_ASSIGN, 0, 0, 0, CLI_MODEL_TABLE, NULL,
+     "any numeric model setting; the defaults:", OPT_MODEL},
+    {"output", NULL, CLI_HEADING, 0, 0, 0, CLI_NO_TABLE, NULL, "", 0},
+    {"-o", "FILE", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL, "write to FILE (complete or not at all; default stdout)", OPT_OUTPUT},
+    {"--output", "FILE", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL, "the same as -o", OPT_OUTPUT},
+    {"--csv", NULL, CLI_FLAG, 0, 0, 0, CLI_NO_TABLE, NULL, "contact, sinkage: CSV instead of the readable block", OPT_CSV},
+    {"--allow-large", NULL, CLI_FLAG, 0, 0, 0, CLI_NO_TABLE, NULL,
+     "run more than 1e6 rows, samples or steps (4e6 adaptive evaluations)", OPT_ALLOW_LARGE},
+};
+
+typedef struct common_target {
+    cli *c;
+    cli_raw *r;
+} common_target;
+
+static int take_common(void *ctx, const cli_option *o, const cli_value *v)
 {
-    const size_t n = strlen(word);
-    if (!list || n == 0)
-        return 0;
-    for (const char *p = list;;) {
-        const char *end = strchr(p, ' ');
-        const size_t len = end ? (size_t)(end - p) : strlen(p);
-        if (len == n && strncmp(p, word, n) == 0)
-            return 1;
-        if (!end)
-            return 0;
-        p = end + 1;
+    common_target *t = ctx;
+    cli_raw *r = t->r;
+    switch (o->id) {
+    case OPT_TERRAIN: r->terrain = v->text; break;
+    case OPT_TERRAIN_FILE: r->terrain_file = v->text; break;
+    case OPT_SET: r->sets[r->set_count++] = v->text; break;
+    case OPT_TYRE: r->tyre[r->tyre_count++] = v->text; break;
+    case OPT_MODEL: r->model_sets[r->model_set_count++] = v->text; break;
+    case OPT_STAGE: r->stage = v->text; break;
+    case OPT_PRESSURE: r->pressure = v->choice; break;
+    case OPT_EXIT: r->exit = v->choice; break;
+    case OPT_THETA_M: r->theta_m = v->choice; break;
+    case OPT_BASE_SHEAR: r->base_shear = v->choice; break;
+    case OPT_TREAD: r->tread = v->choice; break;
+    case OPT_PNEUMATIC: r->pneumatic = v->choice; break;
+    case OPT_LAMBDA: r->lambda = v->text; break;
+    case OPT_PASSES: r->passes = v->text; break;
+    case OPT_NODES: r->nodes = v->text; break;
+    case OPT_SINKAGE_LIMIT: r->sinkage_limit = v->text; break;
+    case OPT_OUTPUT: t->c->output = v->text; break;
+    case OPT_CSV: t->c->csv = 1; break;
+    case OPT_ALLOW_LARGE: t->c->allow_large = 1; break;
+    default: return -1;
     }
-}
-
-static const char *const common_value_options =
-    "--terrain --terrain-file --set --tyre --model --stage --pressure --exit --lambda --theta-m "
-    "--tread --base-shear --pneumatic --passes --nodes --sinkage-limit -o --output";
-
-static int take_common(raw_options *r, cli *c, const char *name, const char *v)
-{
-    if (strcmp(name, "--terrain") == 0)
-        r->terrain = v;
-    else if (strcmp(name, "--terrain-file") == 0)
-        r->terrain_file = v;
-    else if (strcmp(name, "--set") == 0)
-        r->sets[r->set_count++] = v;
-    else if (strcmp(name, "--tyre") == 0)
-        r->tyre[r->tyre_count++] = v;
-    else if (strcmp(name, "--model") == 0)
-        r->model_sets[r->model_set_count++] = v;
-    else if (strcmp(name, "--stage") == 0)
-        r->stage = v;
-    else if (strcmp(name, "--pressure") == 0)
-        return cli_choice(name, v, TT_CHOICE_PRESSURE, &r->pressure);
-    else if (strcmp(name, "--exit") == 0)
-        return cli_choice(name, v, TT_CHOICE_EXIT, &r->exit);
-    else if (strcmp(name, "--theta-m") == 0)
-        return cli_choice(name, v, TT_CHOICE_THETA_M, &r->theta_m);
-    else if (strcmp(name, "--base-shear") == 0)
-        return cli_choice(name, v, TT_CHOICE_BASE_SHEAR, &r->base_shear);
-    else if (strcmp(name, "--tread") == 0)
-        return on_off(name, v, &r->tread);
-    else if (strcmp(name, "--pneumatic") == 0)
-        return on_off(name, v, &r->pneumatic);
-    else if (strcmp(name, "--lambda") == 0)
-        r->lambda = v;
-    else if (strcmp(name, "--passes") == 0)
-        r->passes = v;
-    else if (strcmp(name, "--nodes") == 0)
-        r->nodes = v;
-    else if (strcmp(name, "--sinkage-limit") == 0)
-        r->sinkage_limit = v;
-    else if (strcmp(name, "-o") == 0 || strcmp(name, "--output") == 0)
-        c->output = v;
-    else
-        return 0;
-    return 1;
+    return 0;
 }
 
 static int add_terrain(cli *c, const tt_terrain_entry *e)
@@ -255,7 +247,7 @@ static int for_each_item(const char *option, const char *list, int split, item_f
 
 typedef struct terrain_choice {
     cli *c;
-    const raw_options *r;
+    const cli_raw *r;
 } terrain_choice;
 
 static int choose_terrain(void *ctx, const char *name)
@@ -270,7 +262,7 @@ static int choose_terrain(void *ctx, const char *name)
     return add_terrain(tc->c, e);
 }
 
-static int select_terrains(cli *c, const raw_options *r, const cli_spec *spec)
+static int select_terrains(cli *c, const cli_raw *r, const cli_spec *spec, const cli_base *base)
 {
     tt_error err;
     const tt_status st = r->terrain_file ? tt_terrain_library_load(r->terrain_file, &c->lib, &err)
@@ -280,7 +272,10 @@ static int select_terrains(cli *c, const raw_options *r, const cli_spec *spec)
         return -1;
     }
     const char *names = r->terrain ? r->terrain : DEFAULT_TERRAIN;
-    if (spec->multi_terrain && strcmp(names, "all") == 0) {
+    if (base && base->terrain && !r->terrain && !r->terrain_file) {
+        if (add_terrain(c, base->terrain) != 0)
+            return -1;
+    } else if (spec->multi_terrain && strcmp(names, "all") == 0) {
         for (size_t i = 0; i < c->lib.count; ++i)
             if (add_terrain(c, &c->lib.entries[i]) != 0)
                 return -1;
@@ -314,10 +309,14 @@ static int choose_stage(void *ctx, const char *name)
     return 0;
 }
 
-static int build_models(cli *c, const raw_options *r, const cli_spec *spec)
+static int build_models(cli *c, const cli_raw *r, const cli_spec *spec, const cli_base *base)
 {
-    if (for_each_item("--stage", r->stage ? r->stage : "full", spec->multi_stage, choose_stage, c) != 0)
+    if (base && !r->stage) {
+        c->model_labels[0] = base->stage;
+        c->models[c->model_count++] = base->model;
+    } else if (for_each_item("--stage", r->stage ? r->stage : "full", spec->multi_stage, choose_stage, c) != 0) {
         return -1;
+    }
     size_t count;
     const tt_param_info *params = tt_model_params(&count);
     for (int k = 0; k < c->model_count; ++k) {
@@ -359,78 +358,55 @@ static int build_models(cli *c, const raw_options *r, const cli_spec *spec)
     return 0;
 }
 
-static int parse_arguments(cli *c, raw_options *r, int argc, char **argv, const cli_spec *spec)
+int cli_read(cli *c, cli_raw *r, int argc, char **argv, const cli_spec *spec, const char **positional)
 {
-    for (int i = 0; i < argc; ++i) {
-        const char *arg = argv[i];
-        if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
-            cli_print_usage(stdout, spec->usage);
-            c->help = 1;
-            return 1;
-        }
-        if (strcmp(arg, "--csv") == 0) {
-            c->csv = 1;
-            continue;
-        }
-        if (strcmp(arg, "--allow-large") == 0) {
-            c->allow_large = 1;
-            continue;
-        }
-        /* --name=value, or --name value */
-        const char *eq = strncmp(arg, "--", 2) == 0 ? strchr(arg, '=') : NULL;
-        char *name = eq ? strndup(arg, (size_t)(eq - arg)) : strdup(arg);
-        if (!name)
-            return cli_error("out of memory"), -1;
-        const char *value = eq ? eq + 1 : NULL;
-        int rc = 0;
-        if (!has_word(common_value_options, name) && !has_word(spec->value_options, name)) {
-            const int own = spec->option && !eq ? spec->option(spec->ctx, name, NULL) : 0;
-            if (own == 0)
-                cli_error("%s: unknown option '%s' (see 'terratyre %s --help')", c->command, arg,
-                          c->command);
-            rc = own == 1 ? 0 : -1;
-        } else if (!value && i + 1 >= argc) {
-            cli_error("%s needs a value", name);
-            rc = -1;
-        } else {
-            if (!value)
-                value = argv[++i];
-            int took = take_common(r, c, name, value);
-            if (took == 0 && spec->option)
-                took = spec->option(spec->ctx, name, value);
-            rc = took < 0 ? -1 : 0;
-        }
-        free(name);
-        if (rc != 0)
-            return -1;
-    }
-    return 0;
+    memset(r, 0, sizeof *r);
+    r->pressure = r->exit = r->theta_m = r->tread = r->base_shear = r->pneumatic = -1;
+    const size_t slots = (size_t)argc + 1;
+    r->sets = calloc(slots, sizeof *r->sets);
+    r->tyre = calloc(slots, sizeof *r->tyre);
+    r->model_sets = calloc(slots, sizeof *r->model_sets);
+    if (!r->sets || !r->tyre || !r->model_sets)
+        return cli_error("out of memory"), -1;
+    common_target target = {c, r};
+    const cli_option_set sets[2] = {{spec->rows, spec->row_count, spec->take, spec->ctx},
+                                    {common_rows, (int)(sizeof common_rows / sizeof common_rows[0]),
+                                     take_common, &target}};
+    const int rc = cli_read_options(argc, argv, sets, 2, positional, c->command, spec->synopsis);
+    c->help = rc == 1;
+    return rc;
+}
+
+void cli_raw_free(cli_raw *r)
+{
+    free(r->sets);
+    free(r->tyre);
+    free(r->model_sets);
+    memset(r, 0, sizeof *r);
+}
+
+void cli_print_help(FILE *f, const cli_spec *spec)
+{
+    const cli_option_set sets[2] = {{spec->rows, spec->row_count, spec->take, spec->ctx},
+                                    {common_rows, (int)(sizeof common_rows / sizeof common_rows[0]), NULL, NULL}};
+    cli_print_options(f, spec->synopsis, sets, 2);
 }
 
 int cli_parse(cli *c, int argc, char **argv, const cli_spec *spec)
 {
-    raw_options r;
-    memset(&r, 0, sizeof r);
-    r.pressure = r.exit = r.theta_m = r.tread = r.base_shear = r.pneumatic = -1;
-    c->tyre = tt_tyre_default();
-    const size_t slots = (size_t)argc + 1;
-    r.sets = calloc(slots, sizeof *r.sets);
-    r.tyre = calloc(slots, sizeof *r.tyre);
-    r.model_sets = calloc(slots, sizeof *r.model_sets);
-    int rc = r.sets && r.tyre && r.model_sets ? parse_arguments(c, &r, argc, argv, spec)
-                                              : (cli_error("out of memory"), -1);
+    cli_raw r;
+    int rc = cli_read(c, &r, argc, argv, spec, NULL);
     if (rc == 0)
-        rc = check_choices(c, &r, spec);
-    free(r.sets);
-    free(r.tyre);
-    free(r.model_sets);
+        rc = cli_resolve(c, &r, spec, NULL);
+    cli_raw_free(&r);
     return rc < 0 ? EXIT_USAGE : EXIT_OK;
 }
 
-static int check_choices(cli *c, const raw_options *rr, const cli_spec *spec)
+int cli_resolve(cli *c, const cli_raw *rr, const cli_spec *spec, const cli_base *base)
 {
-    const raw_options r = *rr;
-    if (select_terrains(c, &r, spec) != 0 || build_models(c, &r, spec) != 0)
+    const cli_raw r = *rr;
+    c->tyre = base ? base->tyre : tt_tyre_default();
+    if (select_terrains(c, &r, spec, base) != 0 || build_models(c, &r, spec, base) != 0)
         return -1;
     size_t count;
     const tt_param_info *params = tt_tyre_params(&count);

@@ -7,6 +7,7 @@
 #include "terratyre/terratyre.h"
 #include "terratyre/terrain_library.h"
 
+#include "options.h"
 #include "output_file.h"
 
 enum { EXIT_OK = 0, EXIT_MODEL = 1, EXIT_USAGE = 2 };
@@ -32,22 +33,46 @@ typedef struct cli {
     int dry_run;         /* parse and check only (the option fuzzer) */
 } cli;
 
-/* A subcommand's own option: returns 1 if it took the option, 0 if not
- * its, -1 on a bad value (message already printed). */
-typedef int (*cli_option_fn)(void *ctx, const char *name, const char *value);
-
+/* A command's options and how the common ones resolve. */
 typedef struct cli_spec {
-    const char *usage;         /* full --help text */
-    int multi_terrain;         /* --terrain accepts a list and "all" */
-    int multi_stage;           /* --stage accepts a list */
-    const char *value_options; /* space-separated own options that take a value */
-    cli_option_fn option;
+    const char *synopsis;     /* the usage text above the option list */
+    int multi_terrain;        /* --terrain accepts a list and "all" */
+    int multi_stage;          /* --stage accepts a list */
+    const cli_option *rows;   /* the command's own options */
+    int row_count;
+    cli_handler take;
     void *ctx;
 } cli_spec;
 
-/* Parses argv after the subcommand.  Returns EXIT_OK, or EXIT_USAGE after
- * printing the reason. */
+/* The shared options as given, in order (repeatable ones as arrays). */
+typedef struct cli_raw {
+    const char *terrain, *terrain_file, *stage;
+    const char **sets, **tyre, **model_sets;
+    int set_count, tyre_count, model_set_count;
+    /* switches applied to every stage's model, -1 when not given */
+    int pressure, exit, theta_m, tread, base_shear, pneumatic;
+    const char *lambda, *passes, *nodes, *sinkage_limit;
+} cli_raw;
+
+/* What the shared options change instead of the defaults (simulate: the
+ * scenario's terrain, tyre and model). */
+typedef struct cli_base {
+    const tt_terrain_entry *terrain;
+    tt_tyre tyre;
+    tt_model model;
+    const char *stage;
+} cli_base;
+
+/* Reads argv after the command (0, 1 for --help, -1 said); then resolves
+ * the shared options into c from base (NULL: the defaults).  cli_parse is
+ * both with no positional argument, returning EXIT_OK or EXIT_USAGE. */
+int cli_read(cli *c, cli_raw *r, int argc, char **argv, const cli_spec *spec, const char **positional);
+int cli_resolve(cli *c, const cli_raw *r, const cli_spec *spec, const cli_base *base);
+void cli_raw_free(cli_raw *r);
 int cli_parse(cli *c, int argc, char **argv, const cli_spec *spec);
+
+/* The usage of a command: its synopsis, its options and the shared ones. */
+void cli_print_help(FILE *f, const cli_spec *spec);
 void cli_free(cli *c);
 
 /* v must name a value of choice id: *out gets it, or the names are said. */

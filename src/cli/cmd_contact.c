@@ -3,33 +3,35 @@
 #include <string.h>
 
 #include "cli.h"
-#include "help.h"
 
-static const char usage[] =
+static const char synopsis[] =
     "usage: terratyre contact --sinkage Z [--slip I] [options] [--csv] [-o FILE]\n"
     "\n"
     "Forces on the wheel at hub sinkage Z [m] (0 < Z <= r) and slip I in [-1, 1]\n"
     "(default 0): vertical load, drawbar pull, shear torque, thrust, compaction\n"
     "resistance, the contact angles and, with the pneumatic stage, the substitute radius.\n"
-    "\n" CLI_COMMON_HELP
-    "output:\n"
-    "  --csv                 CSV with a commented header instead of the readable block\n"
-    "  -o FILE               write to FILE (complete or not at all)\n";
+    "\n";
+
+enum { OPT_SINKAGE = 1, OPT_SLIP };
+static const cli_option own_rows[] = {
+    {"--sinkage", "Z", CLI_NUMBER, 1e-12, 100.0, 0, CLI_NO_TABLE, NULL, "hub sinkage [m]", OPT_SINKAGE},
+    {"--slip", "I", CLI_NUMBER, -1.0, 1.0, 0, CLI_NO_TABLE, NULL, "slip [-] (default 0)", OPT_SLIP},
+};
 
 typedef struct options {
     double sinkage, slip;
     int has_sinkage;
 } options;
 
-static int own_option(void *ctx, const char *name, const char *value)
+static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
 {
     options *o = ctx;
-    if (strcmp(name, "--sinkage") == 0) {
+    if (opt->id == OPT_SINKAGE) {
         o->has_sinkage = 1;
-        return cli_number(name, value, 1e-12, 100.0, &o->sinkage) == 0 ? 1 : -1;
+        o->sinkage = v->number;
+    } else {
+        o->slip = v->number;
     }
-    if (strcmp(name, "--slip") == 0)
-        return cli_number(name, value, -1.0, 1.0, &o->slip) == 0 ? 1 : -1;
     return 0;
 }
 
@@ -39,7 +41,7 @@ int cmd_contact(int argc, char **argv, int dry_run)
     cli c;
     memset(&c, 0, sizeof c);
     c.command = "contact";
-    const cli_spec spec = {usage, 0, 0, "--sinkage --slip", own_option, &o};
+    const cli_spec spec = {synopsis, 0, 0, own_rows, sizeof own_rows / sizeof own_rows[0], own_option, &o};
     int rc = cli_parse(&c, argc, argv, &spec);
     if (rc != EXIT_OK || c.help) {
         cli_free(&c);

@@ -5,13 +5,12 @@
 
 #include "cli.h"
 #include "escape.h"
-#include "help.h"
 #include "plot.h"
 
 #define MAX_POINTS 10001
 #define MAX_SLIPS 32
 
-static const char usage[] =
+static const char synopsis[] =
     "usage: terratyre distribution (--sinkage Z | --load W) [--slip I,...] [--points N]\n"
     "                              [--terrain NAMES] [options] [-o FILE]\n"
     "\n"
@@ -19,19 +18,23 @@ static const char usage[] =
     "(default 181) on the final loaded profile, for each terrain and slip listed: the\n"
     "data of the report's Figures 1, 4, 5 and 6.  With --load the sinkage is load-balanced\n"
     "at each slip.\n"
-    "\n"
-    "  --sinkage Z           hub sinkage [m]\n"
-    "  --load W              vertical load [N] (solve the sinkage at each slip)\n"
-    "  --slip I,...          slips (default 0)\n"
-    "  --points N            samples per distribution, 2..10001\n"
-    "\n" CLI_COMMON_HELP
-    "  -o FILE               write to FILE (complete or not at all; default stdout)\n"
-    "  --allow-large         run more than 1e6 rows (sweep) or samples (distribution)\n"
-    "  --plot FIG            draw the stresses around the wheel to FIG (.png/.svg/.pdf):\n"
-    "                        one polar panel per terrain, the slips overlaid, entry, exit\n"
-    "                        and maximum-stress angles marked (data to -o FILE or FIG.csv)\n"
-    "  --profile-plot FIG    draw the loaded (pneumatic) profile against the rigid circle,\n"
-    "                        for the first terrain and slip\n";
+    "\n";
+
+enum { OPT_SINKAGE = 1, OPT_LOAD, OPT_SLIP, OPT_POINTS, OPT_PLOT, OPT_PROFILE_PLOT };
+static const cli_option own_rows[] = {
+    {"--sinkage", "Z", CLI_NUMBER, 1e-12, 100.0, 0, CLI_NO_TABLE, NULL, "hub sinkage [m]", OPT_SINKAGE},
+    {"--load", "W", CLI_NUMBER, 1e-6, 1e9, 0, CLI_NO_TABLE, NULL,
+     "vertical load [N] (solve the sinkage at each slip)", OPT_LOAD},
+    {"--slip", "I,...", CLI_NUMBERS, -1.0, 1.0, 0, CLI_NO_TABLE, NULL, "slips (default 0)", OPT_SLIP},
+    {"--points", "N", CLI_NUMBER, 2, MAX_POINTS, 0, CLI_NO_TABLE, NULL, "samples per distribution", OPT_POINTS},
+    {"--plot", "FIG", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL,
+     "draw the stresses around the wheel to FIG (.png/.svg/.pdf): one polar panel per\n"
+     "terrain, the slips overlaid, entry, exit and maximum-stress angles marked\n"
+     "(data to -o FILE or FIG.csv)", OPT_PLOT},
+    {"--profile-plot", "FIG", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL,
+     "draw the loaded (pneumatic) profile against the rigid circle, for the first\n"
+     "terrain and slip", OPT_PROFILE_PLOT},
+};
 
 typedef struct options {
     double value, slips[MAX_SLIPS];
@@ -40,37 +43,34 @@ typedef struct options {
     const char *plot, *profile_plot;
 } options;
 
-static int own_option(void *ctx, const char *name, const char *value)
+static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
 {
     options *o = ctx;
-    if (strcmp(name, "--sinkage") == 0 || strcmp(name, "--load") == 0) {
+    switch (opt->id) {
+    case OPT_SINKAGE:
+    case OPT_LOAD:
         if (o->has_value) {
             cli_error("give either --sinkage or --load, once");
             return -1;
         }
         o->has_value = 1;
-        o->by_load = strcmp(name, "--load") == 0;
-        return cli_number(name, value, o->by_load ? 1e-6 : 1e-12, o->by_load ? 1e9 : 100.0,
-                          &o->value) == 0 ? 1 : -1;
-    }
-    if (strcmp(name, "--slip") == 0) {
-        o->slip_count = cli_number_list(name, value, -1.0, 1.0, o->slips, MAX_SLIPS);
-        return o->slip_count > 0 ? 1 : -1;
-    }
-    if (strcmp(name, "--plot") == 0 || strcmp(name, "--profile-plot") == 0) {
-        *(strcmp(name, "--plot") == 0 ? &o->plot : &o->profile_plot) = value;
-        return 1;
-    }
-    if (strcmp(name, "--points") == 0) {
-        if (cli_number(name, value, 2, MAX_POINTS, &o->points) != 0)
-            return -1;
-        if (o->points != floor(o->points)) {
-            cli_error("--points %s must be a whole number", value);
+        o->by_load = opt->id == OPT_LOAD;
+        o->value = v->number;
+        return 0;
+    case OPT_SLIP:
+        o->slip_count = cli_number_list(opt->name, v->text, opt->lo, opt->hi, o->slips, MAX_SLIPS);
+        return o->slip_count > 0 ? 0 : -1;
+    case OPT_POINTS:
+        if (v->number != floor(v->number)) {
+            cli_error("--points %s must be a whole number", v->text);
             return -1;
         }
-        return 1;
+        o->points = v->number;
+        return 0;
+    default:
+        *(opt->id == OPT_PLOT ? &o->plot : &o->profile_plot) = v->text;
+        return 0;
     }
-    return 0;
 }
 
 /* One terrain and slip: the sinkage (given, or load-balanced), the
@@ -120,7 +120,7 @@ int cmd_distribution(int argc, char **argv, int dry_run)
     cli c;
     memset(&c, 0, sizeof c);
     c.command = "distribution";
-    const cli_spec spec = {usage, 1, 0, "--sinkage --load --slip --points --plot --profile-plot", own_option, &o};
+    const cli_spec spec = {synopsis, 1, 0, own_rows, sizeof own_rows / sizeof own_rows[0], own_option, &o};
     int rc = cli_parse(&c, argc, argv, &spec);
     tt_stress_sample *samples = NULL;
     distribution_series *series = NULL;

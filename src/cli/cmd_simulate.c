@@ -6,43 +6,42 @@
 
 #include "cli.h"
 #include "escape.h"
-#include "help.h"
 #include "plot.h"
 #include "terratyre/scenario.h"
 
-static const char usage[] =
+static const char synopsis[] =
     "usage: terratyre simulate [SCENARIO.toml] [options] [-o FILE]\n"
     "\n"
     "Runs the quarter car of a scenario file, or the built-in default (the report's set-up:\n"
     "LETE sand, Figure 17 vehicle, v0 = 1 m/s, omega0 = 2.5 rad/s, constant 1000 N m, 10 s,\n"
     "RK4 with 1 ms steps), and writes its time history as CSV.  A summary goes to stderr.\n"
     "The run ends at the end time, or earlier when the wheel is immobilised (hub sinkage\n"
-    "past the limit) or the state stops being finite; the CSV's last line says which.\n"
-    "\n"
-    "overrides of the scenario:\n"
-    "  --terrain NAME        a library terrain instead of the scenario's\n"
-    "  --set KEY=VALUE       override one terrain value (SI, phi in degrees)\n"
-    "  --stage NAME          front | return | wong-reece | tread | full\n"
-    "  --torque T            constant applied torque [N m]\n"
-    "  --ramp T0:RATE        torque T0 + RATE t [N m, N m/s] (capped at 1e4 N m)\n"
-    "  --end T               end time [s]\n"
-    "  --dt DT               fixed step [s] (rk4)\n"
-    "  --output-interval S   time between CSV rows [s]\n"
-    "  --integrator NAME     rk4 | adaptive (Dormand-Prince 5(4), --rtol, --atol)\n"
-    "  --mode NAME           coupled | vertical (the vertical loop alone) |\n"
-    "                        horizontal (F_x = horizontal_gain * slip, fixed sinkage)\n"
-    "  -o FILE               write to FILE (complete or not at all; default stdout)\n"
-    "  --allow-large         run more than 1e6 RK4 steps or CSV rows, or more than 4e6\n"
-    "                        force evaluations of the adaptive integrator\n"
-    "  --plot FIG            draw the time histories to FIG (.png/.svg/.pdf) with gnuplot:\n"
-    "                        speeds, sinkages, slip, forces and torques on shared time axes\n"
-    "                        (data to -o FILE or FIG.csv, script to FIG.gp)\n"
-    "\n"
-    "An RK4 run whose steps pass the stability limit before a verdict reports that the\n"
-    "state diverged (a numerical failure), not that the wheel is immobilised.\n"
+    "past the limit) or the state stops being finite; the CSV's last line says which.  An\n"
+    "RK4 run whose steps pass the stability limit before a verdict reports that the state\n"
+    "diverged (a numerical failure), not that the wheel is immobilised.  The options below\n"
+    "override the scenario; the shared ones change its terrain, tyre and model.\n"
     "\n"
     "exit status: 0 end time reached, 1 immobilised, diverged or non-finite state,\n"
-    "             2 bad input\n";
+    "             2 bad input\n"
+    "\n"
+    "run:\n";
+
+enum { OPT_TORQUE = 1, OPT_RAMP, OPT_END, OPT_DT, OPT_INTERVAL, OPT_RTOL, OPT_ATOL, OPT_INTEGRATOR, OPT_MODE, OPT_PLOT };
+static const cli_option own_rows[] = {
+    {"--torque", "T", CLI_NUMBER, -1e7, 1e7, 0, CLI_NO_TABLE, NULL, "constant applied torque [N m]", OPT_TORQUE},
+    {"--ramp", "T0:RATE", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL, "torque T0 + RATE t [N m, N m/s] (capped at the limit)", OPT_RAMP},
+    {"--end", "T", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL, "end time [s]", OPT_END},
+    {"--dt", "DT", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL, "fixed step [s] (rk4)", OPT_DT},
+    {"--output-interval", "S", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL, "time between CSV rows [s]", OPT_INTERVAL},
+    {"--rtol", "R", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL, "adaptive: relative tolerance", OPT_RTOL},
+    {"--atol", "A", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL, "adaptive: absolute tolerance", OPT_ATOL},
+    {"--integrator", NULL, CLI_CHOICE, 0, 0, TT_CHOICE_INTEGRATOR, CLI_NO_TABLE, NULL, "the integrator", OPT_INTEGRATOR},
+    {"--mode", NULL, CLI_CHOICE, 0, 0, TT_CHOICE_QC_MODE, CLI_NO_TABLE, NULL,
+     "coupled, the vertical loop alone, or the horizontal (F_x = gain x slip)", OPT_MODE},
+    {"--plot", "FIG", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL,
+     "draw the time histories to FIG (.png/.svg/.pdf) with gnuplot (data to -o FILE or\n"
+     "FIG.csv, script to FIG.gp)", OPT_PLOT},
+};
 
 static int apply_run_param(tt_scenario *sc, const char *option, const char *key, const char *value)
 {
@@ -56,23 +55,27 @@ static int apply_run_param(tt_scenario *sc, const char *option, const char *key,
     return 0;
 }
 
+/* The run options as given, applied once the scenario is loaded. */
 typedef struct run_options {
     const char *output, *plot;
     int allow_large;
+    const char *values[OPT_PLOT + 1]; /* by option id; NULL when not given */
+    int torque_option;                /* OPT_TORQUE or OPT_RAMP, the last given */
+    int integrator, mode;             /* -1 when not given */
 } run_options;
 
-static int choose_terrain(tt_scenario *sc, const char *name)
+static int take_run_option(void *ctx, const cli_option *opt, const cli_value *v)
 {
-    tt_terrain_library lib;
-    tt_error err;
-    if (tt_terrain_library_builtin(&lib, &err) != TT_OK)
-        return cli_error("%s", err.message), -1;
-    const tt_terrain_entry *e = tt_terrain_library_find(&lib, name);
-    if (e)
-        sc->terrain = *e;
-    tt_terrain_library_free(&lib);
-    if (!e)
-        return cli_error("unknown terrain '%s'; run 'terratyre terrains' for the names", name), -1;
+    run_options *ro = ctx;
+    ro->values[opt->id] = v->text;
+    if (opt->id == OPT_TORQUE || opt->id == OPT_RAMP)
+        ro->torque_option = opt->id;
+    if (opt->id == OPT_INTEGRATOR)
+        ro->integrator = v->choice;
+    if (opt->id == OPT_MODE)
+        ro->mode = v->choice;
+    if (opt->id == OPT_PLOT)
+        ro->plot = v->text;
     return 0;
 }
 
@@ -94,104 +97,71 @@ static int parse_ramp(tt_scenario *sc, const char *val)
     return rc;
 }
 
-static int take_option(tt_scenario *sc, run_options *ro, const char *opt, const char *val)
+/* The run options onto the loaded scenario. */
+static int apply_run_options(tt_scenario *sc, const run_options *ro)
 {
-    int rc = 0;
-    if (strcmp(opt, "--stage") == 0) {
-        int stage = tt_stage_from_name(val);
-        if (stage < 0 && cli_choice(opt, val, TT_CHOICE_STAGE, &stage) != 0)
+    static const struct {
+        int id;
+        const char *key;
+    } params[] = {{OPT_END, "end_time"}, {OPT_DT, "step"}, {OPT_INTERVAL, "output_interval"},
+                  {OPT_RTOL, "rtol"}, {OPT_ATOL, "atol"}};
+    for (size_t i = 0; i < sizeof params / sizeof params[0]; ++i)
+        if (ro->values[params[i].id] &&
+            apply_run_param(sc, own_rows[params[i].id - 1].name, params[i].key, ro->values[params[i].id]) != 0)
             return -1;
-        sc->model = tt_model_stage((tt_stage)stage);
-        snprintf(sc->stage, sizeof sc->stage, "%s", tt_stage_name((tt_stage)stage));
-    } else if (strcmp(opt, "--torque") == 0) {
-        rc = cli_number(opt, val, -1e7, 1e7, &sc->torque.value);
+    if (ro->torque_option == OPT_TORQUE) {
         sc->torque.kind = TT_TORQUE_CONSTANT;
-    } else if (strcmp(opt, "--ramp") == 0) {
-        rc = parse_ramp(sc, val);
-    } else if (strcmp(opt, "--end") == 0) {
-        rc = apply_run_param(sc, opt, "end_time", val);
-    } else if (strcmp(opt, "--dt") == 0) {
-        rc = apply_run_param(sc, opt, "step", val);
-    } else if (strcmp(opt, "--output-interval") == 0) {
-        rc = apply_run_param(sc, opt, "output_interval", val);
-    } else if (strcmp(opt, "--rtol") == 0) {
-        rc = apply_run_param(sc, opt, "rtol", val);
-    } else if (strcmp(opt, "--atol") == 0) {
-        rc = apply_run_param(sc, opt, "atol", val);
-    } else if (strcmp(opt, "--integrator") == 0) {
-        rc = cli_choice(opt, val, TT_CHOICE_INTEGRATOR, &sc->adaptive);
-    } else if (strcmp(opt, "--mode") == 0) {
-        int mode = 0;
-        rc = cli_choice(opt, val, TT_CHOICE_QC_MODE, &mode);
-        sc->mode = (tt_qc_mode)mode;
-    } else if (strcmp(opt, "--plot") == 0) {
-        ro->plot = val;
-    } else if (strcmp(opt, "-o") == 0 || strcmp(opt, "--output") == 0) {
-        ro->output = val;
-    } else {
-        return cli_error("simulate: unknown option '%s' (see terratyre simulate --help)", opt), -1;
+        sc->torque.value = strtod(ro->values[OPT_TORQUE], NULL); /* checked by the table */
+    } else if (ro->torque_option == OPT_RAMP && parse_ramp(sc, ro->values[OPT_RAMP]) != 0) {
+        return -1;
     }
-    return rc;
+    if (ro->integrator >= 0)
+        sc->adaptive = ro->integrator;
+    if (ro->mode >= 0)
+        sc->mode = (tt_qc_mode)ro->mode;
+    return 0;
 }
 
+/* The scenario (SCENARIO.toml or the default), then the shared options on
+ * its terrain, tyre and model, then the run options.  0, 1 for --help, -1. */
 static int parse_args(int argc, char **argv, tt_scenario *sc, run_options *ro)
 {
-    int i = 0;
+    memset(sc, 0, sizeof *sc);
+    cli c;
+    memset(&c, 0, sizeof c);
+    c.command = "simulate";
+    const cli_spec spec = {synopsis, 0, 0, own_rows, sizeof own_rows / sizeof own_rows[0], take_run_option, ro};
+    cli_raw r;
+    const char *scenario = NULL;
+    int rc = cli_read(&c, &r, argc, argv, &spec, &scenario);
     tt_error err;
-    tt_status st;
-    if (argc > 0 && argv[0][0] != '-') {
-        st = tt_scenario_load(argv[0], sc, &err);
-        i = 1;
-    } else {
-        st = tt_scenario_default(sc, &err);
-    }
-    if (st != TT_OK) {
+    if (rc == 0 && (scenario ? tt_scenario_load(scenario, sc, &err) : tt_scenario_default(sc, &err)) != TT_OK) {
         cli_error("%s", err.message);
-        return -1;
+        rc = -1;
     }
-    /* the terrain first, then every --set on it, whatever the order given */
-    const char *terrain = NULL;
-    const char **sets = calloc((size_t)argc + 1, sizeof *sets);
-    int set_count = 0, rc = sets ? 0 : -1;
-    for (; i < argc && rc == 0; ++i) {
-        const char *opt = argv[i];
-        if (strcmp(opt, "--help") == 0 || strcmp(opt, "-h") == 0) {
-            cli_print_usage(stdout, usage);
-            free(sets);
-            return 1;
-        }
-        if (strcmp(opt, "--allow-large") == 0) {
-            ro->allow_large = 1;
-            continue;
-        }
-        if (i + 1 >= argc) {
-            cli_error("simulate: '%s' needs a value or is unknown (see terratyre simulate --help)", opt);
-            rc = -1;
-            break;
-        }
-        const char *val = argv[++i];
-        if (strcmp(opt, "--terrain") == 0)
-            terrain = val;
-        else if (strcmp(opt, "--set") == 0)
-            sets[set_count++] = val;
-        else
-            rc = take_option(sc, ro, opt, val);
+    if (rc == 0) {
+        const tt_terrain_entry terrain = sc->terrain;
+        char stage[sizeof sc->stage];
+        snprintf(stage, sizeof stage, "%s", sc->stage);
+        const cli_base base = {&terrain, sc->tyre, sc->model, stage};
+        rc = cli_resolve(&c, &r, &spec, &base);
     }
-    if (rc == 0 && terrain)
-        rc = choose_terrain(sc, terrain);
-    for (int k = 0; k < set_count && rc == 0; ++k)
-        if (tt_terrain_entry_override(&sc->terrain, sets[k], &err) != TT_OK) {
-            cli_error("--set: %s", err.message);
-            rc = -1;
-        }
-    free(sets);
-    if (rc != 0)
-        return -1;
-    if (tt_scenario_validate(sc, &err) != TT_OK) {
+    if (rc == 0) {
+        sc->terrain = c.terrains[0];
+        sc->tyre = c.tyre;
+        sc->model = c.models[0];
+        snprintf(sc->stage, sizeof sc->stage, "%s", c.model_labels[0]);
+        ro->output = c.output;
+        ro->allow_large = c.allow_large;
+        rc = apply_run_options(sc, ro);
+    }
+    cli_raw_free(&r);
+    cli_free(&c);
+    if (rc == 0 && tt_scenario_validate(sc, &err) != TT_OK) {
         cli_error("%s", err.message);
-        return -1;
+        rc = -1;
     }
-    return 0;
+    return rc;
 }
 
 static void write_header(FILE *f, const tt_scenario *sc)
@@ -307,7 +277,9 @@ static const char *ending(tt_status st)
 int cmd_simulate(int argc, char **argv, int dry_run)
 {
     tt_scenario sc;
-    run_options ro = {NULL, NULL, 0};
+    run_options ro;
+    memset(&ro, 0, sizeof ro);
+    ro.integrator = ro.mode = -1;
     const int parsed = parse_args(argc, argv, &sc, &ro);
     if (parsed != 0) {
         tt_scenario_free(&sc);

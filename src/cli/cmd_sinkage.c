@@ -2,34 +2,36 @@
 #include <string.h>
 
 #include "cli.h"
-#include "help.h"
 
-static const char usage[] =
+static const char synopsis[] =
     "usage: terratyre sinkage --load W [--slip I] [options] [--csv] [-o FILE]\n"
     "\n"
     "The smallest hub sinkage that carries the vertical load W [N] at slip I (default 0),\n"
     "and the forces there.  If no sinkage up to the sinkage limit carries the load the\n"
     "wheel is immobilised: the answer says so, gives the largest load carried within the\n"
     "limit, and the exit status is 1.\n"
-    "\n" CLI_COMMON_HELP
-    "output:\n"
-    "  --csv                 CSV with a commented header instead of the readable block\n"
-    "  -o FILE               write to FILE (complete or not at all)\n";
+    "\n";
+
+enum { OPT_LOAD = 1, OPT_SLIP };
+static const cli_option own_rows[] = {
+    {"--load", "W", CLI_NUMBER, 1e-6, 1e9, 0, CLI_NO_TABLE, NULL, "vertical load [N]", OPT_LOAD},
+    {"--slip", "I", CLI_NUMBER, -1.0, 1.0, 0, CLI_NO_TABLE, NULL, "slip [-] (default 0)", OPT_SLIP},
+};
 
 typedef struct options {
     double load, slip;
     int has_load;
 } options;
 
-static int own_option(void *ctx, const char *name, const char *value)
+static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
 {
     options *o = ctx;
-    if (strcmp(name, "--load") == 0) {
+    if (opt->id == OPT_LOAD) {
         o->has_load = 1;
-        return cli_number(name, value, 1e-6, 1e9, &o->load) == 0 ? 1 : -1;
+        o->load = v->number;
+    } else {
+        o->slip = v->number;
     }
-    if (strcmp(name, "--slip") == 0)
-        return cli_number(name, value, -1.0, 1.0, &o->slip) == 0 ? 1 : -1;
     return 0;
 }
 
@@ -39,7 +41,7 @@ int cmd_sinkage(int argc, char **argv, int dry_run)
     cli c;
     memset(&c, 0, sizeof c);
     c.command = "sinkage";
-    const cli_spec spec = {usage, 0, 0, "--load --slip", own_option, &o};
+    const cli_spec spec = {synopsis, 0, 0, own_rows, sizeof own_rows / sizeof own_rows[0], own_option, &o};
     int rc = cli_parse(&c, argc, argv, &spec);
     if (rc != EXIT_OK || c.help) {
         cli_free(&c);

@@ -4,14 +4,13 @@
 #include <string.h>
 
 #include "cli.h"
-#include "help.h"
 #include "plot.h"
 
 #define MAX_SLIPS 2001
 #define MAX_VALUES 32
 #define QUARTER_CAR_WEIGHT ((500.0 + 60.0) * 9.81)
 
-static const char usage[] =
+static const char synopsis[] =
     "usage: terratyre sweep [--terrain NAMES|all] [--load W,...|--sinkage Z,...]\n"
     "                       [--slip FROM:TO:STEP|I,I,...] [--stage S,...] [-o FILE]\n"
     "\n"
@@ -21,18 +20,19 @@ static const char usage[] =
     "--sinkage the hub sinkage is held (the report's Figures 2 and 3).  A terrain that\n"
     "cannot carry the load within the sinkage limit gives rows with status immobilised,\n"
     "the forces at the limit and the largest load carried.\n"
-    "\n"
-    "  --terrain NAMES       comma-separated terrain names, or all (default LETE sand)\n"
-    "  --load W,...          vertical loads [N]\n"
-    "  --sinkage Z,...       hub sinkages [m] instead of loads\n"
-    "  --slip FROM:TO:STEP   slip range (default 0:0.9:0.01, 91 slips), or a list\n"
-    "  --stage S,...         several stages overlay: e.g. front,return (Figures 2, 3)\n"
-    "\n" CLI_COMMON_HELP
-    "  -o FILE               write to FILE (complete or not at all; default stdout)\n"
-    "  --allow-large         run more than 1e6 rows (sweep) or samples (distribution)\n"
-    "  --plot FIG            also draw the sweep to FIG (.png, .svg or .pdf) with gnuplot:\n"
-    "                        left W (or z0), right DP against slip; the data goes to -o FILE\n"
-    "                        or FIG.csv, the gnuplot script to FIG.gp\n";
+    "\n";
+
+enum { OPT_LOAD = 1, OPT_SINKAGE, OPT_SLIP, OPT_PLOT };
+static const cli_option own_rows[] = {
+    {"--load", "W,...", CLI_NUMBERS, 1e-6, 1e9, 0, CLI_NO_TABLE, NULL, "vertical loads [N]", OPT_LOAD},
+    {"--sinkage", "Z,...", CLI_NUMBERS, 1e-12, 100.0, 0, CLI_NO_TABLE, NULL, "hub sinkages [m] instead of loads",
+     OPT_SINKAGE},
+    {"--slip", "FROM:TO:STEP", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL,
+     "slip range (default 0:0.9:0.01, 91 slips), or a list I,I,...", OPT_SLIP},
+    {"--plot", "FIG", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL,
+     "also draw the sweep to FIG (.png, .svg or .pdf) with gnuplot: W (or z0) and DP\n"
+     "against slip; the data goes to -o FILE or FIG.csv, the script to FIG.gp", OPT_PLOT},
+};
 
 typedef struct options {
     double values[MAX_VALUES];
@@ -78,26 +78,21 @@ static int parse_slips(options *o, const char *text)
     return o->slip_count > 0 ? 0 : -1;
 }
 
-static int own_option(void *ctx, const char *name, const char *value)
+static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
 {
     options *o = ctx;
-    if (strcmp(name, "--load") == 0 || strcmp(name, "--sinkage") == 0) {
-        const int sink = strcmp(name, "--sinkage") == 0;
+    if (opt->id == OPT_LOAD || opt->id == OPT_SINKAGE) {
         if (o->value_count > 0) {
             cli_error("give either --load or --sinkage, once");
             return -1;
         }
-        o->by_sinkage = sink;
-        o->value_count = cli_number_list(name, value, sink ? 1e-12 : 1e-6, sink ? 100.0 : 1e9,
-                                         o->values, MAX_VALUES);
-        return o->value_count > 0 ? 1 : -1;
+        o->by_sinkage = opt->id == OPT_SINKAGE;
+        o->value_count = cli_number_list(opt->name, v->text, opt->lo, opt->hi, o->values, MAX_VALUES);
+        return o->value_count > 0 ? 0 : -1;
     }
-    if (strcmp(name, "--slip") == 0)
-        return parse_slips(o, value) == 0 ? 1 : -1;
-    if (strcmp(name, "--plot") == 0) {
-        o->plot = value;
-        return 1;
-    }
+    if (opt->id == OPT_SLIP)
+        return parse_slips(o, v->text);
+    o->plot = v->text;
     return 0;
 }
 
@@ -152,7 +147,7 @@ int cmd_sweep(int argc, char **argv, int dry_run)
         return EXIT_MODEL;
     }
     c->command = "sweep";
-    const cli_spec spec = {usage, 1, 1, "--load --sinkage --slip --plot", own_option, o};
+    const cli_spec spec = {synopsis, 1, 1, own_rows, sizeof own_rows / sizeof own_rows[0], own_option, o};
     int rc = cli_parse(c, argc, argv, &spec);
     if (rc != EXIT_OK || c->help)
         goto done;

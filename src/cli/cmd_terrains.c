@@ -4,32 +4,29 @@
 
 #include "cli.h"
 #include "escape.h"
-#include "help.h"
 
-static const char usage[] =
-    "usage: terratyre terrains [--terrain-file FILE] [--csv] [--show NAME]\n"
+static const char synopsis[] =
+    "usage: terratyre terrains [--terrain-file FILE] [--csv] [--show NAME] [-o FILE]\n"
     "\n"
     "Lists the terrain library (built in: the report's 21 Figure 16 terrains and the two\n"
     "Table 1 sands).  Values are shown in the literature's units; a '*' marks an assumed\n"
-    "value (not measured), '!' a value overridden with --set.\n"
-    "\n"
-    "  --show NAME     every value of one terrain with unit, provenance and source\n"
-    "  --csv           all terrains as CSV in SI units, with a provenance column per value\n"
-    "  --terrain-file  read this file instead of the built-in library\n"
-    "  --set KEY=VAL   apply an override (SI, phi in degrees) to what is shown\n"
-    "  -o FILE         write to FILE (complete or not at all; default stdout)\n";
+    "value (not measured), '!' a value overridden with --set.  --csv lists every terrain\n"
+    "in SI units with a provenance column per value.\n"
+    "\n";
+
+static const cli_option own_rows[] = {
+    {"--show", "NAME", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL,
+     "every value of one terrain with unit, provenance and source", 1},
+};
 
 typedef struct options {
     const char *show;
 } options;
 
-static int own_option(void *ctx, const char *name, const char *value)
+static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
 {
-    options *o = ctx;
-    if (strcmp(name, "--show") == 0) {
-        o->show = value;
-        return 1;
-    }
+    (void)opt;
+    ((options *)ctx)->show = v->text;
     return 0;
 }
 
@@ -84,7 +81,7 @@ int cmd_terrains(int argc, char **argv, int dry_run)
     cli c;
     memset(&c, 0, sizeof c);
     c.command = "terrains";
-    const cli_spec spec = {usage, 1, 0, "--show", own_option, &o};
+    const cli_spec spec = {synopsis, 1, 0, own_rows, sizeof own_rows / sizeof own_rows[0], own_option, &o};
     char **args = calloc((size_t)argc + 3, sizeof *args);
     if (!args) {
         cli_error("out of memory");

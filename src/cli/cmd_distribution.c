@@ -112,6 +112,40 @@ static tt_status one_series(const cli *c, const options *o, int t, double slip, 
     return st;
 }
 
+static void write_columns(FILE *f, const cli *c)
+{
+    cli_write_header(f, c, "stress distribution along the contact");
+    fputs("# columns: terrain, slip [-], hub sinkage z0 [m], W [N], theta [deg] (from BDC, "
+          "positive forward), loaded radius [m], depth [m], normal stress on the base/rim [Pa], "
+          "shear stress on the base/rim [Pa], normal stress on the lug tips [Pa], shear stress "
+          "on the lug tips [Pa], theta_f [deg], theta_r [deg], theta_m [deg]\n"
+          "terrain,slip,z0_m,W_N,theta_deg,radius_m,depth_m,pressure_Pa,shear_Pa,lug_pressure_Pa,"
+          "lug_shear_Pa,theta_f_deg,theta_r_deg,theta_m_deg\n",
+          f);
+}
+
+/* The figures' paths (the data goes where they read it) and their checks. */
+static int prepare_figures(const options *o, cli *c, plot_request *plot, plot_request *profile)
+{
+    if (o->plot && plot_prepare(plot, o->plot, c->output) != 0)
+        return -1;
+    if (o->plot)
+        c->output = plot->csv_path;
+    if (o->profile_plot && plot_prepare(profile, o->profile_plot, c->output) != 0)
+        return -1;
+    if (o->profile_plot)
+        c->output = profile->csv_path;
+    if (o->plot && o->profile_plot &&
+        (cli_same_file(o->plot, o->profile_plot) || cli_same_file(plot->script_path, profile->script_path))) {
+        cli_error("--plot and --profile-plot must name different figures");
+        return -1;
+    }
+    for (int t = 0; t < c->terrain_count && (o->plot || o->profile_plot); ++t)
+        if (plot_check_name(c->terrains[t].name) != 0)
+            return -1;
+    return 0;
+}
+
 int cmd_distribution(int argc, char **argv, int dry_run)
 {
     options o;
@@ -139,29 +173,10 @@ int cmd_distribution(int argc, char **argv, int dry_run)
         goto done;
     }
     plot_request plot, profile;
-    if (o.plot && plot_prepare(&plot, o.plot, c.output) != 0) {
+    if (prepare_figures(&o, &c, &plot, &profile) != 0) {
         rc = EXIT_USAGE;
         goto done;
     }
-    if (o.plot)
-        c.output = plot.csv_path;
-    if (o.profile_plot && plot_prepare(&profile, o.profile_plot, c.output) != 0) {
-        rc = EXIT_USAGE;
-        goto done;
-    }
-    if (o.profile_plot)
-        c.output = profile.csv_path;
-    if (o.plot && o.profile_plot &&
-        (cli_same_file(o.plot, o.profile_plot) || cli_same_file(plot.script_path, profile.script_path))) {
-        cli_error("--plot and --profile-plot must name different figures");
-        rc = EXIT_USAGE;
-        goto done;
-    }
-    for (int t = 0; t < c.terrain_count && (o.plot || o.profile_plot); ++t)
-        if (plot_check_name(c.terrains[t].name) != 0) {
-            rc = EXIT_USAGE;
-            goto done;
-        }
     if (dry_run)
         goto done;
     samples = malloc(n * sizeof *samples);
@@ -172,14 +187,7 @@ int cmd_distribution(int argc, char **argv, int dry_run)
         rc = EXIT_USAGE;
         goto done;
     }
-    cli_write_header(out.f, &c, "stress distribution along the contact");
-    fputs("# columns: terrain, slip [-], hub sinkage z0 [m], W [N], theta [deg] (from BDC, "
-          "positive forward), loaded radius [m], depth [m], normal stress on the base/rim [Pa], "
-          "shear stress on the base/rim [Pa], normal stress on the lug tips [Pa], shear stress "
-          "on the lug tips [Pa], theta_f [deg], theta_r [deg], theta_m [deg]\n"
-          "terrain,slip,z0_m,W_N,theta_deg,radius_m,depth_m,pressure_Pa,shear_Pa,lug_pressure_Pa,"
-          "lug_shear_Pa,theta_f_deg,theta_r_deg,theta_m_deg\n",
-          out.f);
+    write_columns(out.f, &c);
     int ok = 1;
     for (int t = 0; t < c.terrain_count && ok; ++t)
         for (int k = 0; k < o.slip_count && ok; ++k) {

@@ -274,6 +274,24 @@ static const char *ending(tt_status st)
            : st == TT_ERR_DIVERGED ? "diverged (numerical)" : "non-finite state";
 }
 
+/* The size of the run, bounded before anything runs. */
+static int check_size(const tt_scenario *sc, int allow_large)
+{
+    const double rows = ceil(sc->end_time / sc->output_interval - 1e-9);
+    const double steps = sc->adaptive ? 0.0 : sc->end_time / sc->step;
+    cli size_check;
+    memset(&size_check, 0, sizeof size_check);
+    size_check.command = "simulate";
+    size_check.allow_large = allow_large;
+    if (cli_check_work(&size_check, steps, "RK4 steps") != 0 || cli_check_work(&size_check, rows, "CSV rows") != 0)
+        return -1;
+    if (rows > 1e12) {
+        cli_error("simulate: %.3g CSV rows cannot be run", rows);
+        return -1;
+    }
+    return 0;
+}
+
 int cmd_simulate(int argc, char **argv, int dry_run)
 {
     tt_scenario sc;
@@ -286,16 +304,7 @@ int cmd_simulate(int argc, char **argv, int dry_run)
         return parsed > 0 ? EXIT_OK : EXIT_USAGE;
     }
     const char *output = ro.output, *plot_path = ro.plot;
-    /* the size of the run, bounded before anything runs */
-    const double rows_wanted = ceil(sc.end_time / sc.output_interval - 1e-9);
-    const double steps_wanted = sc.adaptive ? 0.0 : sc.end_time / sc.step;
-    cli size_check;
-    memset(&size_check, 0, sizeof size_check);
-    size_check.command = "simulate";
-    size_check.allow_large = ro.allow_large;
-    if (cli_check_work(&size_check, steps_wanted, "RK4 steps") != 0 ||
-        cli_check_work(&size_check, rows_wanted, "CSV rows") != 0 ||
-        (rows_wanted > 1e12 && (cli_error("simulate: %.3g CSV rows cannot be run", rows_wanted), 1))) {
+    if (check_size(&sc, ro.allow_large) != 0) {
         tt_scenario_free(&sc);
         return EXIT_USAGE;
     }
@@ -325,7 +334,7 @@ int cmd_simulate(int argc, char **argv, int dry_run)
     tt_status st = tt_qc_output_at(&qc, &state, &o, &err);
     if (st == TT_OK)
         write_row(out.f, &state, &o);
-    const long rows = (long)rows_wanted;
+    const long rows = (long)ceil(sc.end_time / sc.output_interval - 1e-9);
     double h = sc.step;
     const tt_qc_integrator integrator = {sc.adaptive, sc.step, sc.rtol, sc.atol};
     clock_t c0 = clock();

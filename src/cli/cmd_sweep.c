@@ -136,6 +136,33 @@ static int sweep_chain(const cli *c, const options *o, int t, int m, int v, FILE
     return 0;
 }
 
+/* Defaults, the sinkages against the radius, the figure and the size. */
+static int check_request(options *o, cli *c, plot_request *plot)
+{
+    if (o->value_count == 0) {
+        o->values[0] = QUARTER_CAR_WEIGHT;
+        o->value_count = 1;
+    }
+    if (o->slip_count == 0)
+        parse_slips(o, "0:0.9:0.01");
+    if (o->by_sinkage)
+        for (int i = 0; i < o->value_count; ++i)
+            if (!(o->values[i] <= c->tyre.radius)) {
+                cli_error("--sinkage %g m is deeper than the tyre radius %g m", o->values[i], c->tyre.radius);
+                return -1;
+            }
+    if (o->plot) {
+        if (plot_prepare(plot, o->plot, c->output) != 0)
+            return -1;
+        c->output = plot->csv_path;
+        for (int t = 0; t < c->terrain_count; ++t)
+            if (plot_check_name(c->terrains[t].name) != 0)
+                return -1;
+    }
+    const double rows = (double)c->terrain_count * c->model_count * o->value_count * o->slip_count;
+    return cli_check_work(c, rows, "result rows");
+}
+
 int cmd_sweep(int argc, char **argv, int dry_run)
 {
     options *o = calloc(1, sizeof *o);
@@ -151,35 +178,8 @@ int cmd_sweep(int argc, char **argv, int dry_run)
     int rc = cli_parse(c, argc, argv, &spec);
     if (rc != EXIT_OK || c->help)
         goto done;
-    if (o->value_count == 0) {
-        o->values[0] = QUARTER_CAR_WEIGHT;
-        o->value_count = 1;
-    }
-    if (o->slip_count == 0)
-        parse_slips(o, "0:0.9:0.01");
-    if (o->by_sinkage)
-        for (int i = 0; i < o->value_count; ++i)
-            if (!(o->values[i] <= c->tyre.radius)) {
-                cli_error("--sinkage %g m is deeper than the tyre radius %g m", o->values[i],
-                          c->tyre.radius);
-                rc = EXIT_USAGE;
-                goto done;
-            }
     plot_request plot;
-    if (o->plot) {
-        if (plot_prepare(&plot, o->plot, c->output) != 0) {
-            rc = EXIT_USAGE;
-            goto done;
-        }
-        c->output = plot.csv_path;
-        for (int t = 0; t < c->terrain_count; ++t)
-            if (plot_check_name(c->terrains[t].name) != 0) {
-                rc = EXIT_USAGE;
-                goto done;
-            }
-    }
-    const double rows = (double)c->terrain_count * c->model_count * o->value_count * o->slip_count;
-    if (cli_check_work(c, rows, "result rows") != 0) {
+    if (check_request(o, c, &plot) != 0) {
         rc = EXIT_USAGE;
         goto done;
     }

@@ -75,6 +75,57 @@ static void show_one(FILE *out, const tt_terrain_entry *e)
         fprintf(out, "  assumed values:  %s\n", e->assumed_source);
 }
 
+/* Every terrain in SI with a provenance column per value. */
+static void list_csv(FILE *out, const cli *c)
+{
+    size_t count;
+    const tt_param_info *p = tt_terrain_params(&count);
+    fprintf(out, "# terratyre %s terrain library, SI units (phi in deg); <key>_source: measured, "
+           "assumed, override or unused\nname,law,moisture_pct", TERRATYRE_VERSION);
+    for (size_t i = 0; i < count; ++i)
+        fprintf(out, ",%s,%s_source", p[i].key, p[i].key);
+    fprintf(out, ",source\n");
+    for (int k = 0; k < c->terrain_count; ++k) {
+        const tt_terrain_entry *e = &c->terrains[k];
+        escape_csv(out, e->name);
+        fprintf(out, ",%s,", tt_pressure_law_name(e->soil.law));
+        if (e->has_moisture)
+            fprintf(out, "%g", e->moisture);
+        for (size_t i = 0; i < count; ++i)
+            fprintf(out, ",%.10g,%s", tt_param_to_shown(&p[i], tt_param_get(&p[i], &e->soil)),
+                   tt_provenance_name(e->provenance[i]));
+        fputc(',', out);
+        escape_csv(out, e->source);
+        fputc('\n', out);
+    }
+}
+
+/* The readable table in the literature's units. */
+static void list_table(FILE *out, const cli *c)
+{
+    size_t count;
+    const tt_param_info *p = tt_terrain_params(&count);
+    const tt_param_info *kc = tt_param_find(p, count, "kc");
+    fprintf(out, "%-24s %-10s %5s %6s %10s %10s %7s %6s %6s %8s %6s %6s\n", "terrain", "law",
+           "w[%]", "n", "kc|k1", "kphi|k2", "c[kPa]", "phi", "K[m]", "Au", "c1", "c2");
+    for (int k = 0; k < c->terrain_count; ++k) {
+        const tt_terrain_entry *e = &c->terrains[k];
+        const tt_terrain *s = &e->soil;
+        const int bek = tt_terrain_param_applies(s->law, kc);
+        char moisture[16] = "-";
+        if (e->has_moisture)
+            snprintf(moisture, sizeof moisture, "%g", e->moisture);
+        fprintf(out, "%-24s %-10s %5s %6.4g %10.5g %10.5g %7.4g %5.4g%c %5.3g%c %7.3g%c %5.3g%c %5.3g%c\n",
+               e->name, tt_pressure_law_name(s->law), moisture, s->n,
+               (bek ? s->kc : s->k1) / 1e3, (bek ? s->kphi : s->k2) / 1e3, s->c / 1e3,
+               s->phi * 180.0 / 3.14159265358979323846, mark_of(e, "phi"), s->K,
+               mark_of(e, "K"), s->Au / 1e3, mark_of(e, "Au"), s->c1, mark_of(e, "c1"), s->c2,
+               mark_of(e, "c2"));
+    }
+    fprintf(out, "\nkc, kphi in kN/m^(n+1), kN/m^(n+2) (bekker); k1, k2 in kPa, kPa/m (wong-reece);\n"
+           "phi in deg, Au in kN/m^4.  * assumed value (see --show NAME for sources)\n");
+}
+
 int cmd_terrains(int argc, char **argv, int dry_run)
 {
     options o = {NULL};
@@ -125,47 +176,10 @@ int cmd_terrains(int argc, char **argv, int dry_run)
         cli_free(&c);
         return rc;
     }
-    size_t count;
-    const tt_param_info *p = tt_terrain_params(&count);
-    if (c.csv) {
-        fprintf(out, "# terratyre %s terrain library, SI units (phi in deg); <key>_source: measured, "
-               "assumed, override or unused\nname,law,moisture_pct", TERRATYRE_VERSION);
-        for (size_t i = 0; i < count; ++i)
-            fprintf(out, ",%s,%s_source", p[i].key, p[i].key);
-        fprintf(out, ",source\n");
-        for (int k = 0; k < c.terrain_count; ++k) {
-            const tt_terrain_entry *e = &c.terrains[k];
-            escape_csv(out, e->name);
-            fprintf(out, ",%s,", tt_pressure_law_name(e->soil.law));
-            if (e->has_moisture)
-                fprintf(out, "%g", e->moisture);
-            for (size_t i = 0; i < count; ++i)
-                fprintf(out, ",%.10g,%s", tt_param_to_shown(&p[i], tt_param_get(&p[i], &e->soil)),
-                       tt_provenance_name(e->provenance[i]));
-            fputc(',', out);
-            escape_csv(out, e->source);
-            fputc('\n', out);
-        }
-    } else {
-        fprintf(out, "%-24s %-10s %5s %6s %10s %10s %7s %6s %6s %8s %6s %6s\n", "terrain", "law",
-               "w[%]", "n", "kc|k1", "kphi|k2", "c[kPa]", "phi", "K[m]", "Au", "c1", "c2");
-        for (int k = 0; k < c.terrain_count; ++k) {
-            const tt_terrain_entry *e = &c.terrains[k];
-            const tt_terrain *s = &e->soil;
-            const int bek = s->law == TT_LAW_BEKKER;
-            char moisture[16] = "-";
-            if (e->has_moisture)
-                snprintf(moisture, sizeof moisture, "%g", e->moisture);
-            fprintf(out, "%-24s %-10s %5s %6.4g %10.5g %10.5g %7.4g %5.4g%c %5.3g%c %7.3g%c %5.3g%c %5.3g%c\n",
-                   e->name, tt_pressure_law_name(s->law), moisture, s->n,
-                   (bek ? s->kc : s->k1) / 1e3, (bek ? s->kphi : s->k2) / 1e3, s->c / 1e3,
-                   s->phi * 180.0 / 3.14159265358979323846, mark_of(e, "phi"), s->K,
-                   mark_of(e, "K"), s->Au / 1e3, mark_of(e, "Au"), s->c1, mark_of(e, "c1"), s->c2,
-                   mark_of(e, "c2"));
-        }
-        fprintf(out, "\nkc, kphi in kN/m^(n+1), kN/m^(n+2) (bekker); k1, k2 in kPa, kPa/m (wong-reece);\n"
-               "phi in deg, Au in kN/m^4.  * assumed value (see --show NAME for sources)\n");
-    }
+    if (c.csv)
+        list_csv(out, &c);
+    else
+        list_table(out, &c);
     rc = cli_output_close(&output, 1) == 0 ? EXIT_OK : EXIT_USAGE;
     cli_free(&c);
     return rc;

@@ -74,15 +74,11 @@ typedef struct forces {
     int in_contact;
 } forces;
 
-/* Right-hand side.  r_star is the warm start, updated; counts what the
- * contact evaluation could not converge. */
-static tt_status derivatives(const tt_quarter_car *qc, double t, const double *y, double *r_star,
-                             double *dy, forces *f, tt_qc_counters *count, tt_error *err)
+/* F_z, F_x and M_y from the soil at the state (none in the air). */
+static tt_status soil_forces(const tt_quarter_car *qc, double t, const double *y, double *r_star, forces *f,
+                             tt_qc_counters *count, tt_error *err)
 {
-    const tt_vehicle *veh = &qc->vehicle;
     const double r = qc->tyre->radius;
-    memset(f, 0, sizeof *f);
-    f->slip = qc->mode == TT_QC_VERTICAL ? 0.0 : tt_qc_slip(qc, y[TT_QC_V], y[TT_QC_OMEGA]);
     const double xw = y[TT_QC_XW];
     if (qc->mode == TT_QC_HORIZONTAL) {
         f->Fx = qc->horizontal_gain * f->slip;
@@ -113,6 +109,20 @@ static tt_status derivatives(const tt_quarter_car *qc, double t, const double *y
         if (f->contact.r_star > r)
             *r_star = f->contact.r_star;
     }
+    return TT_OK;
+}
+
+/* Right-hand side.  r_star is the warm start, updated; counts what the
+ * contact evaluation could not converge. */
+static tt_status derivatives(const tt_quarter_car *qc, double t, const double *y, double *r_star,
+                             double *dy, forces *f, tt_qc_counters *count, tt_error *err)
+{
+    const tt_vehicle *veh = &qc->vehicle;
+    memset(f, 0, sizeof *f);
+    f->slip = qc->mode == TT_QC_VERTICAL ? 0.0 : tt_qc_slip(qc, y[TT_QC_V], y[TT_QC_OMEGA]);
+    const tt_status st = soil_forces(qc, t, y, r_star, f, count, err);
+    if (st != TT_OK)
+        return st;
     const double v = y[TT_QC_V], w = y[TT_QC_OMEGA];
     const double vw = y[TT_QC_VW], vq = y[TT_QC_VQ];
     const double mass = veh->body_mass + veh->wheel_mass;

@@ -60,6 +60,68 @@ static double closed_form_estimate(const tt_terrain *soil, const tt_tyre *tyre, 
     return pow(base, 2.0 / (2.0 * n + 1.0));
 }
 
+/* The root's bracket [z_lo, z_hi]: from below (a sinkage that carries less
+ * than the load), then a march up with growing steps to the first that
+ * carries it.  TT_IMMOBILISED when the march reaches z_max without one. */
+static tt_status bracket(balance *bal, double start, double ratio, double z_floor, double z_max,
+                         double *z_lo_out, double *f_lo_out, double *z_hi_out, double *f_hi_out)
+{
+    tt_error *err = bal->err;
+    const double load = bal->load;
+    double z_lo = start / ratio, f_lo = excess(z_lo, bal);
+    if (bal->failure != TT_OK)
+        return bal->failure;
+    double step = ratio * ratio;
+    while (f_lo >= 0.0) {
+        if (z_lo <= z_floor) {
+            tt_error_set(err, "load = %g N is carried at a hub sinkage below %g m; too small to "
+                              "resolve", load, z_floor);
+            return TT_ERR_DOMAIN;
+        }
+        z_lo = fmax(z_lo / step, z_floor);
+        f_lo = excess(z_lo, bal);
+        if (bal->failure != TT_OK)
+            return bal->failure;
+        step *= step;
+    }
+    step = ratio;
+    double z_hi, f_hi;
+    for (;;) {
+        z_hi = fmin(z_lo * step, z_max);
+        f_hi = excess(z_hi, bal);
+        if (bal->failure != TT_OK)
+            return bal->failure;
+        if (f_hi >= 0.0)
+            break;
+        if (z_hi >= z_max) {
+            tt_error_set(err,
+                         "immobilised: the terrain carries at most %.6g N within the sinkage "
+                         "limit %.4g m (load %.6g N)",
+                         bal->max_load, z_max, load);
+            return TT_IMMOBILISED;
+        }
+        z_lo = z_hi;
+        f_lo = f_hi;
+        step *= step;
+    }
+    *z_lo_out = z_lo;
+    *f_lo_out = f_lo;
+    *z_hi_out = z_hi;
+    *f_hi_out = f_hi;
+    return TT_OK;
+}
+
+/* The answer at sinkage z from the last evaluation. */
+static void fill(tt_sinkage *out, const balance *bal, double z)
+{
+    memset(out, 0, sizeof *out);
+    out->z0 = z;
+    out->contact = bal->last;
+    out->evaluations = bal->evaluations;
+    out->max_load = bal->max_load;
+    out->max_load_sinkage = bal->max_load_sinkage;
+}
+
 tt_status tt_sinkage_solve(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
                            double load, double slip, double guess, tt_sinkage *out,
                            tt_error *err)
@@ -90,51 +152,13 @@ tt_status tt_sinkage_solve(const tt_terrain *soil, const tt_tyre *tyre, const tt
         start = z_floor;
     if (start > z_max)
         start = z_max;
-    double ratio = warm ? 1.01 : 1.25;
 
-    /* lower end of the bracket: a sinkage that carries less than the load */
-    double z_lo = start / ratio, f_lo = excess(z_lo, &bal);
-    if (bal.failure != TT_OK)
-        return bal.failure;
-    double step = ratio * ratio;
-    while (f_lo >= 0.0) {
-        if (z_lo <= z_floor) {
-            tt_error_set(err, "load = %g N is carried at a hub sinkage below %g m; too small to "
-                              "resolve", load, z_floor);
-            return TT_ERR_DOMAIN;
-        }
-        z_lo = fmax(z_lo / step, z_floor);
-        f_lo = excess(z_lo, &bal);
-        if (bal.failure != TT_OK)
-            return bal.failure;
-        step *= step;
-    }
-    /* march up with growing steps to the first sinkage that carries it */
-    step = ratio;
-    double z_hi, f_hi;
-    for (;;) {
-        z_hi = fmin(z_lo * step, z_max);
-        f_hi = excess(z_hi, &bal);
-        if (bal.failure != TT_OK)
-            return bal.failure;
-        if (f_hi >= 0.0)
-            break;
-        if (z_hi >= z_max) {
-            memset(out, 0, sizeof *out);
-            out->z0 = z_max;
-            out->contact = bal.last;
-            out->evaluations = bal.evaluations;
-            out->max_load = bal.max_load;
-            out->max_load_sinkage = bal.max_load_sinkage;
-            tt_error_set(err,
-                         "immobilised: the terrain carries at most %.6g N within the sinkage "
-                         "limit %.4g m (load %.6g N)",
-                         bal.max_load, z_max, load);
-            return TT_IMMOBILISED;
-        }
-        z_lo = z_hi;
-        f_lo = f_hi;
-        step *= step;
+    double z_lo, f_lo, z_hi, f_hi;
+    const tt_status st = bracket(&bal, start, warm ? 1.01 : 1.25, z_floor, z_max, &z_lo, &f_lo, &z_hi, &f_hi);
+    if (st != TT_OK) {
+        if (st == TT_IMMOBILISED)
+            fill(out, &bal, z_max);
+        return st;
     }
     const tt_root_result root =
         tt_root_brent(excess, &bal, z_lo, z_hi, f_lo, f_hi, fmin(1e-14 * tyre->radius, 1e-15 * z_lo),
@@ -143,12 +167,7 @@ tt_status tt_sinkage_solve(const tt_terrain *soil, const tt_tyre *tyre, const tt
         return bal.failure;
     if (bal.last_z != root.x)
         excess(root.x, &bal);
-    memset(out, 0, sizeof *out);
-    out->z0 = root.x;
-    out->contact = bal.last;
-    out->evaluations = bal.evaluations;
-    out->max_load = bal.max_load;
-    out->max_load_sinkage = bal.max_load_sinkage;
+    fill(out, &bal, root.x);
     /* the answer is judged by its residual, not by the bracket's width: W can
      * jump (a lug switch, phi near 90 deg), and Brent then closes on the jump */
     const double residual = out->contact.W - load;

@@ -40,6 +40,89 @@ static void no_log(fmi2ComponentEnvironment e, fmi2String n, fmi2Status s, fmi2S
     (void)e, (void)n, (void)s, (void)c, (void)m;
 }
 
+static void write_units(FILE *f, const fmu_model *model)
+{
+    fprintf(f, "  <UnitDefinitions>\n");
+    for (size_t u = 0; u < sizeof units / sizeof units[0]; ++u) {
+        int used = 0;
+        for (size_t i = 0; i < model->count; ++i)
+            used |= model->variables[i].unit && strcmp(model->variables[i].unit, units[u].name) == 0;
+        if (!used)
+            continue;
+        fprintf(f, "    <Unit name=\"%s\"><BaseUnit", units[u].name);
+        if (units[u].kg)
+            fprintf(f, " kg=\"%d\"", units[u].kg);
+        if (units[u].m)
+            fprintf(f, " m=\"%d\"", units[u].m);
+        if (units[u].s)
+            fprintf(f, " s=\"%d\"", units[u].s);
+        if (units[u].rad)
+            fprintf(f, " rad=\"%d\"", units[u].rad);
+        if (units[u].factor != 1)
+            fprintf(f, " factor=\"%.17g\"", units[u].factor);
+        fprintf(f, "/></Unit>\n");
+    }
+    fprintf(f, "  </UnitDefinitions>\n");
+}
+
+/* start="..." of a parameter or input: the instance's value after instantiation */
+static void write_start(FILE *f, fmu_instance *inst, const fmu_variable *v, fmi2ValueReference vr)
+{
+    if (v->type == FMU_REAL) {
+        double value;
+        fmi2GetReal(inst, &vr, 1, &value);
+        fprintf(f, " start=\"%.17g\"", value);
+    } else if (v->type == FMU_INTEGER) {
+        fmi2Integer value;
+        fmi2GetInteger(inst, &vr, 1, &value);
+        fprintf(f, " start=\"%d\"", value);
+    } else if (v->type == FMU_BOOLEAN) {
+        fmi2Boolean value;
+        fmi2GetBoolean(inst, &vr, 1, &value);
+        fprintf(f, " start=\"%s\"", value ? "true" : "false");
+    } else {
+        fmi2String value;
+        fmi2GetString(inst, &vr, 1, &value);
+        fprintf(f, " start=\"");
+        xml_text(f, value);
+        fprintf(f, "\"");
+    }
+}
+
+static void write_variables(FILE *f, const fmu_model *model, fmu_instance *inst)
+{
+    static const char *const type_names[] = {"Real", "Integer", "Boolean", "String"};
+    static const char *const causalities[] = {"parameter", "input", "output"};
+    fprintf(f, "  <ModelVariables>\n");
+    for (size_t i = 0; i < model->count; ++i) {
+        const fmu_variable *v = &model->variables[i];
+        fprintf(f, "    <!-- %zu --><ScalarVariable name=\"%s\" valueReference=\"%zu\" causality=\"%s\" variability=\"%s\"",
+                i + 1, v->name, i, causalities[v->causality],
+                v->causality == FMU_PARAMETER ? "fixed" : "continuous");
+        if (v->causality == FMU_PARAMETER)
+            fprintf(f, " initial=\"exact\"");
+        else if (v->causality == FMU_OUTPUT)
+            fprintf(f, " initial=\"calculated\"");
+        fprintf(f, " description=\"");
+        xml_text(f, v->description);
+        fprintf(f, "\">\n      <%s", type_names[v->type]);
+        if (v->causality != FMU_OUTPUT)
+            write_start(f, inst, v, (fmi2ValueReference)i);
+        if (v->type == FMU_REAL && v->unit)
+            fprintf(f, " unit=\"%s\"", v->unit);
+        fprintf(f, "/>\n    </ScalarVariable>\n");
+    }
+    fprintf(f, "  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n");
+    for (int pass = 0; pass < 2; ++pass) {
+        if (pass == 1)
+            fprintf(f, "    </Outputs>\n    <InitialUnknowns>\n");
+        for (size_t i = 0; i < model->count; ++i)
+            if (model->variables[i].causality == FMU_OUTPUT)
+                fprintf(f, "      <Unknown index=\"%zu\"/>\n", i + 1);
+    }
+    fprintf(f, "    </InitialUnknowns>\n  </ModelStructure>\n");
+}
+
 int main(int argc, char **argv)
 {
     if (argc != 2) {
@@ -72,83 +155,15 @@ int main(int argc, char **argv)
                "canGetAndSetFMUstate=\"false\" canSerializeFMUstate=\"false\" "
                "providesDirectionalDerivative=\"false\"/>\n",
             model->identifier);
-    fprintf(f, "  <UnitDefinitions>\n");
-    for (size_t u = 0; u < sizeof units / sizeof units[0]; ++u) {
-        int used = 0;
-        for (size_t i = 0; i < model->count; ++i)
-            used |= model->variables[i].unit && strcmp(model->variables[i].unit, units[u].name) == 0;
-        if (!used)
-            continue;
-        fprintf(f, "    <Unit name=\"%s\"><BaseUnit", units[u].name);
-        if (units[u].kg)
-            fprintf(f, " kg=\"%d\"", units[u].kg);
-        if (units[u].m)
-            fprintf(f, " m=\"%d\"", units[u].m);
-        if (units[u].s)
-            fprintf(f, " s=\"%d\"", units[u].s);
-        if (units[u].rad)
-            fprintf(f, " rad=\"%d\"", units[u].rad);
-        if (units[u].factor != 1)
-            fprintf(f, " factor=\"%.17g\"", units[u].factor);
-        fprintf(f, "/></Unit>\n");
-    }
-    fprintf(f, "  </UnitDefinitions>\n");
+    write_units(f, model);
     fprintf(f, "  <LogCategories>\n"
                "    <Category name=\"logStatusError\" description=\"errors: bad parameters, failed steps\"/>\n"
                "    <Category name=\"logEvents\" description=\"instantiation, immobilisation\"/>\n"
                "  </LogCategories>\n");
     fprintf(f, "  <DefaultExperiment startTime=\"0\" stopTime=\"%g\" stepSize=\"%g\"/>\n", model->stop_time,
             model->step_size);
-    fprintf(f, "  <ModelVariables>\n");
-    static const char *const type_names[] = {"Real", "Integer", "Boolean", "String"};
-    static const char *const causalities[] = {"parameter", "input", "output"};
-    for (size_t i = 0; i < model->count; ++i) {
-        const fmu_variable *v = &model->variables[i];
-        fprintf(f, "    <!-- %zu --><ScalarVariable name=\"%s\" valueReference=\"%zu\" causality=\"%s\" variability=\"%s\"",
-                i + 1, v->name, i, causalities[v->causality],
-                v->causality == FMU_PARAMETER ? "fixed" : "continuous");
-        if (v->causality == FMU_PARAMETER)
-            fprintf(f, " initial=\"exact\"");
-        else if (v->causality == FMU_OUTPUT)
-            fprintf(f, " initial=\"calculated\"");
-        fprintf(f, " description=\"");
-        xml_text(f, v->description);
-        fprintf(f, "\">\n      <%s", type_names[v->type]);
-        if (v->causality != FMU_OUTPUT) {
-            const fmi2ValueReference vr = (fmi2ValueReference)i;
-            if (v->type == FMU_REAL) {
-                double value;
-                fmi2GetReal(inst, &vr, 1, &value);
-                fprintf(f, " start=\"%.17g\"", value);
-            } else if (v->type == FMU_INTEGER) {
-                fmi2Integer value;
-                fmi2GetInteger(inst, &vr, 1, &value);
-                fprintf(f, " start=\"%d\"", value);
-            } else if (v->type == FMU_BOOLEAN) {
-                fmi2Boolean value;
-                fmi2GetBoolean(inst, &vr, 1, &value);
-                fprintf(f, " start=\"%s\"", value ? "true" : "false");
-            } else {
-                fmi2String value;
-                fmi2GetString(inst, &vr, 1, &value);
-                fprintf(f, " start=\"");
-                xml_text(f, value);
-                fprintf(f, "\"");
-            }
-        }
-        if (v->type == FMU_REAL && v->unit)
-            fprintf(f, " unit=\"%s\"", v->unit);
-        fprintf(f, "/>\n    </ScalarVariable>\n");
-    }
-    fprintf(f, "  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n");
-    for (int pass = 0; pass < 2; ++pass) {
-        if (pass == 1)
-            fprintf(f, "    </Outputs>\n    <InitialUnknowns>\n");
-        for (size_t i = 0; i < model->count; ++i)
-            if (model->variables[i].causality == FMU_OUTPUT)
-                fprintf(f, "      <Unknown index=\"%zu\"/>\n", i + 1);
-    }
-    fprintf(f, "    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n");
+    write_variables(f, model, inst);
+    fprintf(f, "</fmiModelDescription>\n");
     fmi2FreeInstance(inst);
     return fclose(f) == 0 ? 0 : 1;
 }

@@ -183,6 +183,37 @@ static int read_string(tt_config *c, const cursor *cur, const char **pp, text_bu
     return 0;
 }
 
+/* A [list] of quoted strings starting at *pp (at the bracket), the items
+ * kept in buf separated by NULs; errors said. */
+static int read_list(tt_config *c, const cursor *cur, const char **pp, text_buffer *buf,
+                     tt_config_entry *e, tt_error *err)
+{
+    const char *p = skip_blank(*pp + 1);
+    while (*p != ']') {
+        if (*p != '"') {
+            tt_config_error_at(err, c, cur->line, col(cur, p),
+                               "expected a \"quoted string\" or ']' in the list");
+            return -1;
+        }
+        if (read_string(c, cur, &p, buf, err) != 0)
+            return -1;
+        if (buffer_put(buf, '\0') != 0) /* the separating NUL */
+            return tt_config_error_at(err, c, cur->line, 1, "out of memory"), -1;
+        e->list_count++;
+        p = skip_blank(p);
+        if (*p == ',')
+            p = skip_blank(p + 1);
+        else if (*p != ']') {
+            tt_config_error_at(err, c, cur->line, col(cur, p), "expected ',' or ']' in the list");
+            return -1;
+        }
+    }
+    if (buffer_put(buf, '\0') != 0)
+        return tt_config_error_at(err, c, cur->line, 1, "out of memory"), -1;
+    *pp = p + 1;
+    return 0;
+}
+
 static int parse_value(tt_config *c, const cursor *cur, const char *p, tt_config_entry *e,
                        tt_error *err)
 {
@@ -198,29 +229,8 @@ static int parse_value(tt_config *c, const cursor *cur, const char *p, tt_config
         e->type = TT_VALUE_STRING;
     } else if (*p == '[') {
         e->type = TT_VALUE_LIST;
-        p = skip_blank(p + 1);
-        while (*p != ']') {
-            if (*p != '"') {
-                tt_config_error_at(err, c, cur->line, col(cur, p),
-                                   "expected a \"quoted string\" or ']' in the list");
-                goto done;
-            }
-            if (read_string(c, cur, &p, &buf, err) != 0)
-                goto done;
-            if (buffer_put(&buf, '\0') != 0) /* the separating NUL */
-                goto oom;
-            e->list_count++;
-            p = skip_blank(p);
-            if (*p == ',')
-                p = skip_blank(p + 1);
-            else if (*p != ']') {
-                tt_config_error_at(err, c, cur->line, col(cur, p), "expected ',' or ']' in the list");
-                goto done;
-            }
-        }
-        ++p;
-        if (buffer_put(&buf, '\0') != 0)
-            goto oom;
+        if (read_list(c, cur, &p, &buf, e, err) != 0)
+            goto done;
     } else {
         const char *start = p;
         while (*p && !isspace((unsigned char)*p) && *p != '#')

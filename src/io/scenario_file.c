@@ -397,6 +397,67 @@ static int torque_in_range(double v)
     return v >= torque_params[0].lo && v <= torque_params[0].hi;
 }
 
+/* One line of a torque series: 1 a (t, T) row, 0 nothing (blank or a
+ * comment), 2 a header row (only as the first), -1 an error (said).
+ * previous: the time of the row before (NULL for none). */
+static int series_row(char *row, const char *path, int line, int first, const double *previous,
+                      double *t, double *v, tt_error *err)
+{
+    char *hash = strchr(row, '#');
+    if (hash)
+        *hash = '\0';
+    char *cr = strchr(row, '\r');
+    if (cr && cr[1] != '\0') {
+        if (err)
+            snprintf(err->message, sizeof err->message,
+                     "%s:%d: carriage return without a line feed (old Mac line ends): save "
+                     "the file with LF or CRLF line ends", path, line);
+        return -1;
+    }
+    if (cr)
+        *cr = '\0';
+    char *p = row;
+    while (*p == ' ' || *p == '\t')
+        ++p;
+    if (!*p)
+        return 0;
+    char *comma = strchr(p, ',');
+    if (!comma) {
+        if (err)
+            snprintf(err->message, sizeof err->message, "%s:%d: expected 't,T' (time [s], torque [N m])", path, line);
+        return -1;
+    }
+    *comma = '\0';
+    char *a = p, *b = comma + 1;
+    while (*b == ' ' || *b == '\t')
+        ++b;
+    for (char *e = a + strlen(a); e > a && (e[-1] == ' ' || e[-1] == '\t'); --e)
+        e[-1] = '\0';
+    for (char *e = b + strlen(b); e > b && (e[-1] == ' ' || e[-1] == '\t'); --e)
+        e[-1] = '\0';
+    const char *why;
+    if (tt_parse_number(a, t, &why) != 0 || tt_parse_number(b, v, &why) != 0) {
+        if (first && !strchr("0123456789+-.", a[0]))
+            return 2; /* a header row such as "t,T" */
+        if (err)
+            snprintf(err->message, sizeof err->message, "%s:%d: '%.40s,%.40s' is not two numbers (%s)", path, line, a, b, why);
+        return -1;
+    }
+    if (!(*t >= 0.0 && *t <= 1e9) || !torque_in_range(*v)) {
+        if (err)
+            snprintf(err->message, sizeof err->message,
+                     "%s:%d: (t, T) = (%g s, %g N m) is outside the allowed t in [0, 1e9] s, "
+                     "T in [%g, %g] N m", path, line, *t, *v, torque_params[0].lo, torque_params[0].hi);
+        return -1;
+    }
+    if (previous && !(*t > *previous)) {
+        if (err)
+            snprintf(err->message, sizeof err->message, "%s:%d: time %g s does not increase (previous %g s)", path, line, *t, *previous);
+        return -1;
+    }
+    return 1;
+}
+
 tt_status tt_scenario_parse_series(tt_scenario *sc, const char *series, const char *path,
                                    tt_error *err)
 {
@@ -420,66 +481,15 @@ tt_status tt_scenario_parse_series(tt_scenario *sc, const char *series, const ch
             *nl = '\0';
         next = nl ? nl + 1 : NULL;
         ++line;
-        char *hash = strchr(row, '#');
-        if (hash)
-            *hash = '\0';
-        char *cr = strchr(row, '\r');
-        if (cr && cr[1] != '\0') {
-            if (err)
-                snprintf(err->message, sizeof err->message,
-                         "%s:%d: carriage return without a line feed (old Mac line ends): save "
-                         "the file with LF or CRLF line ends", path, line);
-            st = TT_ERR_INVALID;
-            break;
-        }
-        if (cr)
-            *cr = '\0';
-        char *p = row;
-        while (*p == ' ' || *p == '\t')
-            ++p;
-        if (!*p)
-            continue;
-        char *comma = strchr(p, ',');
-        if (!comma) {
-            if (err)
-                snprintf(err->message, sizeof err->message, "%s:%d: expected 't,T' (time [s], torque [N m])", path, line);
-            st = TT_ERR_INVALID;
-            break;
-        }
-        *comma = '\0';
-        char *a = p, *b = comma + 1;
-        while (*b == ' ' || *b == '\t')
-            ++b;
-        for (char *e = a + strlen(a); e > a && (e[-1] == ' ' || e[-1] == '\t'); --e)
-            e[-1] = '\0';
-        for (char *e = b + strlen(b); e > b && (e[-1] == ' ' || e[-1] == '\t'); --e)
-            e[-1] = '\0';
         double t, v;
-        const char *why;
-        if (tt_parse_number(a, &t, &why) != 0 || tt_parse_number(b, &v, &why) != 0) {
-            if (n == 0 && !header_seen && !strchr("0123456789+-.", a[0])) {
-                header_seen = 1; /* a header row such as "t,T" */
-                continue;
-            }
-            if (err)
-                snprintf(err->message, sizeof err->message, "%s:%d: '%.40s,%.40s' is not two numbers (%s)", path, line, a, b, why);
+        const int got = series_row(row, path, line, n == 0 && !header_seen, n ? &ts[n - 1] : NULL, &t, &v, err);
+        if (got < 0) {
             st = TT_ERR_INVALID;
             break;
         }
-        if (!(t >= 0.0 && t <= 1e9) || !torque_in_range(v)) {
-            if (err)
-                snprintf(err->message, sizeof err->message,
-                         "%s:%d: (t, T) = (%g s, %g N m) is outside the allowed t in [0, 1e9] s, "
-                         "T in [%g, %g] N m", path, line, t, v, torque_params[0].lo, torque_params[0].hi);
-            st = TT_ERR_INVALID;
-            break;
-        }
-        if (n > 0 && !(t > ts[n - 1])) {
-            if (err)
-                snprintf(err->message, sizeof err->message, "%s:%d: time %g s does not increase (previous %g s)", path, line, t, ts[n - 1]);
-            st = TT_ERR_INVALID;
-            break;
-        }
+        header_seen |= got == 2;
+        if (got != 1)
+            continue;
         if (n == cap) {
             cap = cap ? 2 * cap : 64;
             double *nt = realloc(ts, cap * sizeof *ts), *nv = nt ? realloc(vs, cap * sizeof *vs) : NULL;

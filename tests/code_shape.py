@@ -1,0 +1,49 @@
+"""The layout stays easy to read: no function in src/ of 80 lines or more
+(signature to closing brace), no file in src/core over 400 lines.
+
+Usage: code_shape.py SOURCE_DIR
+"""
+import os
+import sys
+
+
+def functions(path):
+    lines = open(path).read().split("\n")
+    for i, line in enumerate(lines):
+        if line != "{":
+            continue
+        start = i
+        while start > 0 and lines[start - 1].strip() and not lines[start - 1].rstrip().endswith((";", "}", "*/")) \
+                and not lines[start - 1].startswith("#"):
+            start -= 1
+        end = i
+        while end < len(lines) and lines[end] != "}" and not lines[end].startswith("};"):
+            end += 1
+        if lines[end] == "}":
+            yield end - start + 1, start + 1, lines[start].strip()
+
+
+def main():
+    src = os.path.join(sys.argv[1], "src")
+    failed = passed = 0
+    for root, _, files in os.walk(src):
+        for name in sorted(files):
+            path = os.path.join(root, name)
+            if not name.endswith(".c"):
+                continue
+            count = open(path).read().count("\n")
+            if "/src/core/" in path + "/" and root.endswith("core") and count > 400:
+                print(f"FAIL {os.path.relpath(path, src)}: {count} lines (a core file holds at most 400)")
+                failed += 1
+            for size, line, head in functions(path):
+                if size >= 80:
+                    print(f"FAIL {os.path.relpath(path, src)}:{line}: {head[:60]} is {size} lines (under 80)")
+                    failed += 1
+                else:
+                    passed += 1
+    print(f"code shape: {passed} passed, {failed} failed")
+    return 1 if failed or passed < 100 else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -37,6 +37,7 @@ endforeach()
 add_executable(core_alone core_alone.c)
 target_link_libraries(core_alone PRIVATE terratyre_core)
 add_test(NAME core_alone COMMAND core_alone)
+add_test(NAME code_shape COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/code_shape.py ${PROJECT_SOURCE_DIR})
 add_test(NAME core_call_graph
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/core_call_graph.py $<TARGET_OBJECTS:terratyre_core>
   COMMAND_EXPAND_LISTS)

@@ -66,6 +66,38 @@ static void write_rows(FILE *f, const distribution_series *s)
     fprintf(f, "data every ::%ld::%ld using ", s->first_row, s->first_row + s->row_count - 1);
 }
 
+/* The entry and exit rays (once) and each slip's maximum-stress ray. */
+static void mark_angles(FILE *f, const distribution_series *s, int count, const char *terrain, double r)
+{
+    int arrow = 10, k = 0;
+    for (int i = 0; i < count; ++i) {
+        if (strcmp(s[i].terrain, terrain) != 0)
+            continue;
+        const double R = 1.45 * r;
+        const int lc = 1 + k % 8;
+        const double angles[3] = {s[i].theta_f, -s[i].theta_r, s[i].theta_m};
+        const char *names[3] = {"{/Symbol q}_f", "{/Symbol q}_r", "{/Symbol q}_m"};
+        for (int a = 0; a < 3; ++a) {
+            if (a < 2 && k > 0 && fabs(angles[a] - (a == 0 ? s[0].theta_f : -s[0].theta_r)) < 1e-9)
+                continue; /* the same entry/exit for every slip at a given sinkage */
+            if (a == 2)
+                fprintf(f, "set arrow %d from 0,0 to %g,%g nohead dt 3 lc %d lw 1.2\n", arrow++,
+                        1.15 * R * sin(angles[a]), -1.15 * R * cos(angles[a]), lc);
+            else
+                fprintf(f, "set arrow %d from 0,0 to %g,%g nohead dt 3 lc rgb 'black' lw 1\n", arrow++,
+                        R * sin(angles[a]), -R * cos(angles[a]));
+            if (a < 2 && k == 0)
+                fprintf(f, "set label %d \"%s\" at %g,%g center font 'Sans,10'\n", arrow, names[a],
+                        1.08 * R * sin(angles[a]), -1.08 * R * cos(angles[a]));
+            else if (a == 2)
+                fprintf(f, "set label %d \"%s\" at %g,%g center font 'Sans,9' tc lt %d\n", arrow,
+                        names[a], (1.22 + 0.06 * k) * R * sin(angles[a]),
+                        -(1.22 + 0.06 * k) * R * cos(angles[a]), lc);
+        }
+        ++k;
+    }
+}
+
 /* one polar panel: the wheel, the loaded rim, p and tau drawn outward */
 static void polar_panel(FILE *f, const cli *c, const distribution_series *s, int count,
                         const char *terrain)
@@ -97,35 +129,9 @@ static void polar_panel(FILE *f, const cli *c, const distribution_series *s, int
     fprintf(f, "pmax = %.10g\nsc = %.10g\n", p_max, scale);
     fprintf(f, "px(t, R, p) = (R + sc * p / pmax) * sin(t * pi / 180)\n");
     fprintf(f, "py(t, R, p) = -(R + sc * p / pmax) * cos(t * pi / 180)\n");
-    int arrow = 10, k = 0;
-    for (int i = 0; i < count; ++i) {
-        if (strcmp(s[i].terrain, terrain) != 0)
-            continue;
-        const double R = 1.45 * r;
-        const int lc = 1 + k % 8;
-        const double angles[3] = {s[i].theta_f, -s[i].theta_r, s[i].theta_m};
-        const char *names[3] = {"{/Symbol q}_f", "{/Symbol q}_r", "{/Symbol q}_m"};
-        for (int a = 0; a < 3; ++a) {
-            if (a < 2 && k > 0 && fabs(angles[a] - (a == 0 ? s[0].theta_f : -s[0].theta_r)) < 1e-9)
-                continue; /* the same entry/exit for every slip at a given sinkage */
-            if (a == 2)
-                fprintf(f, "set arrow %d from 0,0 to %g,%g nohead dt 3 lc %d lw 1.2\n", arrow++,
-                        1.15 * R * sin(angles[a]), -1.15 * R * cos(angles[a]), lc);
-            else
-                fprintf(f, "set arrow %d from 0,0 to %g,%g nohead dt 3 lc rgb 'black' lw 1\n", arrow++,
-                        R * sin(angles[a]), -R * cos(angles[a]));
-            if (a < 2 && k == 0)
-                fprintf(f, "set label %d \"%s\" at %g,%g center font 'Sans,10'\n", arrow, names[a],
-                        1.08 * R * sin(angles[a]), -1.08 * R * cos(angles[a]));
-            else if (a == 2)
-                fprintf(f, "set label %d \"%s\" at %g,%g center font 'Sans,9' tc lt %d\n", arrow,
-                        names[a], (1.22 + 0.06 * k) * R * sin(angles[a]),
-                        -(1.22 + 0.06 * k) * R * cos(angles[a]), lc);
-        }
-        ++k;
-    }
+    mark_angles(f, s, count, terrain, r);
     fprintf(f, "plot ");
-    k = 0;
+    int k = 0;
     for (int i = 0; i < count; ++i) {
         if (strcmp(s[i].terrain, terrain) != 0)
             continue;

@@ -136,6 +136,69 @@ static int read_param(const tt_config *config, tt_config_table *table, const cha
     return 1;
 }
 
+/* One terrain value: from the record, else from [assumed], else missing
+ * (an error, unless the law does not need it); *provenance says which. */
+static tt_status take_value(const tt_config *config, tt_config_table *table, tt_config_table *assumed,
+                            const char *assumed_units, const tt_param_info *info, tt_terrain_entry *x,
+                            tt_provenance *provenance, tt_error *err)
+{
+    tt_status st = TT_OK;
+    if (!tt_terrain_param_applies(x->soil.law, info)) {
+        *provenance = TT_PROVENANCE_UNUSED;
+        const tt_config_entry *e = tt_config_take(table, info->key);
+        if (e) {
+            tt_config_error_at(err, config, e->line, e->column, "%s is not read by the %s pressure law",
+                               info->key, tt_pressure_law_name(x->soil.law));
+            return TT_ERR_INVALID;
+        }
+        return TT_OK;
+    }
+    if (read_param(config, table, x->units, info, x->soil.n, &x->soil, &st, err)) {
+        *provenance = TT_PROVENANCE_MEASURED;
+        return st;
+    }
+    if (assumed && read_param(config, assumed, assumed_units, info, x->soil.n, &x->soil, &st, err)) {
+        *provenance = TT_PROVENANCE_ASSUMED;
+        return st;
+    }
+    if (strcmp(info->key, "gamma") == 0 && x->soil.law != TT_LAW_REECE) { /* optional */
+        *provenance = TT_PROVENANCE_UNUSED;
+        return TT_OK;
+    }
+    tt_config_error_at(err, config, table->line, 1,
+                       "terrain \"%s\" has no value for %s (%s, %s) and no [assumed] default", x->name,
+                       info->key, info->description, info->unit);
+    return TT_ERR_INVALID;
+}
+
+/* assumed = ["K", ...]: marks values of the record as assumed. */
+static tt_status take_assumed_marks(const tt_config *config, tt_config_table *table, tt_terrain_entry *x,
+                                    tt_error *err)
+{
+    size_t count;
+    const tt_param_info *params = tt_terrain_params(&count);
+    tt_config_entry *marks = tt_config_take(table, "assumed");
+    if (marks) {
+        if (marks->type != TT_VALUE_LIST) {
+            tt_config_error_at(err, config, marks->line, marks->column,
+                               "assumed must be a list of keys, e.g. [\"K\", \"c1\"]");
+            return TT_ERR_INVALID;
+        }
+        const char *key = marks->text;
+        for (int k = 0; k < marks->list_count; ++k, key += strlen(key) + 1) {
+            const tt_param_info *info = tt_param_find(params, count, key);
+            if (!info || x->provenance[info - params] == TT_PROVENANCE_UNUSED) {
+                tt_config_error_at(err, config, marks->line, marks->column,
+                                   "assumed lists \"%s\", which is not a value of this terrain",
+                                   key);
+                return TT_ERR_INVALID;
+            }
+            x->provenance[info - params] = TT_PROVENANCE_ASSUMED;
+        }
+    }
+    return TT_OK;
+}
+
 tt_status tt_terrain_entry_from_table(const tt_config *config, tt_config_table *table,
                                       tt_config_table *assumed, tt_terrain_entry *entry,
                                       tt_error *err)
@@ -191,65 +254,17 @@ tt_status tt_terrain_entry_from_table(const tt_config *config, tt_config_table *
     /* n first: the imperial moduli's units depend on it */
     for (int pass = 0; pass < 2; ++pass) {
         for (size_t i = 0; i < count; ++i) {
-            const tt_param_info *info = &params[i];
-            if ((strcmp(info->key, "n") == 0) != (pass == 0))
+            if ((strcmp(params[i].key, "n") == 0) != (pass == 0))
                 continue;
-            const int applies = tt_terrain_param_applies(x.soil.law, info);
-            if (!applies) {
-                x.provenance[i] = TT_PROVENANCE_UNUSED;
-                const tt_config_entry *e = tt_config_take(table, info->key);
-                if (e) {
-                    tt_config_error_at(err, config, e->line, e->column,
-                                       "%s is not read by the %s pressure law", info->key, law);
-                    return TT_ERR_INVALID;
-                }
-                continue;
-            }
-            if (read_param(config, table, x.units, info, x.soil.n, &x.soil, &st, err)) {
-                if (st != TT_OK)
-                    return st;
-                x.provenance[i] = TT_PROVENANCE_MEASURED;
-                continue;
-            }
-            if (assumed &&
-                read_param(config, assumed, assumed_units, info, x.soil.n, &x.soil, &st, err)) {
-                if (st != TT_OK)
-                    return st;
-                x.provenance[i] = TT_PROVENANCE_ASSUMED;
-                continue;
-            }
-            const int optional = strcmp(info->key, "gamma") == 0 && x.soil.law != TT_LAW_REECE;
-            if (optional) {
-                x.provenance[i] = TT_PROVENANCE_UNUSED;
-                continue;
-            }
-            tt_config_error_at(err, config, table->line, 1,
-                               "terrain \"%s\" has no value for %s (%s, %s) and no [assumed] "
-                               "default",
-                               x.name, info->key, info->description, info->unit);
-            return TT_ERR_INVALID;
+            st = take_value(config, table, assumed, assumed_units, &params[i], &x, &x.provenance[i], err);
+            if (st != TT_OK)
+                return st;
         }
     }
 
-    tt_config_entry *marks = tt_config_take(table, "assumed");
-    if (marks) {
-        if (marks->type != TT_VALUE_LIST) {
-            tt_config_error_at(err, config, marks->line, marks->column,
-                               "assumed must be a list of keys, e.g. [\"K\", \"c1\"]");
-            return TT_ERR_INVALID;
-        }
-        const char *key = marks->text;
-        for (int k = 0; k < marks->list_count; ++k, key += strlen(key) + 1) {
-            const tt_param_info *info = tt_param_find(params, count, key);
-            if (!info || x.provenance[info - params] == TT_PROVENANCE_UNUSED) {
-                tt_config_error_at(err, config, marks->line, marks->column,
-                                   "assumed lists \"%s\", which is not a value of this terrain",
-                                   key);
-                return TT_ERR_INVALID;
-            }
-            x.provenance[info - params] = TT_PROVENANCE_ASSUMED;
-        }
-    }
+    st = take_assumed_marks(config, table, &x, err);
+    if (st != TT_OK)
+        return st;
     st = tt_config_check_used(config, table, err);
     if (st != TT_OK)
         return st;

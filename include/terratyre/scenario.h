@@ -6,15 +6,15 @@
  *              whole inline record with units = ... as in a terrain file
  *   [tyre]     radius, width, lug_height, lug_fraction, lug_friction, stiffness
  *   [model]    stage, pressure, exit, theta_m, tread, base_shear, pneumatic,
- *              wheel_torque ("shear" | "fx-r"), and the numeric settings
+ *              wheel_torque, and the numeric settings
  *   [vehicle]  body_mass, wheel_mass, spring, damper, inertia, air_density,
  *              frontal_area, drag_coefficient, gravity, slip_speed
  *   [initial]  speed [m/s], omega [rad/s]
- *   [torque]   kind = "constant" | "ramp" | "series" | "traction";
- *              value, rate, limit, file (CSV t,T), target_slip, kp, ki
- *   [run]      end_time, output_interval, integrator ("rk4" | "adaptive"),
- *              step, rtol, atol, mode ("coupled" | "vertical" |
- *              "horizontal"), horizontal_gain, horizontal_sinkage */
+ *   [torque]   kind; value, rate, limit, file (CSV t,T), target_slip, kp, ki
+ *   [run]      end_time, output_interval, integrator, step, rtol, atol,
+ *              mode, horizontal_gain, horizontal_sinkage
+ * The string settings (stage, pressure, ..., kind, integrator, mode) take
+ * the names of their choice tables (terratyre/choice.h). */
 #ifndef TERRATYRE_SCENARIO_H
 #define TERRATYRE_SCENARIO_H
 

@@ -57,8 +57,7 @@ TT_API const tt_param_info *tt_terrain_params(size_t *count);
 /* 1 if the law reads the field the description points at. */
 TT_API int tt_terrain_param_applies(tt_pressure_law law, const tt_param_info *info);
 
-/* Name of a law ("bekker", "wong-reece", "reece") and its inverse
- * (returns -1 for an unknown name). */
+/* Name of a law (TT_LAW_LIST) and its inverse (-1 for an unknown name). */
 TT_API const char *tt_pressure_law_name(tt_pressure_law law);
 TT_API int tt_pressure_law_from_name(const char *name);
 

@@ -135,13 +135,14 @@ static int parse_args(int argc, char **argv, tt_scenario *sc, run_options *ro)
     const char *scenario = NULL;
     int rc = cli_read(&c, &r, argc, argv, &spec, &scenario);
     tt_error err;
+    tt_terrain_entry terrain; /* the base outlives the resolution: c points into it */
+    char stage[sizeof sc->stage];
     if (rc == 0 && (scenario ? tt_scenario_load(scenario, sc, &err) : tt_scenario_default(sc, &err)) != TT_OK) {
         cli_error("%s", err.message);
         rc = -1;
     }
     if (rc == 0) {
-        const tt_terrain_entry terrain = sc->terrain;
-        char stage[sizeof sc->stage];
+        terrain = sc->terrain;
         snprintf(stage, sizeof stage, "%s", sc->stage);
         const cli_base base = {&terrain, sc->tyre, sc->model, stage};
         rc = cli_resolve(&c, &r, &spec, &base);

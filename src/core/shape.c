@@ -1,28 +1,6 @@
 /* The loaded shape's geometry (MODEL.md sections 5, 6 and 8). */
 #include "shape.h"
 
-/* Radius along the ray (sin, -cos) to the substitute circle; the hub is
- * inside it so there is one root.  The two forms avoid cancellation. */
-double tt_shape_ray_radius(const tt_shape *s, double sn, double cs)
-{
-    if (!s->deformed)
-        return s->r;
-    const double ec = sn * s->cx - cs * s->cy;
-    const double root = sqrt(ec * ec - s->cc);
-    const double rho = ec <= 0.0 ? -s->cc / (root - ec) : ec + root;
-    return rho < s->r ? rho : s->r;
-}
-
-double tt_shape_depth_base(const tt_shape *s, double R, double cs)
-{
-    return s->deformed ? R * cs - s->r * s->cos_f : s->r * (cs - s->cos_f);
-}
-
-double tt_shape_depth_lug(const tt_shape *s, double R, double cs)
-{
-    return (R + s->t) * cs - (s->r + s->t) * s->cos_f;
-}
-
 void tt_shape_update_return(tt_shape *s)
 {
     const double R0 = tt_shape_ray_radius(s, 0.0, 1.0);

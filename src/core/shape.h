@@ -30,20 +30,35 @@ typedef struct tt_shape {
     double ret_zu, ret_zx, ret_pu, ret_zu_lug, ret_zx_lug, ret_pu_lug;
 } tt_shape;
 
-
 /* p = k z^n of the pressure-sinkage law (0 above the surface). */
 static inline double tt_shape_pressure_at_depth(const tt_shape *s, double z)
 {
     return z > 0.0 ? s->k * exp(s->n * log(z)) : 0.0;
 }
 
-/* Loaded radius along the ray (sin, -cos) = (sn, -cs). */
-double tt_shape_ray_radius(const tt_shape *s, double sn, double cs);
+/* Loaded radius along the ray (sin, -cos) = (sn, -cs) to the substitute
+ * circle; the hub is inside it so there is one root, and the two forms
+ * avoid cancellation.  This and the depths below the undisturbed surface
+ * of the rim (base) and of the lug tips are inline: they run at every node. */
+static inline double tt_shape_ray_radius(const tt_shape *s, double sn, double cs)
+{
+    if (!s->deformed)
+        return s->r;
+    const double ec = sn * s->cx - cs * s->cy;
+    const double root = sqrt(ec * ec - s->cc);
+    const double rho = ec <= 0.0 ? -s->cc / (root - ec) : ec + root;
+    return rho < s->r ? rho : s->r;
+}
 
-/* Depth below the undisturbed surface of the rim (base) and of the lug
- * tips at loaded radius R along a ray with cosine cs. */
-double tt_shape_depth_base(const tt_shape *s, double R, double cs);
-double tt_shape_depth_lug(const tt_shape *s, double R, double cs);
+static inline double tt_shape_depth_base(const tt_shape *s, double R, double cs)
+{
+    return s->deformed ? R * cs - s->r * s->cos_f : s->r * (cs - s->cos_f);
+}
+
+static inline double tt_shape_depth_lug(const tt_shape *s, double R, double cs)
+{
+    return (R + s->t) * cs - (s->r + s->t) * s->cos_f;
+}
 
 /* Updates the return distribution's unloading line for the current profile. */
 void tt_shape_update_return(tt_shape *s);

@@ -2,7 +2,7 @@
 #include "pressure_law.h"
 
 #include <math.h>
-#include <string.h>
+#include <stddef.h>
 
 static double bekker(const tt_terrain *soil, double width)
 {
@@ -31,11 +31,13 @@ static double slip_exponent(const tt_terrain *soil, double slip)
     return soil->n + soil->n1 * fabs(slip);
 }
 
+#define FIELD(name) offsetof(tt_terrain, name)
+_Static_assert(offsetof(tt_terrain, law) == 0, "offset 0 ends a row's list");
 static const tt_law_row rows[TT_LAW_COUNT] = {
-    [TT_LAW_BEKKER] = {{"kc", "kphi", NULL}, bekker, fixed_exponent},
-    [TT_LAW_WONG_REECE] = {{"k1", "k2", NULL}, wong_reece, fixed_exponent},
-    [TT_LAW_REECE] = {{"kc_prime", "kphi_prime", NULL}, reece, fixed_exponent},
-    [TT_LAW_BEKKER_SLIP] = {{"kc", "kphi", "n1", NULL}, bekker, slip_exponent},
+    [TT_LAW_BEKKER] = {{FIELD(kc), FIELD(kphi), 0}, bekker, fixed_exponent},
+    [TT_LAW_WONG_REECE] = {{FIELD(k1), FIELD(k2), 0}, wong_reece, fixed_exponent},
+    [TT_LAW_REECE] = {{FIELD(kc_prime), FIELD(kphi_prime), 0}, reece, fixed_exponent},
+    [TT_LAW_BEKKER_SLIP] = {{FIELD(kc), FIELD(kphi), FIELD(n1), 0}, bekker, slip_exponent},
 };
 
 const tt_law_row *tt_law_row_of(tt_pressure_law law)
@@ -43,20 +45,20 @@ const tt_law_row *tt_law_row_of(tt_pressure_law law)
     return (unsigned)law < TT_LAW_COUNT ? &rows[law] : NULL;
 }
 
-static int row_reads(const tt_law_row *row, const char *key)
+static int row_reads(const tt_law_row *row, size_t offset)
 {
     for (int i = 0; row->reads[i]; ++i)
-        if (strcmp(row->reads[i], key) == 0)
+        if (row->reads[i] == offset)
             return 1;
     return 0;
 }
 
-int tt_law_claims(tt_pressure_law law, const char *key)
+int tt_law_claims(tt_pressure_law law, size_t offset)
 {
     int claimed = 0;
     for (int l = 0; l < TT_LAW_COUNT; ++l)
-        claimed |= row_reads(&rows[l], key);
+        claimed |= row_reads(&rows[l], offset);
     if (!claimed)
         return -1;
-    return (unsigned)law < TT_LAW_COUNT && row_reads(&rows[law], key);
+    return (unsigned)law < TT_LAW_COUNT && row_reads(&rows[law], offset);
 }

@@ -8,7 +8,7 @@
 #include "terratyre/terrain.h"
 
 typedef struct tt_law_row {
-    const char *reads[4]; /* keys of the law's own fields, NULL-terminated */
+    size_t reads[4]; /* offsets in tt_terrain of the law's own fields, 0-terminated */
     double (*coefficient)(const tt_terrain *soil, double width); /* k [N/m^(n+2)] */
     double (*exponent)(const tt_terrain *soil, double slip);     /* n [-] */
 } tt_law_row;
@@ -16,8 +16,8 @@ typedef struct tt_law_row {
 /* The row of law, NULL for an unknown law. */
 const tt_law_row *tt_law_row_of(tt_pressure_law law);
 
-/* 1 if the field key is one law's own and law reads it, 0 if it is
+/* 1 if the field at offset is one law's own and law reads it, 0 if it is
  * another law's own, -1 if no law claims it (every law reads it). */
-int tt_law_claims(tt_pressure_law law, const char *key);
+int tt_law_claims(tt_pressure_law law, size_t offset);
 
 #endif

@@ -47,7 +47,7 @@ int tt_terrain_param_applies(tt_pressure_law law, const tt_param_info *info)
     const ptrdiff_t i = info - params;
     if (i < 0 || (size_t)i >= sizeof params / sizeof params[0])
         return 0;
-    return tt_law_claims(law, info->key) != 0;
+    return tt_law_claims(law, info->offset) != 0;
 }
 
 const char *tt_pressure_law_name(tt_pressure_law law)

@@ -30,7 +30,6 @@ typedef struct cli {
     int csv;             /* --csv */
     int help;
     int allow_large;     /* --allow-large: no CLI_MAX_WORK bound */
-    int dry_run;         /* parse and check only (the option fuzzer) */
 } cli;
 
 /* A command's options and how the common ones resolve. */

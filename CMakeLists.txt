@@ -95,6 +95,7 @@ endif()
 
 # Installation: headers, libraries, pkg-config and CMake package config
 install(DIRECTORY include/terratyre DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/terratyre)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/terratyre/version.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/terratyre)
 install(TARGETS terratyre terratyre_static EXPORT terratyreTargets

@@ -16,6 +16,13 @@ if [ -n "$others" ]; then
     exit 1
 fi
 echo "ok: $(basename "$so") exports only fmi2* ($(nm -D --defined-only "$so" | wc -l) symbols)"
+src=$(cd "$(dirname "$0")/.." && pwd)
+if ! cmp -s "$work/documentation/LICENSE.txt" "$src/LICENSE" ||
+   ! grep -q 'copyright="Copyright (c) [0-9]* the terratyre authors" license="MIT' "$work/modelDescription.xml"; then
+    echo "FAIL: the FMU does not carry the licence (documentation/LICENSE.txt, copyright and license attributes)"
+    exit 1
+fi
+echo "ok: the licence is in documentation/LICENSE.txt and modelDescription.xml"
 extra=()
 if [[ "$fmu" == *quarter_car* ]]; then
     "$tt" simulate --output-interval 0.01 -o "$work/reference.csv" 2>/dev/null

@@ -20,10 +20,12 @@ foreach(model tyre quarter_car)
   add_custom_command(
     OUTPUT ${PROJECT_BINARY_DIR}/${id}.fmu
     COMMAND ${id}_describe ${stage}/modelDescription.xml
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${stage}/documentation
+    COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/LICENSE ${stage}/documentation/LICENSE.txt
     COMMAND ${CMAKE_COMMAND} -E remove -f ${PROJECT_BINARY_DIR}/${id}.fmu
     COMMAND ${CMAKE_COMMAND} -E chdir ${stage} ${CMAKE_COMMAND} -E tar cf ${PROJECT_BINARY_DIR}/${id}.fmu
-            --format=zip modelDescription.xml binaries
-    DEPENDS ${id} ${id}_describe
+            --format=zip modelDescription.xml binaries documentation
+    DEPENDS ${id} ${id}_describe ${PROJECT_SOURCE_DIR}/LICENSE
     COMMENT "Packing ${id}.fmu")
   add_custom_target(${id}_fmu ALL DEPENDS ${PROJECT_BINARY_DIR}/${id}.fmu)
   install(FILES ${PROJECT_BINARY_DIR}/${id}.fmu DESTINATION ${CMAKE_INSTALL_DATADIR}/terratyre/fmu)

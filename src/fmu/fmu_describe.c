@@ -145,7 +145,8 @@ int main(int argc, char **argv)
     fprintf(f, "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"%s\" guid=\"%s\" description=\"", model->identifier,
             model->guid);
     xml_text(f, model->description);
-    fprintf(f, "\" author=\"terratyre\" version=\"%s\" generationTool=\"terratyre %s\" "
+    fprintf(f, "\" author=\"terratyre\" copyright=\"Copyright (c) 2026 the terratyre authors\" "
+               "license=\"MIT (documentation/LICENSE.txt)\" version=\"%s\" generationTool=\"terratyre %s\" "
                "variableNamingConvention=\"structured\" numberOfEventIndicators=\"0\">\n",
             TERRATYRE_VERSION, TERRATYRE_VERSION);
     fprintf(f, "  <CoSimulation modelIdentifier=\"%s\" needsExecutionTool=\"false\" "

@@ -64,6 +64,16 @@ add_test(NAME examples
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples.sh $<TARGET_FILE:terratyre_cli> ${PROJECT_SOURCE_DIR}/examples)
 add_test(NAME golden_outputs
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/golden_outputs.py $<TARGET_FILE:terratyre_cli>)
+# the README's library example, as a user builds it
+add_executable(library_example ${PROJECT_SOURCE_DIR}/examples/library_example.c)
+target_link_libraries(library_example PRIVATE terratyre_static)
+add_test(NAME library_example COMMAND library_example)
+set_tests_properties(library_example PROPERTIES PASS_REGULAR_EXPRESSION "sinks the hub 0\\.0[0-9]+ m")
+if(NOT TT_SANITIZE)
+  add_test(NAME library_example_valgrind
+    COMMAND valgrind --quiet --error-exitcode=3 --leak-check=full --errors-for-leak-kinds=all
+            $<TARGET_FILE:library_example>)
+endif()
 add_test(NAME hostile_input
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile_input.sh $<TARGET_FILE:terratyre_cli>)
 add_test(NAME plots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plots.sh $<TARGET_FILE:terratyre_cli>)

@@ -36,31 +36,30 @@ int cli_number(const char *option, const char *text, double lo, double hi, doubl
     return 0;
 }
 
+typedef struct number_list {
+    const char *option;
+    double lo, hi, *out;
+    int max, count;
+} number_list;
+
+static int take_number(void *ctx, const char *item)
+{
+    number_list *l = ctx;
+    if (l->count >= l->max) {
+        cli_error("%s: at most %d values", l->option, l->max);
+        return -1;
+    }
+    return cli_number(l->option, item, l->lo, l->hi, &l->out[l->count++]);
+}
+
+static int for_each_item(const char *option, const char *list, int split, int (*fn)(void *, const char *),
+                         void *ctx);
+
 int cli_number_list(const char *option, const char *text, double lo, double hi, double *out,
                     int max)
 {
-    int n = 0;
-    for (const char *p = text;; ++p) {
-        const char *comma = strchr(p, ',');
-        const size_t len = comma ? (size_t)(comma - p) : strlen(p);
-        if (len == 0) {
-            cli_error("%s '%s' has an empty value", option, text);
-            return -1;
-        }
-        if (n >= max) {
-            cli_error("%s: at most %d values", option, max);
-            return -1;
-        }
-        char *item = strndup(p, len);
-        const int rc = item ? cli_number(option, item, lo, hi, &out[n]) : -1;
-        free(item);
-        if (rc != 0)
-            return -1;
-        ++n;
-        if (!comma)
-            return n;
-        p = comma;
-    }
+    number_list l = {option, lo, hi, out, max, 0};
+    return for_each_item(option, text, 1, take_number, &l) == 0 ? l.count : -1;
 }
 
 int cli_check_work(const cli *c, double work, const char *what)
@@ -198,10 +197,14 @@ static int take_common(void *ctx, const cli_option *o, const cli_value *v)
     case OPT_BASE_SHEAR: r->base_shear = v->choice; break;
     case OPT_TREAD: r->tread = v->choice; break;
     case OPT_PNEUMATIC: r->pneumatic = v->choice; break;
-    case OPT_LAMBDA: r->lambda = v->text; break;
-    case OPT_PASSES: r->passes = v->text; break;
-    case OPT_NODES: r->nodes = v->text; break;
-    case OPT_SINKAGE_LIMIT: r->sinkage_limit = v->text; break;
+    case OPT_LAMBDA:
+    case OPT_PASSES:
+    case OPT_NODES:
+    case OPT_SINKAGE_LIMIT: /* a model setting under its own name: the row names its key */
+        r->lambda_given |= o->id == OPT_LAMBDA;
+        r->settings[r->setting_count].option = o;
+        r->settings[r->setting_count++].text = v->text;
+        break;
     case OPT_OUTPUT: t->c->output = v->text; break;
     case OPT_CSV: t->c->csv = 1; break;
     case OPT_ALLOW_LARGE: t->c->allow_large = 1; break;
@@ -224,8 +227,8 @@ static int add_terrain(cli *c, const tt_terrain_entry *e)
 
 /* Each comma-separated item of list (or list whole when !split), in turn;
  * an empty item is an error. */
-typedef int (*item_fn)(void *ctx, const char *item);
-static int for_each_item(const char *option, const char *list, int split, item_fn fn, void *ctx)
+static int for_each_item(const char *option, const char *list, int split, int (*fn)(void *, const char *),
+                         void *ctx)
 {
     for (const char *p = list;; ++p) {
         const char *comma = split ? strchr(p, ',') : NULL;
@@ -333,21 +336,15 @@ static int build_models(cli *c, const cli_raw *r, const cli_spec *spec, const cl
             m->tread = r->tread;
         if (r->pneumatic >= 0)
             m->pneumatic = r->pneumatic;
-        const struct {
-            const char *option, *key, *value;
-        } named[] = {{"--lambda", "lambda", r->lambda},
-                     {"--passes", "pneumatic_passes", r->passes},
-                     {"--nodes", "nodes", r->nodes},
-                     {"--sinkage-limit", "sinkage_limit", r->sinkage_limit}};
-        for (size_t i = 0; i < sizeof named / sizeof named[0]; ++i)
-            if (named[i].value &&
-                assign_value(named[i].option, tt_param_find(params, count, named[i].key),
-                             named[i].value, m) != 0)
+        for (int i = 0; i < r->setting_count; ++i) {
+            const cli_option *o = r->settings[i].option;
+            if (assign_value(o->name, tt_param_find(params, count, o->default_key), r->settings[i].text, m) != 0)
                 return -1;
+        }
         for (int i = 0; i < r->model_set_count; ++i)
             if (assign_param("--model", r->model_sets[i], params, count, m) != 0)
                 return -1;
-        if (r->lambda && r->exit < 0)
+        if (r->lambda_given && r->exit < 0)
             m->exit = TT_EXIT_LAMBDA;
         tt_error err;
         if (tt_model_validate(m, &err) != TT_OK) {
@@ -366,7 +363,8 @@ int cli_read(cli *c, cli_raw *r, int argc, char **argv, const cli_spec *spec, co
     r->sets = calloc(slots, sizeof *r->sets);
     r->tyre = calloc(slots, sizeof *r->tyre);
     r->model_sets = calloc(slots, sizeof *r->model_sets);
-    if (!r->sets || !r->tyre || !r->model_sets)
+    r->settings = calloc(slots, sizeof *r->settings);
+    if (!r->sets || !r->tyre || !r->model_sets || !r->settings)
         return cli_error("out of memory"), -1;
     common_target target = {c, r};
     const cli_option_set sets[2] = {{spec->rows, spec->row_count, spec->take, spec->ctx},
@@ -382,6 +380,7 @@ void cli_raw_free(cli_raw *r)
     free(r->sets);
     free(r->tyre);
     free(r->model_sets);
+    free(r->settings);
     memset(r, 0, sizeof *r);
 }
 

@@ -50,7 +50,13 @@ typedef struct cli_raw {
     int set_count, tyre_count, model_set_count;
     /* switches applied to every stage's model, -1 when not given */
     int pressure, exit, theta_m, tread, base_shear, pneumatic;
-    const char *lambda, *passes, *nodes, *sinkage_limit;
+    /* --lambda, --nodes, ...: model settings whose row names the key */
+    struct cli_setting {
+        const cli_option *option;
+        const char *text;
+    } *settings;
+    int setting_count;
+    int lambda_given; /* --lambda implies --exit lambda */
 } cli_raw;
 
 /* What the shared options change instead of the defaults (simulate: the

@@ -61,6 +61,7 @@ typedef struct run_options {
     int allow_large;
     const char *values[OPT_PLOT + 1]; /* by option id; NULL when not given */
     int torque_option;                /* OPT_TORQUE or OPT_RAMP, the last given */
+    double torque;                    /* --torque, checked by its row */
     int integrator, mode;             /* -1 when not given */
 } run_options;
 
@@ -70,6 +71,8 @@ static int take_run_option(void *ctx, const cli_option *opt, const cli_value *v)
     ro->values[opt->id] = v->text;
     if (opt->id == OPT_TORQUE || opt->id == OPT_RAMP)
         ro->torque_option = opt->id;
+    if (opt->id == OPT_TORQUE)
+        ro->torque = v->number;
     if (opt->id == OPT_INTEGRATOR)
         ro->integrator = v->choice;
     if (opt->id == OPT_MODE)
@@ -111,7 +114,7 @@ static int apply_run_options(tt_scenario *sc, const run_options *ro)
             return -1;
     if (ro->torque_option == OPT_TORQUE) {
         sc->torque.kind = TT_TORQUE_CONSTANT;
-        sc->torque.value = strtod(ro->values[OPT_TORQUE], NULL); /* checked by the table */
+        sc->torque.value = ro->torque;
     } else if (ro->torque_option == OPT_RAMP && parse_ramp(sc, ro->values[OPT_RAMP]) != 0) {
         return -1;
     }

@@ -10,6 +10,7 @@ endif()
 
 option(TT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TT_BUILD_TESTS "Build the test suite" ON)
+option(TT_SCALAR_MATH "Make the default math path the scalar kernels (no vector instructions)" OFF)
 option(TT_FUZZ "Build the libFuzzer targets and run them in the tests (clang, with TT_SANITIZE)" OFF)
 
 include(GNUInstallDirs)
@@ -37,7 +38,29 @@ add_custom_command(
 set(TT_CORE_SOURCES
   src/core/status.c src/core/error.c src/core/param.c src/core/choice.c src/core/pressure_law.c src/core/terrain.c src/core/tyre.c
   src/core/model.c src/core/roots.c src/core/shape.c src/core/stress.c src/core/contact_quadrature.c src/core/contact.c src/core/pneumatic.c src/core/sinkage.c src/core/vehicle.c src/core/torque_input.c src/core/ode.c src/core/quarter_car.c
-  src/core/version.c ${CMAKE_CURRENT_BINARY_DIR}/gauss_table.c)
+  src/core/version.c ${CMAKE_CURRENT_BINARY_DIR}/gauss_table.c
+  src/core/vector_math.c src/core/vector_math_scalar.c src/core/vector_math_baseline.c)
+
+# The kernels of src/core/vector_math_kernels.inc, once per instruction set.
+# No -mfma and no contraction: every set does the same roundings, so results
+# are bit-identical across them.  AVX2 and AVX-512 sets only on x86-64; the
+# CPU decides at run time which one runs.
+set(TT_KERNEL_FLAGS -O3 -ffp-contract=off -fno-trapping-math)
+set_source_files_properties(src/core/vector_math_scalar.c PROPERTIES
+  COMPILE_OPTIONS "${TT_KERNEL_FLAGS};-fno-tree-vectorize;-fno-tree-slp-vectorize")
+set_source_files_properties(src/core/vector_math_baseline.c PROPERTIES COMPILE_OPTIONS "${TT_KERNEL_FLAGS}")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  list(APPEND TT_CORE_SOURCES src/core/vector_math_avx2.c src/core/vector_math_avx512.c)
+  set_source_files_properties(src/core/vector_math_avx2.c PROPERTIES
+    COMPILE_OPTIONS "${TT_KERNEL_FLAGS};-mavx2")
+  set_source_files_properties(src/core/vector_math_avx512.c PROPERTIES
+    COMPILE_OPTIONS "${TT_KERNEL_FLAGS};-mavx512f;-mavx512dq;-mprefer-vector-width=512")
+else()
+  add_compile_definitions(TT_PORTABLE_ONLY)
+endif()
+if(TT_SCALAR_MATH)
+  set_property(SOURCE src/core/vector_math.c APPEND PROPERTY COMPILE_DEFINITIONS TT_SCALAR_MATH=1)
+endif()
 
 # terratyre/version.h from project(VERSION)
 configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/terratyre/version.h @ONLY)

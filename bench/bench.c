@@ -97,6 +97,24 @@ int main(void)
         else
             printf("  %-62s %9.2f us\n", cases[i].label, us);
     }
+    /* each math path on the rigid and pneumatic full model, in the same run */
+    for (int stage = TT_STAGE_TREAD; stage <= TT_STAGE_PNEUMATIC; ++stage) {
+        job j = {&lib, tt_tyre_default(), tt_model_stage((tt_stage)stage), 0, -1};
+        j.model.math = TT_MATH_SCALAR;
+        const int calls = stage == TT_STAGE_TREAD ? 2000 : 200;
+        const double scalar_us = 1e6 * median_time(&j, calls);
+        for (int m = TT_MATH_SCALAR; m < TT_MATH_COUNT; ++m) {
+            if (!tt_math_supported((tt_math)m))
+                continue;
+            j.model.math = (tt_math)m;
+            const double us = m == TT_MATH_SCALAR ? scalar_us : 1e6 * median_time(&j, calls);
+            char label[96];
+            snprintf(label, sizeof label, "contact, %s full, all terrains, math=%s",
+                     stage == TT_STAGE_TREAD ? "rigid" : "pneumatic",
+                     tt_choice_name(tt_choice(TT_CHOICE_MATH), m));
+            printf("  %-62s %9.2f us  (%.2fx scalar)\n", label, us, scalar_us / us);
+        }
+    }
     /* quarter car: the default scenario, 10 s simulated */
     const struct {
         const char *label;

@@ -8,6 +8,12 @@ foreach(name test_terrain_library test_contact test_sinkage test_quarter_car tes
   add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
 
+# the vector kernels against libm and across paths (reads the core's internal header)
+add_executable(test_vector_math test_vector_math.c)
+target_include_directories(test_vector_math PRIVATE ${CMOCKA_INCLUDE_DIR} ${PROJECT_SOURCE_DIR}/src/core)
+target_link_libraries(test_vector_math PRIVATE terratyre_static ${CMOCKA_LIBRARY} m)
+add_test(NAME test_vector_math COMMAND test_vector_math)
+
 # every choice name accepted by the CLI, the readers and the help (the CLI objects in dry-run mode)
 add_executable(test_choices test_choices.c $<TARGET_OBJECTS:tt_cli_objects>)
 target_include_directories(test_choices PRIVATE ${CMOCKA_INCLUDE_DIR})

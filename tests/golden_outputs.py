@@ -1,7 +1,9 @@
 """Golden outputs: the CSV of the README's commands and of examples/*.toml
 agree with the files in tests/golden/ (written by the main of 2026-12-14,
 after issue 8, before the design refactor) to 1e-12 relative, text fields
-identical.  A change meant to alter results regenerates them with --write
+identical.  A printed value carries only its digits: where 1e-12 is finer
+than one unit in the golden text's last digit, that unit is the tolerance
+(a result moved by 1e-15 can round to the neighbouring printed value).  A change meant to alter results regenerates them with --write
 and says so in its note.
 
 Usage: golden_outputs.py TERRATYRE [--write]
@@ -29,6 +31,13 @@ def rows(text):
     return [l for l in text.splitlines() if not l.startswith("#") or l.startswith("# status:")]
 
 
+def last_digit_unit(text):
+    """One unit in the last printed digit of a number written in %g style."""
+    mantissa, _, exponent = text.lower().partition("e")
+    decimals = len(mantissa.partition(".")[2])
+    return 10.0 ** ((int(exponent) if exponent else 0) - decimals)
+
+
 def compare(want, got, tol=1e-12):
     if len(want) != len(got):
         return f"{len(got)} rows, golden {len(want)}"
@@ -43,7 +52,7 @@ def compare(want, got, tol=1e-12):
                 if x != y:
                     return f"row {n}: text '{y}', golden '{x}'"
                 continue
-            if abs(fx - fy) > tol * max(abs(fx), abs(fy)):
+            if abs(fx - fy) > max(tol * max(abs(fx), abs(fy)), 1.000001 * last_digit_unit(x)):
                 return f"row {n}: {fy!r} against golden {fx!r}"
     return None
 

@@ -27,6 +27,7 @@ static const struct {
 } cli_choices[] = {
     {TT_CHOICE_PRESSURE, "contact", "--pressure"},   {TT_CHOICE_EXIT, "contact", "--exit"},
     {TT_CHOICE_THETA_M, "contact", "--theta-m"},     {TT_CHOICE_BASE_SHEAR, "contact", "--base-shear"},
+    {TT_CHOICE_MATH, "contact", "--math"},
     {TT_CHOICE_STAGE, "contact", "--stage"},         {TT_CHOICE_STAGE, "simulate", "--stage"},
     {TT_CHOICE_QC_MODE, "simulate", "--mode"},       {TT_CHOICE_INTEGRATOR, "simulate", "--integrator"},
 };
@@ -36,8 +37,14 @@ static void command_line_accepts_exactly_the_names(void **state)
     (void)state;
     for (size_t k = 0; k < sizeof cli_choices / sizeof cli_choices[0]; ++k) {
         const tt_choice_info *c = tt_choice(cli_choices[k].id);
-        for (int i = 0; i < c->count; ++i)
-            assert_int_equal(run(cli_choices[k].command, cli_choices[k].option, c->names[i]), EXIT_OK);
+        for (int i = 0; i < c->count; ++i) {
+            const int runs_here = cli_choices[k].id != TT_CHOICE_MATH || tt_math_supported((tt_math)i);
+            const int code = run(cli_choices[k].command, cli_choices[k].option, c->names[i]);
+            if (runs_here)
+                assert_int_equal(code, EXIT_OK);
+            else
+                assert_int_not_equal(code, EXIT_OK);
+        }
         assert_int_equal(run(cli_choices[k].command, cli_choices[k].option, "not-a-name"), EXIT_USAGE);
     }
 }
@@ -60,6 +67,7 @@ static void scenario_reader_accepts_exactly_the_names(void **state)
         const char *section;
     } keys[] = {{TT_CHOICE_STAGE, "model"},        {TT_CHOICE_PRESSURE, "model"},  {TT_CHOICE_EXIT, "model"},
                 {TT_CHOICE_THETA_M, "model"},      {TT_CHOICE_BASE_SHEAR, "model"}, {TT_CHOICE_WHEEL_TORQUE, "model"},
+                {TT_CHOICE_MATH, "model"},
                 {TT_CHOICE_TORQUE_KIND, "torque"}, {TT_CHOICE_INTEGRATOR, "run"},  {TT_CHOICE_QC_MODE, "run"}};
     tt_error err;
     for (size_t k = 0; k < sizeof keys / sizeof keys[0]; ++k) {

@@ -36,6 +36,15 @@ extern "C" {
     X(TT_BASE_SHEAR_JANOSI, "janosi", "soil-on-soil with the Janosi factor")                 \
     X(TT_BASE_SHEAR_LITERAL, "literal", "the report's S 16: c + p tan(phi), no factor")
 
+/* The kernels of exp, log, expm1 and sincos over the quadrature nodes.
+ * Every path gives bit-identical results; they differ only in speed. */
+#define TT_MATH_LIST(X)                                                                      \
+    X(TT_MATH_AUTO, "auto", "the widest vectors this CPU runs (AVX-512, else AVX2, else SSE2)")  \
+    X(TT_MATH_SCALAR, "scalar", "one value at a time")                                       \
+    X(TT_MATH_BASELINE, "baseline", "the architecture's baseline vectors (SSE2 on x86-64)")  \
+    X(TT_MATH_AVX2, "avx2", "4 doubles per instruction (x86-64 with AVX2)")                  \
+    X(TT_MATH_AVX512, "avx512", "8 doubles per instruction (x86-64 with AVX-512F/DQ)")
+
 /* The report's stages, cumulative. */
 #define TT_STAGE_LIST(X)                                                                     \
     X(TT_STAGE_FRONT, "front", "Bekker, front only")                                         \
@@ -52,6 +61,8 @@ typedef enum tt_theta_m_reference { TT_THETA_M_LIST(TT_CHOICE_ENUM) } tt_theta_m
 #define TT_THETA_M_COUNT TT_CHOICE_COUNT_OF(TT_THETA_M_LIST)
 typedef enum tt_base_shear { TT_BASE_SHEAR_LIST(TT_CHOICE_ENUM) } tt_base_shear;
 #define TT_BASE_SHEAR_COUNT TT_CHOICE_COUNT_OF(TT_BASE_SHEAR_LIST)
+typedef enum tt_math { TT_MATH_LIST(TT_CHOICE_ENUM) } tt_math;
+#define TT_MATH_COUNT TT_CHOICE_COUNT_OF(TT_MATH_LIST)
 typedef enum tt_stage { TT_STAGE_LIST(TT_CHOICE_ENUM) } tt_stage;
 #define TT_STAGE_COUNT TT_CHOICE_COUNT_OF(TT_STAGE_LIST)
 
@@ -69,6 +80,7 @@ typedef struct tt_model {
     int nodes;               /* Gauss-Legendre nodes per contact segment [-] */
     double sinkage_limit;    /* largest hub sinkage, as a fraction of r [-] */
     double sinkage_tol;      /* load balance: relative tolerance on W [-] */
+    tt_math math;            /* kernels over the nodes; results do not depend on it */
 } tt_model;
 
 
@@ -89,6 +101,9 @@ TT_API const char *tt_base_shear_name(tt_base_shear s);
 TT_API const tt_param_info *tt_model_params(size_t *count);
 
 TT_API tt_status tt_model_validate(const tt_model *model, tt_error *err);
+
+/* 1 if this build and CPU run the math path (TT_MATH_AUTO always). */
+TT_API int tt_math_supported(tt_math math);
 
 /* Most quadrature nodes per segment the library supports. */
 #define TT_MAX_NODES 64

@@ -133,7 +133,7 @@ static int assign_param(const char *option, const char *text, const tt_param_inf
 enum {
     OPT_TERRAIN = 1, OPT_TERRAIN_FILE, OPT_SET, OPT_TYRE, OPT_MODEL, OPT_STAGE, OPT_PRESSURE, OPT_EXIT,
     OPT_LAMBDA, OPT_THETA_M, OPT_TREAD, OPT_BASE_SHEAR, OPT_PNEUMATIC, OPT_PASSES, OPT_NODES,
-    OPT_SINKAGE_LIMIT, OPT_OUTPUT, OPT_CSV, OPT_ALLOW_LARGE
+    OPT_SINKAGE_LIMIT, OPT_MATH, OPT_OUTPUT, OPT_CSV, OPT_ALLOW_LARGE
 };
 
 /* The options every model command shares. */
@@ -165,6 +165,8 @@ static const cli_option common_rows[] = {
     {"--nodes", "N", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, "nodes", "Gauss-Legendre nodes per contact segment", OPT_NODES},
     {"--sinkage-limit", "F", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, "sinkage_limit",
      "largest hub sinkage as a fraction of r", OPT_SINKAGE_LIMIT},
+    {"--math", NULL, CLI_CHOICE, 0, 0, TT_CHOICE_MATH, CLI_NO_TABLE, NULL,
+     "kernels over the nodes (speed only: every path gives the same results)", OPT_MATH},
     {"--model", "KEY=VALUE", CLI_ASSIGN, 0, 0, 0, CLI_MODEL_TABLE, NULL,
      "any numeric model setting; the defaults:", OPT_MODEL},
     {"output", NULL, CLI_HEADING, 0, 0, 0, CLI_NO_TABLE, NULL, "", 0},
@@ -195,6 +197,7 @@ static int take_common(void *ctx, const cli_option *o, const cli_value *v)
     case OPT_EXIT: r->exit = v->choice; break;
     case OPT_THETA_M: r->theta_m = v->choice; break;
     case OPT_BASE_SHEAR: r->base_shear = v->choice; break;
+    case OPT_MATH: r->math = v->choice; break;
     case OPT_TREAD: r->tread = v->choice; break;
     case OPT_PNEUMATIC: r->pneumatic = v->choice; break;
     case OPT_LAMBDA:
@@ -332,6 +335,8 @@ static int build_models(cli *c, const cli_raw *r, const cli_spec *spec, const cl
             m->theta_m = (tt_theta_m_reference)r->theta_m;
         if (r->base_shear >= 0)
             m->base_shear = (tt_base_shear)r->base_shear;
+        if (r->math >= 0)
+            m->math = (tt_math)r->math;
         if (r->tread >= 0)
             m->tread = r->tread;
         if (r->pneumatic >= 0)
@@ -358,7 +363,7 @@ static int build_models(cli *c, const cli_raw *r, const cli_spec *spec, const cl
 int cli_read(cli *c, cli_raw *r, int argc, char **argv, const cli_spec *spec, const char **positional)
 {
     memset(r, 0, sizeof *r);
-    r->pressure = r->exit = r->theta_m = r->tread = r->base_shear = r->pneumatic = -1;
+    r->pressure = r->exit = r->theta_m = r->tread = r->base_shear = r->pneumatic = r->math = -1;
     const size_t slots = (size_t)argc + 1;
     r->sets = calloc(slots, sizeof *r->sets);
     r->tyre = calloc(slots, sizeof *r->tyre);

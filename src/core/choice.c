@@ -24,6 +24,7 @@ NAMES(TT_QC_MODE_LIST, mode)
 NAMES(TT_TORQUE_KIND_LIST, kind)
 NAMES(TT_WHEEL_TORQUE_LIST, wheel_torque)
 NAMES(TT_INTEGRATOR_LIST, integrator)
+NAMES(TT_MATH_LIST, math)
 
 #define ROW(key, what, stem, count) {key, what, count, stem##_names, stem##_descriptions}
 static const tt_choice_info table[TT_CHOICE_COUNT] = {
@@ -37,6 +38,7 @@ static const tt_choice_info table[TT_CHOICE_COUNT] = {
     ROW("kind", "torque input", kind, TT_TORQUE_KIND_COUNT),
     ROW("wheel_torque", "resisting torque on the wheel", wheel_torque, TT_WHEEL_TORQUE_COUNT),
     ROW("integrator", "quarter-car integrator", integrator, TT_INTEGRATOR_COUNT),
+    ROW("math", "kernels of exp, log, expm1, sincos over the nodes", math, TT_MATH_COUNT),
 };
 
 const tt_choice_info *tt_choices(size_t *count)

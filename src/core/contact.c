@@ -7,6 +7,7 @@
 #include "error.h"
 #include "pneumatic.h"
 #include "stress.h"
+#include "vector_math.h"
 
 double tt_slip_speed_ratio(double slip)
 {
@@ -46,6 +47,7 @@ static tt_status shape_setup(const tt_terrain *soil, const tt_tyre *tyre, const 
     if (st != TT_OK)
         return st;
     s->model = model;
+    s->vm = tt_vm_for(model->math);
     s->n = tt_terrain_exponent(soil, slip);
     s->c = soil->c;
     s->tan_phi = tan(soil->phi);

@@ -6,6 +6,7 @@
  * strength).  Each piece gets a Gauss-Legendre rule; at the ends where the
  * pressure vanishes like (distance)^n the nodes are graded as u^beta,
  * which turns the endpoint singularity into a smooth integrand. */
+#include <float.h>
 #include <math.h>
 #include <string.h>
 
@@ -16,18 +17,23 @@
 
 #define MAX_CROSSINGS 4
 
-static void accumulate(const tt_shape *s, const tt_point *pt, double w, tt_resultants *acc)
+/* The weighted sums over the nodes, in node order. */
+static void accumulate(const tt_shape *s, const tt_nodes *q, const double *w, int n,
+                       tt_resultants *acc)
 {
-    const double wb = s->tread ? (1.0 - s->a) * w : w;
-    const double wl = s->tread ? s->a * w : 0.0;
-    const double Rb = pt->R, Rl = pt->R_lug;
-    const double cs = pt->cs, sn = pt->sn;
-    acc->W += wb * Rb * (pt->p * cs + pt->tau * sn) + wl * Rl * (pt->p_lug * cs + pt->tau_lug * sn);
-    acc->DP += wb * Rb * (pt->tau * cs - pt->p * sn) + wl * Rl * (pt->tau_lug * cs - pt->p_lug * sn);
-    acc->M += wb * Rb * Rb * pt->tau + wl * Rl * Rl * pt->tau_lug;
-    acc->thrust += wb * Rb * pt->tau * cs + wl * Rl * pt->tau_lug * cs;
-    acc->compaction += wb * Rb * pt->p * sn + wl * Rl * pt->p_lug * sn;
-    acc->area += w * Rb;
+    for (int i = 0; i < n; ++i) {
+        const double wb = s->tread ? (1.0 - s->a) * w[i] : w[i];
+        const double wl = s->tread ? s->a * w[i] : 0.0;
+        const double Rb = q->R[i], Rl = q->R_lug[i];
+        const double cs = q->cs[i], sn = q->sn[i];
+        const double p = q->p[i], tau = q->tau[i], pl = q->p_lug[i], tl = q->tau_lug[i];
+        acc->W += wb * Rb * (p * cs + tau * sn) + wl * Rl * (pl * cs + tl * sn);
+        acc->DP += wb * Rb * (tau * cs - p * sn) + wl * Rl * (tl * cs - pl * sn);
+        acc->M += wb * Rb * Rb * tau + wl * Rl * Rl * tl;
+        acc->thrust += wb * Rb * tau * cs + wl * Rl * tl * cs;
+        acc->compaction += wb * Rb * p * sn + wl * Rl * pl * sn;
+        acc->area += w[i] * Rb;
+    }
 }
 
 static void add_resultants(tt_resultants *acc, const tt_resultants *part)
@@ -74,16 +80,31 @@ static double segment_u(const tt_shape *s, const segment *g, double theta)
     return pow(g->kind == MAP_GRADED_LO ? t : 1.0 - t, 1.0 / s->grading);
 }
 
-/* Sign of the lug-shear branch indicator at u, for crossing detection.  At
- * a graded end both branches vanish, so the limit is read just inside. */
+/* The lug-shear branch indicator at u, for crossing detection. */
 static double cross_sample(const tt_shape *s, const segment *g, double u)
 {
-    if (g->kind != MAP_LINEAR && u == 0.0)
-        u = 1e-4;
     double dtheta;
     tt_point pt;
     tt_stress_at(s, segment_theta(s, g, u, &dtheta), &pt);
     return pt.cross;
+}
+
+/* The indicator at an end of a piece.  At a graded end both branches
+ * vanish, so the limit is read just inside; returns 0 when the lug depth
+ * there is below what the subtraction resolves (the rubber branch is then
+ * 0 by rounding, not by physics, and a bisection toward it would chase
+ * that jump). */
+static int end_sample(const tt_shape *s, const segment *g, double u, double *cross)
+{
+    if (g->kind == MAP_LINEAR || u != 0.0) {
+        *cross = cross_sample(s, g, u);
+        return 1;
+    }
+    double dtheta;
+    tt_point pt;
+    tt_stress_at(s, segment_theta(s, g, 1e-4, &dtheta), &pt);
+    *cross = pt.cross;
+    return pt.z_lug > 1024.0 * DBL_EPSILON * (s->r + s->t);
 }
 
 static int sign_change(double a, double b)
@@ -91,13 +112,16 @@ static int sign_change(double a, double b)
     return (a > 0.0 && b < 0.0) || (a < 0.0 && b > 0.0);
 }
 
-static void add_bracket(double (*crossings)[2], int *found, int max, double lo, double hi)
+/* u-interval holding one change of branch, with the indicator at its ends */
+typedef struct bracket {
+    double lo, hi, f_lo, f_hi;
+} bracket;
+
+static void add_bracket(bracket *crossings, int *found, int max, double lo, double hi,
+                        double f_lo, double f_hi)
 {
-    if (*found < max) {
-        crossings[*found][0] = lo;
-        crossings[*found][1] = hi;
-        ++*found;
-    }
+    if (*found < max)
+        crossings[(*found)++] = (bracket){lo, hi, f_lo, f_hi};
 }
 
 /* Gauss-Legendre over [u0, u1] of a segment.  Records up to max_crossings
@@ -106,37 +130,40 @@ static void add_bracket(double (*crossings)[2], int *found, int max, double lo, 
  * pair of crossings hiding between three samples, found where the parabola
  * through them dips across zero and the indicator does there too. */
 static int integrate_piece(const tt_shape *s, const segment *g, double u0, double u1,
-                           tt_resultants *acc, double (*crossings)[2], int max_crossings)
+                           tt_resultants *acc, bracket *crossings, int max_crossings)
 {
     const int nodes = s->model->nodes;
     const double *x = tt_gauss_rule_nodes(nodes);
     const double *w = tt_gauss_rule_weights(nodes);
     const double du = u1 - u0;
-    double su[TT_MAX_NODES + 2], sc[TT_MAX_NODES + 2];
+    double su[TT_MAX_NODES + 2], sc[TT_MAX_NODES + 2], weight[TT_MAX_NODES];
+    tt_nodes q;
     for (int i = 0; i < nodes; ++i) {
         const double u = u0 + du * x[i];
         double dtheta;
-        const double theta = segment_theta(s, g, u, &dtheta);
-        tt_point pt;
-        tt_stress_at(s, theta, &pt);
-        accumulate(s, &pt, w[i] * du * dtheta, acc);
+        q.theta[i] = segment_theta(s, g, u, &dtheta);
+        weight[i] = w[i] * du * dtheta;
         su[i + 1] = u;
-        sc[i + 1] = pt.cross;
     }
+    tt_stress_nodes(s, nodes, &q);
+    accumulate(s, &q, weight, nodes, acc);
+    for (int i = 0; i < nodes; ++i)
+        sc[i + 1] = q.cross[i];
     if (max_crossings <= 0)
         return 0;
+    /* samples first..last: the ends (unless unresolved) and the nodes */
     const int m = nodes + 2;
     su[0] = u0;
-    sc[0] = cross_sample(s, g, u0);
     su[m - 1] = u1;
-    sc[m - 1] = cross_sample(s, g, u1);
+    const int first = end_sample(s, g, u0, &sc[0]) ? 0 : 1;
+    const int last = end_sample(s, g, u1, &sc[m - 1]) ? m - 1 : m - 2;
     int found = 0;
-    for (int i = 0; i + 1 < m; ++i) {
+    for (int i = first; i < last; ++i) {
         if (sign_change(sc[i], sc[i + 1])) {
-            add_bracket(crossings, &found, max_crossings, su[i], su[i + 1]);
+            add_bracket(crossings, &found, max_crossings, su[i], su[i + 1], sc[i], sc[i + 1]);
             continue;
         }
-        if (i + 2 >= m || sign_change(sc[i + 1], sc[i + 2]))
+        if (i + 2 > last || sign_change(sc[i + 1], sc[i + 2]))
             continue;
         /* vertex of the parabola through samples i, i+1, i+2 */
         const double h1 = su[i + 1] - su[i], h2 = su[i + 2] - su[i + 1];
@@ -153,8 +180,8 @@ static int integrate_piece(const tt_shape *s, const segment *g, double u0, doubl
         const double cv = cross_sample(s, g, uv);
         if (sign_change(cv, sc[i + 1])) {
             const int k = uv < su[i + 1] ? i : i + 1;
-            add_bracket(crossings, &found, max_crossings, su[k], uv);
-            add_bracket(crossings, &found, max_crossings, uv, su[k + 1]);
+            add_bracket(crossings, &found, max_crossings, su[k], uv, sc[k], cv);
+            add_bracket(crossings, &found, max_crossings, uv, su[k + 1], cv, sc[k + 1]);
         }
     }
     return found;
@@ -186,7 +213,7 @@ static void integrate_range(const tt_shape *s, const segment *g, double u0, doub
                             tt_resultants *acc)
 {
     tt_resultants part = {0};
-    double brackets[MAX_CROSSINGS][2];
+    bracket brackets[MAX_CROSSINGS];
     const int found =
         integrate_piece(s, g, u0, u1, &part, brackets, s->tread ? MAX_CROSSINGS : 0);
     if (found == 0) {
@@ -198,10 +225,8 @@ static void integrate_range(const tt_shape *s, const segment *g, double u0, doub
     int n = 0;
     cuts[n++] = u0;
     for (int i = 0; i < found; ++i) {
-        const double lo = brackets[i][0], hi = brackets[i][1];
-        cuts[n++] = tt_root_brent(cross_at, &ctx, lo, hi, cross_at(lo, &ctx), cross_at(hi, &ctx),
-                                  1e-10, 0.0, 60)
-                        .x;
+        const bracket *b = &brackets[i];
+        cuts[n++] = tt_root_brent(cross_at, &ctx, b->lo, b->hi, b->f_lo, b->f_hi, 1e-10, 0.0, 60).x;
     }
     sort_small(cuts + 1, found);
     cuts[n++] = u1;

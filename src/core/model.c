@@ -1,9 +1,11 @@
 #include "terratyre/model.h"
 
 #include <stddef.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "error.h"
+#include "vector_math.h"
 
 #define FIELD(name) offsetof(tt_model, name)
 
@@ -47,6 +49,7 @@ tt_model tt_model_stage(tt_stage stage)
         .nodes = 20,
         .sinkage_limit = 0.5,
         .sinkage_tol = 1e-10,
+        .math = TT_MATH_AUTO,
     };
     switch (stage) {
     case TT_STAGE_FRONT:
@@ -110,6 +113,16 @@ const char *tt_base_shear_name(tt_base_shear s)
     return tt_choice_name(tt_choice(TT_CHOICE_BASE_SHEAR), (int)s);
 }
 
+static void available_paths(char *buf, size_t size)
+{
+    const tt_choice_info *c = tt_choice(TT_CHOICE_MATH);
+    size_t used = 0;
+    buf[0] = '\0';
+    for (int i = 0; i < c->count; ++i)
+        if (tt_vm_for((tt_math)i) && used < size)
+            used += (size_t)snprintf(buf + used, size - used, "%s%s", used ? ", " : "", c->names[i]);
+}
+
 tt_status tt_model_validate(const tt_model *m, tt_error *err)
 {
     if ((unsigned)m->pressure >= TT_PRESSURE_COUNT || (unsigned)m->exit >= TT_EXIT_COUNT ||
@@ -118,10 +131,22 @@ tt_status tt_model_validate(const tt_model *m, tt_error *err)
                           "reference or base shear setting");
         return TT_ERR_INVALID;
     }
+    if ((unsigned)m->math >= TT_MATH_COUNT || !tt_vm_for(m->math)) {
+        char paths[128];
+        available_paths(paths, sizeof paths);
+        tt_error_set(err, "math = %s is not available with this CPU and build (available: %s)",
+                     tt_choice_name(tt_choice(TT_CHOICE_MATH), (int)m->math), paths);
+        return TT_ERR_INVALID;
+    }
     if ((m->tread != 0 && m->tread != 1) || (m->pneumatic != 0 && m->pneumatic != 1)) {
         tt_error_set(err, "tread = %d and pneumatic = %d must each be 0 or 1", m->tread,
                      m->pneumatic);
         return TT_ERR_INVALID;
     }
     return tt_param_check_all(params, sizeof params / sizeof params[0], m, err);
+}
+
+int tt_math_supported(tt_math math)
+{
+    return (unsigned)math < TT_MATH_COUNT && tt_vm_for(math) != NULL;
 }

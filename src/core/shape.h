@@ -9,8 +9,11 @@
 #include "terratyre/contact.h"
 
 /* Everything a point evaluation reads: set up once per contact call. */
+struct tt_vm;
+
 typedef struct tt_shape {
     const tt_model *model;
+    const struct tt_vm *vm; /* the kernels over the nodes */
     double k;              /* pressure coefficient, p = k z^n */
     double n, c, tan_phi, K;
     double r, t, b, a, mu;

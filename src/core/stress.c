@@ -1,5 +1,8 @@
-/* The integrand at one point (MODEL.md sections 5-7). */
+/* The integrand over the nodes (MODEL.md sections 5-7), one array pass per
+ * step so that the transcendentals go through the vector kernels. */
 #include "stress.h"
+
+#include "vector_math.h"
 
 /* Unloading line through (zu, pu) and (zx, 0): the rim leaves the soil at
  * the exit angle.  For the rigid wheel with elastic return it is exactly
@@ -12,80 +15,141 @@ static double unloading(double z, double zu, double zx, double pu)
     return p > 0.0 ? p : 0.0;
 }
 
-static double janosi_factor(const tt_shape *s, double j)
+/* p = k z^n, 0 above the surface: k exp(n log z) through the kernels. */
+static void pressure_at_depths(const tt_shape *s, const double *z, double *p, int n)
 {
-    return s->locked ? 1.0 : -expm1(-fabs(j) / s->K);
+    double arg[TT_MAX_NODES];
+    int i = 0;
+    do /* n >= 1: a do-loop lets the compiler see arg written */
+        arg[i] = z[i] > 0.0 ? z[i] : 1.0;
+    while (++i < n);
+    s->vm->log(arg, p, n);
+    for (i = 0; i < n; ++i)
+        arg[i] = s->n * p[i];
+    s->vm->exp(arg, p, n);
+    for (i = 0; i < n; ++i)
+        p[i] = z[i] > 0.0 ? s->k * p[i] : 0.0;
+}
+
+/* Depths the pressure law sees.  Wong-Reece maps the rear region
+ * [-theta_r, theta_m] onto [theta_f, theta_m] (the equivalent angle) and
+ * takes the depth there; elsewhere it is the point's own depth. */
+static void law_depths(const tt_shape *s, int n, const tt_nodes *q, double *zb, double *zl)
+{
+    int rear = 0;
+    for (int i = 0; i < n; ++i) {
+        zb[i] = q->z[i];
+        zl[i] = q->z_lug[i];
+        rear |= s->model->pressure == TT_PRESSURE_WONG_REECE && q->theta[i] < s->theta_m;
+    }
+    if (!rear)
+        return;
+    double te[TT_MAX_NODES], se[TT_MAX_NODES], ce[TT_MAX_NODES];
+    const double span = s->theta_m + s->theta_r;
+    for (int i = 0; i < n; ++i)
+        te[i] = s->theta_f - (q->theta[i] + s->theta_r) / span * (s->theta_f - s->theta_m);
+    s->vm->sincos(te, se, ce, n);
+    for (int i = 0; i < n; ++i) {
+        if (!(q->theta[i] < s->theta_m))
+            continue;
+        const double Re = s->deformed ? tt_shape_ray_radius(s, se[i], ce[i]) : s->r;
+        zb[i] = tt_shape_depth_base(s, Re, ce[i]);
+        zl[i] = tt_shape_depth_lug(s, Re, ce[i]);
+    }
+}
+
+static void normal_stress(const tt_shape *s, int n, tt_nodes *q)
+{
+    double zb[TT_MAX_NODES], zl[TT_MAX_NODES];
+    law_depths(s, n, q, zb, zl);
+    pressure_at_depths(s, zb, q->p, n);
+    /* On the rigid wheel the lug depth is the base depth times (r+t)/r, so
+     * every distribution gives p_lug = p ((r+t)/r)^n: one power, not two. */
+    const int lug_separate = s->tread && s->deformed;
+    if (lug_separate)
+        pressure_at_depths(s, zl, q->p_lug, n);
+    else
+        for (int i = 0; i < n; ++i)
+            q->p_lug[i] = s->tread ? q->p[i] * s->lug_pressure_factor : 0.0;
+    if (s->model->pressure != TT_PRESSURE_BEKKER_RETURN)
+        return;
+    for (int i = 0; i < n; ++i) {
+        if (!(q->theta[i] < 0.0))
+            continue;
+        q->p[i] = unloading(q->z[i], s->ret_zu, s->ret_zx, s->ret_pu);
+        if (lug_separate)
+            q->p_lug[i] = unloading(q->z_lug[i], s->ret_zu_lug, s->ret_zx_lug, s->ret_pu_lug);
+        else if (s->tread)
+            q->p_lug[i] = q->p[i] * s->lug_pressure_factor;
+    }
+}
+
+/* Janosi factors 1 - exp(-|j| / K) of the shear displacement j = radius arc. */
+static void janosi_factors(const tt_shape *s, const double *arc, double radius, double *f, int n)
+{
+    if (s->locked) {
+        for (int i = 0; i < n; ++i)
+            f[i] = 1.0;
+        return;
+    }
+    double x[TT_MAX_NODES];
+    if (n < 1)
+        return;
+    for (int i = 0; i < n; ++i)
+        x[i] = -fabs(radius * arc[i]) / s->K;
+    s->vm->expm1(x, f, n);
+    for (int i = 0; i < n; ++i)
+        f[i] = -f[i];
+}
+
+static void shear_stress(const tt_shape *s, int n, tt_nodes *q)
+{
+    double arc[TT_MAX_NODES], sign[TT_MAX_NODES], f[TT_MAX_NODES];
+    if (n < 1)
+        return;
+    for (int i = 0; i < n; ++i) {
+        arc[i] = tt_slip_arc(s, q->theta[i], q->sn[i]);
+        sign[i] = (s->locked || arc[i] < 0.0) ? -1.0 : 1.0;
+    }
+    const int literal = s->tread && s->model->base_shear == TT_BASE_SHEAR_LITERAL;
+    if (!literal)
+        janosi_factors(s, arc, s->r, f, n);
+    for (int i = 0; i < n; ++i) {
+        const double strength = s->c + q->p[i] * s->tan_phi;
+        q->tau[i] = literal ? sign[i] * strength : sign[i] * strength * f[i];
+    }
+    if (!s->tread) {
+        for (int i = 0; i < n; ++i)
+            q->tau_lug[i] = q->cross[i] = 0.0;
+        return;
+    }
+    janosi_factors(s, arc, s->r + s->t, f, n);
+    for (int i = 0; i < n; ++i) {
+        const double rubber = s->mu * q->p_lug[i];
+        const double soil = (s->c + q->p_lug[i] * s->tan_phi) * f[i];
+        q->cross[i] = rubber - soil;
+        q->tau_lug[i] = sign[i] * (rubber < soil ? rubber : soil);
+    }
+}
+
+void tt_stress_nodes(const tt_shape *s, int n, tt_nodes *q)
+{
+    s->vm->sincos(q->theta, q->sn, q->cs, n);
+    for (int i = 0; i < n; ++i) {
+        q->R[i] = tt_shape_ray_radius(s, q->sn[i], q->cs[i]);
+        q->R_lug[i] = q->R[i] + s->t;
+        q->z[i] = tt_shape_depth_base(s, q->R[i], q->cs[i]);
+        q->z_lug[i] = tt_shape_depth_lug(s, q->R[i], q->cs[i]);
+    }
+    normal_stress(s, n, q);
+    shear_stress(s, n, q);
 }
 
 void tt_stress_at(const tt_shape *s, double theta, tt_point *pt)
 {
-    const double cs = cos(theta), sn = sin(theta);
-    pt->theta = theta;
-    pt->cs = cs;
-    pt->sn = sn;
-    pt->R = tt_shape_ray_radius(s, sn, cs);
-    pt->R_lug = pt->R + s->t;
-    pt->z = tt_shape_depth_base(s, pt->R, cs);
-    pt->z_lug = tt_shape_depth_lug(s, pt->R, cs);
-
-    /* On the rigid wheel the lug depth is the base depth times (r+t)/r, so
-     * every distribution gives p_lug = p ((r+t)/r)^n: one power, not two. */
-    const int lug_separate = s->tread && s->deformed;
-    pt->p_lug = 0.0;
-    switch (s->model->pressure) {
-    case TT_PRESSURE_BEKKER_FRONT:
-        pt->p = tt_shape_pressure_at_depth(s, pt->z);
-        if (lug_separate)
-            pt->p_lug = tt_shape_pressure_at_depth(s, pt->z_lug);
-        break;
-    case TT_PRESSURE_BEKKER_RETURN:
-        if (theta >= 0.0) {
-            pt->p = tt_shape_pressure_at_depth(s, pt->z);
-            if (lug_separate)
-                pt->p_lug = tt_shape_pressure_at_depth(s, pt->z_lug);
-        } else {
-            pt->p = unloading(pt->z, s->ret_zu, s->ret_zx, s->ret_pu);
-            if (lug_separate)
-                pt->p_lug = unloading(pt->z_lug, s->ret_zu_lug, s->ret_zx_lug, s->ret_pu_lug);
-        }
-        break;
-    case TT_PRESSURE_WONG_REECE:
-        if (theta >= s->theta_m) {
-            pt->p = tt_shape_pressure_at_depth(s, pt->z);
-            if (lug_separate)
-                pt->p_lug = tt_shape_pressure_at_depth(s, pt->z_lug);
-        } else {
-            /* equivalent angle: maps [-theta_r, theta_m] onto [theta_f, theta_m] */
-            const double span = s->theta_m + s->theta_r;
-            const double te =
-                s->theta_f - (theta + s->theta_r) / span * (s->theta_f - s->theta_m);
-            const double ce = cos(te);
-            const double Re = s->deformed ? tt_shape_ray_radius(s, sin(te), ce) : s->r;
-            pt->p = tt_shape_pressure_at_depth(s, tt_shape_depth_base(s, Re, ce));
-            if (lug_separate)
-                pt->p_lug = tt_shape_pressure_at_depth(s, tt_shape_depth_lug(s, Re, ce));
-        }
-        break;
-    }
-    if (s->tread && !s->deformed)
-        pt->p_lug = pt->p * s->lug_pressure_factor;
-
-    const double arc = tt_slip_arc(s, theta, sn);
-    const double sign = (s->locked || arc < 0.0) ? -1.0 : 1.0;
-    const double strength = s->c + pt->p * s->tan_phi;
-    if (s->tread && s->model->base_shear == TT_BASE_SHEAR_LITERAL)
-        pt->tau = sign * strength;
-    else
-        pt->tau = sign * strength * janosi_factor(s, s->r * arc);
-
-    if (s->tread) {
-        const double rubber = s->mu * pt->p_lug;
-        const double soil =
-            (s->c + pt->p_lug * s->tan_phi) * janosi_factor(s, (s->r + s->t) * arc);
-        pt->cross = rubber - soil;
-        pt->tau_lug = sign * (rubber < soil ? rubber : soil);
-    } else {
-        pt->tau_lug = pt->cross = 0.0;
-    }
+    tt_nodes q;
+    q.theta[0] = theta;
+    tt_stress_nodes(s, 1, &q);
+    *pt = (tt_point){q.theta[0], q.cs[0],    q.sn[0],    q.R[0],       q.z[0],    q.p[0],
+                     q.tau[0],   q.R_lug[0], q.z_lug[0], q.p_lug[0], q.tau_lug[0], q.cross[0]};
 }
-

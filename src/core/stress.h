@@ -1,16 +1,27 @@
-/* Internal: the integrand at one point of the contact: normal stress
+/* Internal: the integrand over the nodes of the contact: normal stress
  * from the pressure distribution (front, return, Wong-Reece), shear from
- * the Janosi factor, and the lug tips' stresses (MODEL.md sections 5-7). */
+ * the Janosi factor, and the lug tips' stresses (MODEL.md sections 5-7).
+ * Evaluated as arrays, a quadrature piece at a time, so the
+ * transcendentals run through the vector kernels. */
 #ifndef TT_CORE_STRESS_H
 #define TT_CORE_STRESS_H
 
 #include "shape.h"
 
+/* The stresses at up to TT_MAX_NODES angles; theta is the input. */
+typedef struct tt_nodes {
+    double theta[TT_MAX_NODES], cs[TT_MAX_NODES], sn[TT_MAX_NODES];
+    double R[TT_MAX_NODES], z[TT_MAX_NODES], p[TT_MAX_NODES], tau[TT_MAX_NODES];
+    double R_lug[TT_MAX_NODES], z_lug[TT_MAX_NODES], p_lug[TT_MAX_NODES], tau_lug[TT_MAX_NODES];
+    double cross[TT_MAX_NODES]; /* mu p_lug - soil strength of the lug shear */
+} tt_nodes;
+
+/* The same at one point. */
 typedef struct tt_point {
     double theta, cs, sn;
-    double R, z, p, tau;             /* base (or plain rim) */
+    double R, z, p, tau;
     double R_lug, z_lug, p_lug, tau_lug;
-    double cross;                    /* mu p_lug - soil strength of the lug shear */
+    double cross;
 } tt_point;
 
 /* Shear displacement per unit radius: (theta_f - theta) - kappa (sin theta_f - sin theta). */
@@ -19,7 +30,10 @@ static inline double tt_slip_arc(const tt_shape *s, double theta, double sn)
     return (s->theta_f - theta) - s->kappa * (s->sin_f - sn);
 }
 
-/* The stresses at angle theta [rad] on the shape's current profile. */
+/* The stresses at q->theta[0 .. n-1] [rad], 1 <= n <= TT_MAX_NODES. */
+void tt_stress_nodes(const tt_shape *s, int n, tt_nodes *q);
+
+/* The stresses at angle theta [rad] (the same arithmetic as the arrays). */
 void tt_stress_at(const tt_shape *s, double theta, tt_point *pt);
 
 #endif

@@ -195,12 +195,13 @@ static tt_status read_model(const tt_config *config, tt_config_table *t, tt_scen
         snprintf(sc->stage, sizeof sc->stage, "%s", tt_stage_name((tt_stage)stage));
     }
     int v[6] = {(int)sc->model.pressure, (int)sc->model.exit, (int)sc->model.theta_m,
-                (int)sc->model.base_shear, (int)sc->wheel_torque, 0};
+                (int)sc->model.base_shear, (int)sc->wheel_torque, (int)sc->model.math};
     if ((st = take_choice(config, t, TT_CHOICE_PRESSURE, &v[0], err)) != TT_OK ||
         (st = take_choice(config, t, TT_CHOICE_EXIT, &v[1], err)) != TT_OK ||
         (st = take_choice(config, t, TT_CHOICE_THETA_M, &v[2], err)) != TT_OK ||
         (st = take_choice(config, t, TT_CHOICE_BASE_SHEAR, &v[3], err)) != TT_OK ||
         (st = take_choice(config, t, TT_CHOICE_WHEEL_TORQUE, &v[4], err)) != TT_OK ||
+        (st = take_choice(config, t, TT_CHOICE_MATH, &v[5], err)) != TT_OK ||
         (st = take_bool(config, t, "tread", &sc->model.tread, err)) != TT_OK ||
         (st = take_bool(config, t, "pneumatic", &sc->model.pneumatic, err)) != TT_OK)
         return st;
@@ -209,6 +210,7 @@ static tt_status read_model(const tt_config *config, tt_config_table *t, tt_scen
     sc->model.theta_m = (tt_theta_m_reference)v[2];
     sc->model.base_shear = (tt_base_shear)v[3];
     sc->wheel_torque = (tt_wheel_torque)v[4];
+    sc->model.math = (tt_math)v[5];
     size_t count;
     const tt_param_info *p = tt_model_params(&count);
     return apply_params(config, t, p, count, &sc->model, err);

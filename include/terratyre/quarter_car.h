@@ -120,6 +120,15 @@ typedef struct tt_qc_counters {
     long pass_limit;            /* ... that used the model's pneumatic_max_passes */
 } tt_qc_counters;
 
+/* Work of the error-controlled integrators, for reports. */
+typedef struct tt_qc_work {
+    long explicit_steps;           /* accepted Dormand-Prince steps */
+    long implicit_steps;           /* accepted ROS34PW2 steps */
+    long rejected_steps;           /* steps of either, rejected */
+    long jacobians;                /* finite-difference Jacobians (a force evaluation per column) */
+    long to_implicit, to_explicit; /* regime switches of the adaptive integrator */
+} tt_qc_work;
+
 typedef struct tt_qc_state {
     double t;                 /* time [s] */
     double y[TT_QC_STATES];
@@ -132,6 +141,8 @@ typedef struct tt_qc_state {
     long unstable_run;        /* consecutive steps with h*lambda above the limit */
     double max_h_lambda;      /* largest step x stiffness estimate seen [-] */
     tt_qc_counters counters;
+    int stiff;                /* adaptive integrator's regime: 1 while the implicit method runs */
+    tt_qc_work work;
 } tt_qc_state;
 
 /* Forces and derived values at a state. */
@@ -174,16 +185,21 @@ TT_API double tt_qc_torque(const tt_quarter_car *qc, double t, const double *y);
  * left at the last good one. */
 TT_API tt_status tt_qc_step(const tt_quarter_car *qc, tt_qc_state *state, double dt, tt_error *err);
 
-/* Advances to t_end with the adaptive Dormand-Prince 5(4) method under
- * relative and absolute tolerances; *h is the step size to try and is
- * updated.  Statuses as tt_qc_step, and TT_NOT_CONVERGED (the state valid
- * at its own time, before t_end) when state->evaluation_limit is reached. */
+/* Advances to t_end with the adaptive integrator under relative and
+ * absolute tolerances: Dormand-Prince 5(4) while the run is not stiff,
+ * the linearly implicit ROS34PW2 (L-stable, finite-difference Jacobian)
+ * while it is, switching by the stiffness each one measures; *h is the
+ * step size to try and is updated.  Statuses as tt_qc_step, and
+ * TT_NOT_CONVERGED (the state valid at its own time, before t_end) when
+ * state->evaluation_limit is reached. */
 TT_API tt_status tt_qc_advance(const tt_quarter_car *qc, tt_qc_state *state, double t_end, double rtol,
                         double atol, double *h, tt_error *err);
 
 #define TT_INTEGRATOR_LIST(X)                                                                \
     X(TT_INTEGRATOR_RK4, "rk4", "classical Runge-Kutta 4 at a fixed step")                   \
-    X(TT_INTEGRATOR_ADAPTIVE, "adaptive", "Dormand-Prince 5(4) with error control")
+    X(TT_INTEGRATOR_ADAPTIVE, "adaptive", "error control; Dormand-Prince 5(4), ROS34PW2 when stiff") \
+    X(TT_INTEGRATOR_DP5, "dp5", "Dormand-Prince 5(4) only (explicit)")                         \
+    X(TT_INTEGRATOR_ROSENBROCK, "rosenbrock", "ROS34PW2 only (linearly implicit, L-stable)")
 
 typedef enum tt_integrator {
     TT_INTEGRATOR_LIST(TT_CHOICE_ENUM)
@@ -191,9 +207,9 @@ typedef enum tt_integrator {
 #define TT_INTEGRATOR_COUNT TT_CHOICE_COUNT_OF(TT_INTEGRATOR_LIST)
 
 /* How tt_qc_run integrates: RK4 with sub-steps no longer than step [s],
- * or (adaptive) Dormand-Prince 5(4) under rtol [-] and atol [state units]. */
+ * or an error-controlled method under rtol [-] and atol [state units]. */
 typedef struct tt_qc_integrator {
-    int adaptive; /* a tt_integrator */
+    int adaptive; /* a tt_integrator (the name is historic) */
     double step, rtol, atol;
 } tt_qc_integrator;
 

@@ -7,12 +7,6 @@
 
 #include "error.h"
 
-static tt_status eval(const tt_ode_problem *p, double t, const double *y, double *dy, tt_error *err)
-{
-    (*p->evaluations)++;
-    return p->rhs(p->ctx, t, y, dy, err);
-}
-
 tt_status tt_ode_rk4_step(const tt_ode_problem *p, double t, const double *y, double dt, double *next,
                           double *h_lambda, tt_error *err)
 {
@@ -25,7 +19,7 @@ tt_status tt_ode_rk4_step(const tt_ode_problem *p, double t, const double *y, do
                 tmp[i] = y[i] + c[stage] * dt * k[stage - 1][i];
             in = tmp;
         }
-        const tt_status st = eval(p, t + c[stage] * dt, in, k[stage], err);
+        const tt_status st = tt_ode_eval(p, t + c[stage] * dt, in, k[stage], err);
         if (st != TT_OK)
             return st;
     }
@@ -56,26 +50,55 @@ static const double dp_a[7][6] = {
 static const double dp_e[7] = {71.0 / 57600, 0.0, -71.0 / 16695, 71.0 / 1920, -17253.0 / 339200,
                                22.0 / 525, -1.0 / 40};
 
-/* The scaled error norm of a step whose stages are k (INFINITY when a stage failed). */
+/* The scaled error norm of a step whose stages are k. */
 static double step_error(const tt_ode_problem *p, double k[7][TT_ODE_MAX_STATES], const double *y,
                          const double *next, double step, double rtol, double atol)
 {
-    double sum = 0.0;
+    double e[TT_ODE_MAX_STATES];
     for (int i = 0; i < p->n; ++i) {
-        double e = 0.0;
+        double acc = 0.0;
         for (int j = 0; j < 7; ++j)
-            e += dp_e[j] * k[j][i];
-        const double scale = atol + rtol * fmax(fabs(y[i]), fabs(next[i]));
-        sum += (step * e / scale) * (step * e / scale);
+            acc += dp_e[j] * k[j][i];
+        e[i] = step * acc;
     }
-    return sqrt(sum / p->n);
+    return tt_ode_error_norm(p->n, e, y, next, rtol, atol);
+}
+
+/* Hairer's stiffness test: stages 6 and 7 are both at c = 1, so
+ * |k7 - k6| / |y7 - y6| estimates the dominant eigenvalue; beyond 3.25 the
+ * step is at the method's stability boundary. */
+static double step_lambda(const tt_ode_problem *p, double k[7][TT_ODE_MAX_STATES], const double *y6,
+                          const double *y7, double step)
+{
+    double num = 0.0, den = 0.0;
+    for (int i = 0; i < p->n; ++i) {
+        num += (k[6][i] - k[5][i]) * (k[6][i] - k[5][i]);
+        den += (y7[i] - y6[i]) * (y7[i] - y6[i]);
+    }
+    return den > 0.0 ? step * sqrt(num / den) : 0.0;
+}
+
+#define DP5_STABILITY 3.25
+#define REGIME_STEPS 15
+#define PROBE_STEPS 100
+
+/* Is the accepted step at the stability boundary by the Jacobian? */
+static int probe_says_stiff(const tt_ode_problem *p, double t, const double *y, const double *f,
+                            double step)
+{
+    double radius;
+    return tt_ode_jacobian_radius(p, t, y, f, &radius, NULL) == TT_OK &&
+           step * radius > 1.0;
 }
 
 tt_status tt_ode_dp5_advance(const tt_ode_problem *p, double *t, double *y, double t_end, double rtol,
-                             double atol, double *h, tt_error *err)
+                             double atol, double *h, int watch, int *switched, tt_error *err)
 {
-    double k[7][TT_ODE_MAX_STATES], tmp[TT_ODE_MAX_STATES];
-    tt_status st = eval(p, *t, y, k[0], err);
+    double k[7][TT_ODE_MAX_STATES], tmp[TT_ODE_MAX_STATES], y6[TT_ODE_MAX_STATES];
+    int stiff_steps = 0, calm_steps = 0;
+    long accepted = 0;
+    *switched = 0;
+    tt_status st = tt_ode_eval(p, *t, y, k[0], err);
     if (st != TT_OK)
         return st;
     while (*t < t_end) {
@@ -95,10 +118,14 @@ tt_status tt_ode_dp5_advance(const tt_ode_problem *p, double *t, double *y, doub
                     acc += dp_a[s][j] * k[j][i];
                 tmp[i] = y[i] + step * acc;
             }
-            stage_st = eval(p, *t + dp_c[s] * step, tmp, k[s], NULL);
+            if (s == 5)
+                memcpy(y6, tmp, sizeof tmp);
+            stage_st = tt_ode_eval(p, *t + dp_c[s] * step, tmp, k[s], NULL);
         }
         const double error = stage_st == TT_OK ? step_error(p, k, y, tmp, step, rtol, atol) : INFINITY;
         if (!(error <= 1.0)) { /* reject: a stage left the domain or the error is too large */
+            if (p->stats)
+                p->stats->rejected++;
             *h = step * (isfinite(error) ? fmax(0.2, 0.9 * pow(error, -0.2)) : 0.25);
             if (*h < 1e-12 * fmax(1.0, fabs(*t))) {
                 if (stage_st == TT_OK || stage_st == TT_IMMOBILISED) {
@@ -111,6 +138,7 @@ tt_status tt_ode_dp5_advance(const tt_ode_problem *p, double *t, double *y, doub
             }
             continue;
         }
+        const double h_lambda = step_lambda(p, k, y6, tmp, step);
         /* accept; the 7th stage is the derivative at the new point (FSAL) */
         memcpy(y, tmp, (size_t)p->n * sizeof y[0]);
         memcpy(k[0], k[6], sizeof k[0]);
@@ -118,9 +146,23 @@ tt_status tt_ode_dp5_advance(const tt_ode_problem *p, double *t, double *y, doub
         const double grow = error > 0.0 ? fmin(5.0, 0.9 * pow(error, -0.2)) : 5.0;
         if (!last)
             *h = step * grow;
+        if (p->stats)
+            p->stats->explicit_steps++;
         st = p->accept(p->ctx, *t, y, err);
         if (st != TT_OK)
             return st;
+        if (h_lambda > DP5_STABILITY) {
+            calm_steps = 0;
+            ++stiff_steps;
+        } else if (++calm_steps >= 6) {
+            stiff_steps = 0;
+        }
+        if (watch && *t < t_end &&
+            (stiff_steps >= REGIME_STEPS ||
+             (++accepted % PROBE_STEPS == 0 && probe_says_stiff(p, *t, y, k[0], step)))) {
+            *switched = 1;
+            return TT_OK;
+        }
     }
     return TT_OK;
 }

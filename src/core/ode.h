@@ -1,4 +1,7 @@
-/* Internal: explicit integrators over a right-hand-side callback. */
+/* Internal: integrators over a right-hand-side callback: the classical
+ * RK4 step, the explicit Dormand-Prince 5(4) and the linearly implicit
+ * ROS34PW2 with error control, and the adaptive driver that switches
+ * between the last two when the problem turns stiff and back. */
 #ifndef TT_CORE_ODE_H
 #define TT_CORE_ODE_H
 
@@ -12,6 +15,12 @@ typedef tt_status (*tt_ode_rhs)(void *ctx, double t, const double *y, double *dy
 /* After an accepted adaptive step: commit side state, judge the new state. */
 typedef tt_status (*tt_ode_accept)(void *ctx, double t, const double *y, tt_error *err);
 
+/* Work done, for the caller's report. */
+typedef struct tt_ode_stats {
+    long explicit_steps, implicit_steps, rejected, jacobians;
+    long to_implicit, to_explicit; /* switches of the adaptive driver */
+} tt_ode_stats;
+
 typedef struct tt_ode_problem {
     int n;                 /* states, at most TT_ODE_MAX_STATES */
     tt_ode_rhs rhs;
@@ -20,6 +29,9 @@ typedef struct tt_ode_problem {
     long *evaluations;     /* counted for every rhs call */
     long evaluation_limit; /* adaptive: stop with TT_NOT_CONVERGED at this many (0: none) */
     int stiff_lo, stiff_hi; /* the components the stiffness estimate reads */
+    unsigned jacobian_columns; /* bit j: the rhs depends on y[j] (finite differences there) */
+    int time_dependent;        /* 1: the rhs depends on t directly (f_t by differences) */
+    tt_ode_stats *stats;       /* may be NULL */
 } tt_ode_problem;
 
 /* One classical Runge-Kutta 4 step of dt from (t, y) into next; *h_lambda
@@ -28,10 +40,50 @@ typedef struct tt_ode_problem {
 tt_status tt_ode_rk4_step(const tt_ode_problem *p, double t, const double *y, double dt, double *next,
                           double *h_lambda, tt_error *err);
 
-/* Dormand-Prince 5(4) with error control from (*t, y) to t_end; *h is the
- * step to try and is updated.  A step that collapses below 1e-12 t ends
- * with TT_IMMOBILISED (its stages left the domain) or TT_ERR_NONFINITE. */
+/* Error-controlled methods from (*t, y) to t_end under rtol, atol; *h is
+ * the step to try and is updated.  A step that collapses below 1e-12 t
+ * ends with TT_IMMOBILISED (its stages left the domain) or
+ * TT_ERR_NONFINITE.  With watch set, a method also returns TT_OK early,
+ * *switched = 1, when the problem leaves its regime: Dormand-Prince when
+ * its stages show h lambda beyond its stability boundary for 15 accepted
+ * steps (Hairer's test), or every 100 accepted steps when its step times
+ * the Jacobian's spectral radius is at that boundary (Hairer's test misses
+ * a stiff component whose error is held small at tight tolerances);
+ * ROS34PW2 when its steps would be stable for Dormand-Prince for 15
+ * accepted steps. */
 tt_status tt_ode_dp5_advance(const tt_ode_problem *p, double *t, double *y, double t_end, double rtol,
-                             double atol, double *h, tt_error *err);
+                             double atol, double *h, int watch, int *switched, tt_error *err);
+tt_status tt_ode_ros_advance(const tt_ode_problem *p, double *t, double *y, double t_end, double rtol,
+                             double atol, double *h, int watch, int *switched, tt_error *err);
+
+/* A finite-difference Jacobian: one rhs call per column the problem
+ * marks, and one for df/dt when it is time-dependent. */
+typedef struct tt_ode_jacobian {
+    double J[TT_ODE_MAX_STATES][TT_ODE_MAX_STATES];
+    double ft[TT_ODE_MAX_STATES]; /* df/dt */
+    int age;                      /* accepted steps since it was made; -1: none */
+    double radius;                /* spectral radius (power iteration) */
+} tt_ode_jacobian;
+
+/* The Jacobian at (t, y), where the rhs is f0. */
+tt_status tt_ode_jacobian_at(const tt_ode_problem *p, double t, const double *y, const double *f0,
+                             tt_ode_jacobian *jac, tt_error *err);
+
+/* The spectral radius of the finite-difference Jacobian at (t, y), where
+ * the rhs is f0 (power iteration). */
+tt_status tt_ode_jacobian_radius(const tt_ode_problem *p, double t, const double *y, const double *f0,
+                                 double *radius, tt_error *err);
+
+/* The adaptive default: Dormand-Prince while the problem is not stiff,
+ * ROS34PW2 while it is; *stiff carries the regime between calls. */
+tt_status tt_ode_auto_advance(const tt_ode_problem *p, double *t, double *y, double t_end, double rtol,
+                              double atol, double *h, int *stiff, tt_error *err);
+
+/* The scaled RMS norm of an error vector against y and next. */
+double tt_ode_error_norm(int n, const double *e, const double *y, const double *next, double rtol,
+                         double atol);
+
+/* One counted rhs call. */
+tt_status tt_ode_eval(const tt_ode_problem *p, double t, const double *y, double *dy, tt_error *err);
 
 #endif

@@ -211,10 +211,18 @@ static tt_status system_accept(void *ctx, double t, const double *y, tt_error *e
     return check_immobilised(sys->qc, sys->state, err);
 }
 
-static tt_ode_problem problem_of(qc_system *sys)
+/* The states the forces depend on (the distance and the energies feed
+ * nothing back on homogeneous ground). */
+#define BIT(i) (1u << (i))
+static const unsigned force_states = BIT(TT_QC_V) | BIT(TT_QC_OMEGA) | BIT(TT_QC_XW) | BIT(TT_QC_VW) |
+                                     BIT(TT_QC_XQ) | BIT(TT_QC_VQ) | BIT(TT_QC_SLIP_INTEGRAL);
+
+static tt_ode_problem problem_of(qc_system *sys, tt_ode_stats *stats)
 {
+    const tt_torque_kind kind = sys->qc->torque.kind;
     const tt_ode_problem p = {TT_QC_STATES, system_rhs, system_accept, sys, &sys->state->evaluations,
-                              sys->state->evaluation_limit, TT_QC_V, TT_QC_VQ};
+                              sys->state->evaluation_limit, TT_QC_V, TT_QC_VQ, force_states,
+                              kind == TT_TORQUE_RAMP || kind == TT_TORQUE_SERIES, stats};
     return p;
 }
 
@@ -238,7 +246,7 @@ tt_status tt_qc_step(const tt_quarter_car *qc, tt_qc_state *state, double dt, tt
         return TT_ERR_INVALID;
     }
     qc_system sys = {.qc = qc, .state = state, .r_star = state->r_star};
-    const tt_ode_problem p = problem_of(&sys);
+    const tt_ode_problem p = problem_of(&sys, NULL);
     const double t = state->t;
     double y[TT_QC_STATES], h_lambda;
     tt_status st = tt_ode_rk4_step(&p, t, state->y, dt, y, &h_lambda, err);
@@ -272,8 +280,8 @@ tt_status tt_qc_step(const tt_quarter_car *qc, tt_qc_state *state, double dt, tt
     return st;
 }
 
-tt_status tt_qc_advance(const tt_quarter_car *qc, tt_qc_state *state, double t_end, double rtol,
-                        double atol, double *h, tt_error *err)
+static tt_status advance_with(const tt_quarter_car *qc, tt_qc_state *state, tt_integrator method,
+                              double t_end, double rtol, double atol, double *h, tt_error *err)
 {
     if (!(rtol > 0.0) || !(atol > 0.0) || !(*h > 0.0) || !isfinite(t_end)) {
         tt_error_set(err, "adaptive integration needs rtol = %g > 0, atol = %g > 0, step %g s > 0",
@@ -281,8 +289,30 @@ tt_status tt_qc_advance(const tt_quarter_car *qc, tt_qc_state *state, double t_e
         return TT_ERR_INVALID;
     }
     qc_system sys = {.qc = qc, .state = state, .r_star = state->r_star};
-    const tt_ode_problem p = problem_of(&sys);
-    return tt_ode_dp5_advance(&p, &state->t, state->y, t_end, rtol, atol, h, err);
+    tt_ode_stats stats = {0, 0, 0, 0, 0, 0};
+    const tt_ode_problem p = problem_of(&sys, &stats);
+    int switched;
+    tt_status st;
+    if (method == TT_INTEGRATOR_DP5)
+        st = tt_ode_dp5_advance(&p, &state->t, state->y, t_end, rtol, atol, h, 0, &switched, err);
+    else if (method == TT_INTEGRATOR_ROSENBROCK)
+        st = tt_ode_ros_advance(&p, &state->t, state->y, t_end, rtol, atol, h, 0, &switched, err);
+    else
+        st = tt_ode_auto_advance(&p, &state->t, state->y, t_end, rtol, atol, h, &state->stiff, err);
+    tt_qc_work *w = &state->work;
+    w->explicit_steps += stats.explicit_steps;
+    w->implicit_steps += stats.implicit_steps;
+    w->rejected_steps += stats.rejected;
+    w->jacobians += stats.jacobians;
+    w->to_implicit += stats.to_implicit;
+    w->to_explicit += stats.to_explicit;
+    return st;
+}
+
+tt_status tt_qc_advance(const tt_quarter_car *qc, tt_qc_state *state, double t_end, double rtol,
+                        double atol, double *h, tt_error *err)
+{
+    return advance_with(qc, state, TT_INTEGRATOR_ADAPTIVE, t_end, rtol, atol, h, err);
 }
 
 tt_status tt_qc_run(const tt_quarter_car *qc, tt_qc_state *state, double t_end,
@@ -292,8 +322,14 @@ tt_status tt_qc_run(const tt_quarter_car *qc, tt_qc_state *state, double t_end,
         tt_error_set(err, "the run's end t = %g s is before its state's time %g s", t_end, state->t);
         return TT_ERR_INVALID;
     }
-    if (integrator->adaptive)
-        return tt_qc_advance(qc, state, t_end, integrator->rtol, integrator->atol, h, err);
+    if ((unsigned)integrator->adaptive >= TT_INTEGRATOR_COUNT) {
+        tt_error_set(err, "integrator = %d is not one of the %d integrators", integrator->adaptive,
+                     TT_INTEGRATOR_COUNT);
+        return TT_ERR_INVALID;
+    }
+    if (integrator->adaptive != TT_INTEGRATOR_RK4)
+        return advance_with(qc, state, (tt_integrator)integrator->adaptive, t_end, integrator->rtol,
+                            integrator->atol, h, err);
     if (!(integrator->step > 0.0)) {
         tt_error_set(err, "step = %g s must be a positive time", integrator->step);
         return TT_ERR_INVALID;

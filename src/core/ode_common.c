@@ -1,0 +1,99 @@
+/* What the integrators share: counted right-hand-side calls, the scaled
+ * error norm, and the finite-difference Jacobian with its spectral radius
+ * (for the implicit method and for the stiffness probe). */
+#include <math.h>
+#include <string.h>
+
+#include "ode.h"
+
+#define N_MAX TT_ODE_MAX_STATES
+
+tt_status tt_ode_eval(const tt_ode_problem *p, double t, const double *y, double *dy, tt_error *err)
+{
+    (*p->evaluations)++;
+    return p->rhs(p->ctx, t, y, dy, err);
+}
+
+double tt_ode_error_norm(int n, const double *e, const double *y, const double *next, double rtol,
+                         double atol)
+{
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) {
+        const double scaled = e[i] / (atol + rtol * fmax(fabs(y[i]), fabs(next[i])));
+        sum += scaled * scaled;
+    }
+    return sqrt(sum / n);
+}
+
+/* |lambda_max| of J by power iteration (a complex pair makes single ratios
+ * oscillate; the growth over many products does not). */
+static double spectral_radius(int n, double J[N_MAX][N_MAX])
+{
+    double v[N_MAX], w[N_MAX], log_growth = 0.0;
+    for (int i = 0; i < n; ++i)
+        v[i] = 1.0 + 0.1 * i;
+    const int rounds = 24;
+    for (int r = 0; r < rounds; ++r) {
+        double norm = 0.0;
+        for (int i = 0; i < n; ++i) {
+            w[i] = 0.0;
+            for (int j = 0; j < n; ++j)
+                w[i] += J[i][j] * v[j];
+            norm += w[i] * w[i];
+        }
+        norm = sqrt(norm);
+        if (!(norm > 0.0))
+            return 0.0;
+        if (r >= rounds / 2)
+            log_growth += log(norm);
+        for (int i = 0; i < n; ++i)
+            v[i] = w[i] / norm;
+    }
+    return exp(log_growth / (rounds - rounds / 2));
+}
+
+/* Forward differences on the columns the rhs depends on, about (t, y)
+ * where the rhs is f0. */
+tt_status tt_ode_jacobian_at(const tt_ode_problem *p, double t, const double *y, const double *f0,
+                               tt_ode_jacobian *jac, tt_error *err)
+{
+    memset(jac->J, 0, sizeof jac->J);
+    memset(jac->ft, 0, sizeof jac->ft);
+    double yp[N_MAX], fp[N_MAX];
+    memcpy(yp, y, (size_t)p->n * sizeof y[0]);
+    for (int j = 0; j < p->n; ++j) {
+        if (!(p->jacobian_columns >> j & 1u))
+            continue;
+        /* well above the rhs's own noise (the pneumatic tolerance) */
+        const double d = 1e-7 * fmax(fabs(y[j]), 1.0);
+        yp[j] = y[j] + d;
+        const tt_status st = tt_ode_eval(p, t, yp, fp, err);
+        yp[j] = y[j];
+        if (st != TT_OK)
+            return st;
+        for (int i = 0; i < p->n; ++i)
+            jac->J[i][j] = (fp[i] - f0[i]) / d;
+    }
+    if (p->time_dependent) {
+        const double d = 1e-7 * fmax(fabs(t), 1.0);
+        const tt_status st = tt_ode_eval(p, t + d, y, fp, err);
+        if (st != TT_OK)
+            return st;
+        for (int i = 0; i < p->n; ++i)
+            jac->ft[i] = (fp[i] - f0[i]) / d;
+    }
+    jac->age = 0;
+    jac->radius = spectral_radius(p->n, jac->J);
+    if (p->stats)
+        p->stats->jacobians++;
+    return TT_OK;
+}
+
+tt_status tt_ode_jacobian_radius(const tt_ode_problem *p, double t, const double *y, const double *f0,
+                                 double *radius, tt_error *err)
+{
+    tt_ode_jacobian jac;
+    const tt_status st = tt_ode_jacobian_at(p, t, y, f0, &jac, err);
+    *radius = jac.radius;
+    return st;
+}

@@ -25,7 +25,7 @@ fi
 echo "ok: the licence is in documentation/LICENSE.txt and modelDescription.xml"
 extra=()
 if [[ "$fmu" == *quarter_car* ]]; then
-    "$tt" simulate --output-interval 0.01 -o "$work/reference.csv" 2>/dev/null
+    "$tt" simulate --integrator rk4 --output-interval 0.01 -o "$work/reference.csv" 2>/dev/null
     extra+=("$work/reference.csv")
 fi
 if [ "$mode" = valgrind ]; then

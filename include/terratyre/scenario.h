@@ -43,7 +43,7 @@ typedef struct tt_scenario {
     double omega0;             /* [rad/s] */
     double end_time;           /* [s] */
     double output_interval;    /* [s] */
-    int adaptive;              /* 0: RK4 with step; 1: Dormand-Prince with rtol, atol */
+    int adaptive;              /* a tt_integrator: RK4 with step; the others with rtol, atol */
     double step;               /* [s] */
     double rtol, atol;         /* [-], [state units] */
 } tt_scenario;

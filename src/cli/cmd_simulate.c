@@ -14,7 +14,7 @@ static const char synopsis[] =
     "\n"
     "Runs the quarter car of a scenario file, or the built-in default (the report's set-up:\n"
     "LETE sand, Figure 17 vehicle, v0 = 1 m/s, omega0 = 2.5 rad/s, constant 1000 N m, 10 s,\n"
-    "RK4 with 1 ms steps), and writes its time history as CSV.  A summary goes to stderr.\n"
+    "the adaptive integrator at rtol 1e-8), and writes its time history as CSV.  A summary goes to stderr.\n"
     "The run ends at the end time, or earlier when the wheel is immobilised (hub sinkage\n"
     "past the limit) or the state stops being finite; the CSV's last line says which.  An\n"
     "RK4 run whose steps pass the stability limit before a verdict reports that the state\n"
@@ -31,7 +31,7 @@ static const cli_option own_rows[] = {
     {"--torque", "T", CLI_NUMBER, -1e7, 1e7, 0, CLI_NO_TABLE, NULL, "constant applied torque [N m]", OPT_TORQUE},
     {"--ramp", "T0:RATE", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL, "torque T0 + RATE t [N m, N m/s] (capped at the limit)", OPT_RAMP},
     {"--end", "T", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL, "end time [s]", OPT_END},
-    {"--dt", "DT", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL, "fixed step [s] (rk4)", OPT_DT},
+    {"--dt", "DT", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL, "fixed step [s]: RK4 at this step unless --integrator says otherwise", OPT_DT},
     {"--output-interval", "S", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL, "time between CSV rows [s]", OPT_INTERVAL},
     {"--rtol", "R", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL, "adaptive: relative tolerance", OPT_RTOL},
     {"--atol", "A", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL, "adaptive: absolute tolerance", OPT_ATOL},
@@ -120,6 +120,8 @@ static int apply_run_options(tt_scenario *sc, const run_options *ro)
     }
     if (ro->integrator >= 0)
         sc->adaptive = ro->integrator;
+    else if (ro->values[OPT_DT]) /* a fixed step asks for the fixed-step method */
+        sc->adaptive = TT_INTEGRATOR_RK4;
     if (ro->mode >= 0)
         sc->mode = (tt_qc_mode)ro->mode;
     return 0;
@@ -238,6 +240,12 @@ static void print_summary(const tt_quarter_car *qc, const tt_qc_state *fin, cons
             status, fin->t, fin->y[TT_QC_V], fin->y[TT_QC_OMEGA], slip,
             slip > 0.99 ? " (wheel spinning, car stalled)" : "", fin->y[TT_QC_XW], fin->y[TT_QC_XQ],
             fin->evaluations, wall, wall > 0 ? fin->t / wall : INFINITY);
+    const tt_qc_work *w = &fin->work;
+    if (w->explicit_steps + w->implicit_steps > 0)
+        fprintf(stderr, "terratyre simulate: %ld Dormand-Prince and %ld ROS34PW2 steps (%ld rejected), "
+                        "%ld Jacobians, %ld switches to the implicit method and %ld back\n",
+                w->explicit_steps, w->implicit_steps, w->rejected_steps, w->jacobians, w->to_implicit,
+                w->to_explicit);
     if (fin->counters.contact_not_converged > 0 || fin->counters.pass_limit > 0)
         fprintf(stderr, "terratyre simulate: warning: %ld contact evaluations did not converge (%ld at "
                         "the pneumatic pass limit); raise --model pneumatic_max_passes\n",

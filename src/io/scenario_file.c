@@ -67,7 +67,7 @@ tt_status tt_scenario_default(tt_scenario *sc, tt_error *err)
     sc->omega0 = 2.5;
     sc->end_time = 10.0;
     sc->output_interval = 0.01;
-    sc->adaptive = 0;
+    sc->adaptive = TT_INTEGRATOR_ADAPTIVE;
     sc->step = 1e-3;
     sc->rtol = 1e-8;
     sc->atol = 1e-10;

@@ -161,7 +161,7 @@ static int load(api *f, const char *so)
 /* ---- the host's callbacks ---- */
 
 typedef struct host_log {
-    int messages, errors;
+    int messages, errors, warnings;
     char last[1024];
 } host_log;
 
@@ -176,8 +176,9 @@ static void logger(fmi2ComponentEnvironment env, fmi2String instance, fmi2Status
     log->messages++;
     if (status >= fmi2Error)
         log->errors++;
+    if (status == fmi2Warning && strcmp(category, "logStatusWarning") == 0)
+        log->warnings++;
     (void)instance;
-    (void)category;
 }
 
 static fmi2Component instantiate(const api *f, const description *d, const char *name, host_log *log)
@@ -588,9 +589,24 @@ static void quarter_car_checks(const api *f, const description *d, const char *r
     f->GetBooleanStatus(w, fmi2Terminated, &terminated);
     CHECK(st == fmi2Discard && terminated && strstr(lw.last, "immobilised"), "immobilised: status %d, %s", st,
           lw.last);
+    /* a stiff stall (wheel-spin stiffness ~1e5 1/s) at 1 ms sub-steps: RK4 is
+     * beyond its stability limit, and the host hears it */
+    host_log ls = {0};
+    fmi2Component s = instantiate(f, d, "stiff", &ls);
+    set_string(f, s, d, "terrain", "Upland sandy loam");
+    initialise(f, s, &ls);
+    int warned = 0;
+    for (k = 0; k < 400 && !warned; ++k) {
+        set_real(f, s, d, "torque", 500.0);
+        st = f->DoStep(s, k * h, h, fmi2True);
+        warned = st == fmi2Warning;
+    }
+    CHECK(warned && ls.warnings > 0 && strstr(ls.last, "beyond the stability limit"),
+          "a stiff stall at 1 ms warns: status %d, %d warnings, %s", st, ls.warnings, ls.last);
     f->FreeInstance(a);
     f->FreeInstance(b);
     f->FreeInstance(w);
+    f->FreeInstance(s);
 }
 
 int main(int argc, char **argv)

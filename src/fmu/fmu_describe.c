@@ -160,6 +160,8 @@ int main(int argc, char **argv)
     fprintf(f, "  <LogCategories>\n"
                "    <Category name=\"logStatusError\" description=\"errors: bad parameters, failed steps\"/>\n"
                "    <Category name=\"logEvents\" description=\"instantiation, immobilisation\"/>\n"
+               "    <Category name=\"logStatusWarning\" description=\"results not to be trusted: RK4 "
+               "sub-steps beyond their stability limit\"/>\n"
                "  </LogCategories>\n");
     fprintf(f, "  <DefaultExperiment startTime=\"0\" stopTime=\"%g\" stepSize=\"%g\"/>\n", model->stop_time,
             model->step_size);

@@ -123,7 +123,15 @@ static fmi2Status step(fmu_instance *inst, double t, double h)
     const tt_qc_integrator rk4 = {0, inst->real[STEP], 0.0, 0.0};
     double unused = 0.0;
     tt_error err;
+    const long unstable_before = inst->qstate.unstable_steps;
     const tt_status st = tt_qc_run(&inst->qc, &inst->qstate, t + h, &rk4, &unused, &err);
+    const int unstable = inst->qstate.unstable_steps > unstable_before;
+    if (unstable)
+        fmu_log(inst, fmi2Warning, "logStatusWarning",
+                "%ld RK4 sub-steps up to t = %g s were beyond the stability limit (step x stiffness "
+                "up to %.3g, stable below %.3g): the state is not to be trusted; set a smaller step",
+                inst->qstate.unstable_steps - unstable_before, inst->qstate.t,
+                inst->qstate.max_h_lambda, TT_QC_RK4_STABILITY);
     if (st == TT_IMMOBILISED) {
         inst->terminated = 1;
         fmu_log(inst, fmi2Discard, "logEvents", "%s", err.message);
@@ -134,7 +142,8 @@ static fmi2Status step(fmu_instance *inst, double t, double h)
         fmu_log(inst, fmi2Error, "logStatusError", "%s", err.message);
         return fmi2Error;
     }
-    return outputs(inst);
+    const fmi2Status out = outputs(inst);
+    return out == fmi2OK && unstable ? fmi2Warning : out;
 }
 
 const fmu_model fmu_this_model = {

@@ -37,6 +37,22 @@ check "sweep" 0 "^\"Dry sand\",front,.*,ok," -- "$tt" sweep --terrain "dry sand"
 check "distribution" 0 "theta_deg" -- "$tt" distribution --sinkage 0.06 --slip 0,0.3,0.6
 check "override" 0 "K=0.02\(override\)" -- "$tt" contact --sinkage 0.05 --set K=0.02 --csv
 
+# the thread count never changes a sweep: byte-identical at 1, 2, 4 and 7 threads
+for n in 1 2 4 7; do
+    "$tt" sweep --terrain all --stage tread,full --load 3000,5493.6 --slip 0:0.9:0.05 --threads "$n" \
+        -o "$tmp/threads_$n.csv" 2>/dev/null
+done
+for n in 2 4 7; do
+    if [ -s "$tmp/threads_1.csv" ] && cmp -s "$tmp/threads_1.csv" "$tmp/threads_$n.csv"; then
+        pass=$((pass + 1))
+    else
+        fail=$((fail + 1))
+        echo "FAIL: sweep at $n threads differs from 1 thread"
+    fi
+done
+check "threads 0" 2 "--threads.*outside|--threads.*must" -- "$tt" sweep --threads 0
+check "threads fraction" 2 "whole number of threads" -- "$tt" sweep --threads 2.5
+
 # a sweep to a file is complete: 91 data rows for one terrain, no partial file left
 "$tt" sweep --terrain "LETE sand" -o "$tmp/sweep.csv" 2>/dev/null
 rows=$(grep -vc '^#' "$tmp/sweep.csv")

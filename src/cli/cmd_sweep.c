@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "parallel.h"
 #include "plot.h"
 
 #define MAX_SLIPS 2001
@@ -22,13 +23,16 @@ static const char synopsis[] =
     "the forces at the limit and the largest load carried.\n"
     "\n";
 
-enum { OPT_LOAD = 1, OPT_SINKAGE, OPT_SLIP, OPT_PLOT };
+enum { OPT_LOAD = 1, OPT_SINKAGE, OPT_SLIP, OPT_THREADS, OPT_PLOT };
 static const cli_option own_rows[] = {
     {"--load", "W,...", CLI_NUMBERS, 1e-6, 1e9, 0, CLI_NO_TABLE, NULL, "vertical loads [N]", OPT_LOAD},
     {"--sinkage", "Z,...", CLI_NUMBERS, 1e-12, 100.0, 0, CLI_NO_TABLE, NULL, "hub sinkages [m] instead of loads",
      OPT_SINKAGE},
     {"--slip", "FROM:TO:STEP", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL,
      "slip range (default 0:0.9:0.01, 91 slips), or a list I,I,...", OPT_SLIP},
+    {"--threads", "N", CLI_NUMBER, 1, 1024, 0, CLI_NO_TABLE, NULL,
+     "threads for the independent chains (default: every core); the output is the same\n"
+     "for any N", OPT_THREADS},
     {"--plot", "FIG", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL,
      "also draw the sweep to FIG (.png, .svg or .pdf) with gnuplot: W (or z0) and DP\n"
      "against slip; the data goes to -o FILE or FIG.csv, the script to FIG.gp", OPT_PLOT},
@@ -39,6 +43,7 @@ typedef struct options {
     int value_count, by_sinkage;
     double slips[MAX_SLIPS];
     int slip_count;
+    int threads; /* 0: every core */
     const char *plot;
 } options;
 
@@ -92,15 +97,33 @@ static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
     }
     if (opt->id == OPT_SLIP)
         return parse_slips(o, v->text);
+    if (opt->id == OPT_THREADS) {
+        if (v->number != floor(v->number)) {
+            cli_error("--threads %s must be a whole number of threads", v->text);
+            return -1;
+        }
+        o->threads = (int)v->number;
+        return 0;
+    }
     o->plot = v->text;
     return 0;
 }
 
+typedef struct sweep_job {
+    const cli *c;
+    const options *o;
+} sweep_job;
+
 /* One chain of rows: a terrain, stage and load (or sinkage) over every
- * slip, each load balance warm-started from the last.  -1 on an error. */
-static int sweep_chain(const cli *c, const options *o, int t, int m, int v, FILE *f, long *done,
-                       long total)
+ * slip, each load balance warm-started from the last.  Chains are
+ * independent, so they run in parallel.  -1 with a message on an error. */
+static int sweep_chain(void *ctx, int job, FILE *f, char *msg, size_t size)
 {
+    const sweep_job *sj = ctx;
+    const cli *c = sj->c;
+    const options *o = sj->o;
+    const int v = job % o->value_count, m = job / o->value_count % c->model_count;
+    const int t = job / o->value_count / c->model_count;
     double guess = 0.0;
     for (int k = 0; k < o->slip_count; ++k) {
         const double slip = o->slips[k];
@@ -126,12 +149,11 @@ static int sweep_chain(const cli *c, const options *o, int t, int m, int v, FILE
             guess = st == TT_OK ? sink.z0 : 0.0; /* warm start along the sweep */
         }
         if (st < 0) {
-            cli_error("%s at slip %g: %s", c->terrains[t].name, slip, err.message);
+            snprintf(msg, size, "%s at slip %g: %s", c->terrains[t].name, slip, err.message);
             return -1;
         }
         row.status = cli_status_word(st);
         cli_write_row(f, &row, c->tyre.radius);
-        cli_progress("sweep", ++*done, total);
     }
     return 0;
 }
@@ -193,13 +215,10 @@ int cmd_sweep(int argc, char **argv, int dry_run)
     cli_write_header(out.f, c, o->by_sinkage ? "slip sweep at given hub sinkage"
                                              : "slip sweep at given load (load-balanced sinkage)");
     cli_write_columns(out.f);
-    const long total = (long)c->terrain_count * c->model_count * o->value_count * o->slip_count;
-    long done = 0;
-    int ok = 1;
-    for (int t = 0; t < c->terrain_count && ok; ++t)
-        for (int m = 0; m < c->model_count && ok; ++m)
-            for (int v = 0; v < o->value_count && ok; ++v)
-                ok = sweep_chain(c, o, t, m, v, out.f, &done, total) == 0;
+    const sweep_job job = {c, o};
+    const int chains = c->terrain_count * c->model_count * o->value_count;
+    const int ok = cli_run_ordered(o->threads > 0 ? o->threads : cli_cores(), chains, sweep_chain,
+                                   (void *)&job, out.f, "sweep", o->slip_count) == 0;
     if (cli_output_close(&out, ok) != 0 || !ok)
         rc = ok ? EXIT_USAGE : EXIT_MODEL;
     if (rc == EXIT_OK && o->plot) {

@@ -240,6 +240,9 @@ static void print_summary(const tt_quarter_car *qc, const tt_qc_state *fin, cons
             status, fin->t, fin->y[TT_QC_V], fin->y[TT_QC_OMEGA], slip,
             slip > 0.99 ? " (wheel spinning, car stalled)" : "", fin->y[TT_QC_XW], fin->y[TT_QC_XQ],
             fin->evaluations, wall, wall > 0 ? fin->t / wall : INFINITY);
+    if (fin->steps > 0)
+        fprintf(stderr, "terratyre simulate: %ld RK4 steps, step x stiffness up to %.3g (stable below %.3g)\n",
+                fin->steps, fin->max_h_lambda, TT_QC_RK4_STABILITY);
     const tt_qc_work *w = &fin->work;
     if (w->explicit_steps + w->implicit_steps > 0)
         fprintf(stderr, "terratyre simulate: %ld Dormand-Prince and %ld ROS34PW2 steps (%ld rejected), "

@@ -91,6 +91,42 @@ static int probe_says_stiff(const tt_ode_problem *p, double t, const double *y, 
            step * radius > 1.0;
 }
 
+/* The stages of a step of length step from (t, y), where k[0] = f(t, y):
+ * k[1..6], the new point next (the 7th stage's argument) and the 6th
+ * stage's argument y6.  Returns the first failing stage's status. */
+static tt_status dp5_stages(const tt_ode_problem *p, double t, const double *y, double step,
+                            double k[7][TT_ODE_MAX_STATES], double *next, double *y6)
+{
+    tt_status st = TT_OK;
+    for (int s = 1; s < 7 && st == TT_OK; ++s) {
+        for (int i = 0; i < p->n; ++i) {
+            double acc = 0.0;
+            for (int j = 0; j < s; ++j)
+                acc += dp_a[s][j] * k[j][i];
+            next[i] = y[i] + step * acc;
+        }
+        if (s == 5)
+            memcpy(y6, next, (size_t)p->n * sizeof y6[0]);
+        st = tt_ode_eval(p, t + dp_c[s] * step, next, k[s], NULL);
+    }
+    return st;
+}
+
+/* A Dormand-Prince step for the event search (scratch stages). */
+typedef struct dp5_method {
+    const tt_ode_problem *p;
+    double t;
+    const double *y, *f0;
+} dp5_method;
+
+static int dp5_trial(void *method, double s, double *next)
+{
+    const dp5_method *m = method;
+    double k[7][TT_ODE_MAX_STATES], y6[TT_ODE_MAX_STATES];
+    memcpy(k[0], m->f0, (size_t)m->p->n * sizeof k[0][0]);
+    return dp5_stages(m->p, m->t, m->y, s, k, next, y6) == TT_OK;
+}
+
 tt_status tt_ode_dp5_advance(const tt_ode_problem *p, double *t, double *y, double t_end, double rtol,
                              double atol, double *h, int watch, int *switched, tt_error *err)
 {
@@ -109,19 +145,8 @@ tt_status tt_ode_dp5_advance(const tt_ode_problem *p, double *t, double *y, doub
         }
         const double remaining = t_end - *t;
         const int last = *h >= remaining;
-        const double step = last ? remaining : *h;
-        tt_status stage_st = TT_OK;
-        for (int s = 1; s < 7 && stage_st == TT_OK; ++s) {
-            for (int i = 0; i < p->n; ++i) {
-                double acc = 0.0;
-                for (int j = 0; j < s; ++j)
-                    acc += dp_a[s][j] * k[j][i];
-                tmp[i] = y[i] + step * acc;
-            }
-            if (s == 5)
-                memcpy(y6, tmp, sizeof tmp);
-            stage_st = tt_ode_eval(p, *t + dp_c[s] * step, tmp, k[s], NULL);
-        }
+        double step = last ? remaining : *h;
+        const tt_status stage_st = dp5_stages(p, *t, y, step, k, tmp, y6);
         const double error = stage_st == TT_OK ? step_error(p, k, y, tmp, step, rtol, atol) : INFINITY;
         if (!(error <= 1.0)) { /* reject: a stage left the domain or the error is too large */
             if (p->stats)
@@ -139,10 +164,13 @@ tt_status tt_ode_dp5_advance(const tt_ode_problem *p, double *t, double *y, doub
             continue;
         }
         const double h_lambda = step_lambda(p, k, y6, tmp, step);
-        /* accept; the 7th stage is the derivative at the new point (FSAL) */
+        dp5_method trial = {p, *t, y, k[0]};
+        const int event = tt_ode_locate_event(p, y, &step, tmp, dp5_trial, &trial);
+        /* accept; the 7th stage is the derivative at the new point (FSAL;
+         * after an event the run ends there, so it is not needed) */
         memcpy(y, tmp, (size_t)p->n * sizeof y[0]);
         memcpy(k[0], k[6], sizeof k[0]);
-        *t = last ? t_end : *t + step;
+        *t = last && !event ? t_end : *t + step;
         const double grow = error > 0.0 ? fmin(5.0, 0.9 * pow(error, -0.2)) : 5.0;
         if (!last)
             *h = step * grow;

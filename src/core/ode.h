@@ -32,7 +32,21 @@ typedef struct tt_ode_problem {
     unsigned jacobian_columns; /* bit j: the rhs depends on y[j] (finite differences there) */
     int time_dependent;        /* 1: the rhs depends on t directly (f_t by differences) */
     tt_ode_stats *stats;       /* may be NULL */
+    /* Terminal event g(y): an error-controlled step that takes g from <= 0
+     * to > 0 is shortened to end just past the crossing (NULL: none). */
+    double (*event)(void *ctx, const double *y);
 } tt_ode_problem;
+
+/* One step of length s of a method from the point it holds, into next;
+ * 0 when a stage failed. */
+typedef int (*tt_ode_step_fn)(void *method, double s, double *next);
+
+/* For an accepted step of *step from y to next: when it crosses the
+ * problem's event, *step and next become the first point found past the
+ * crossing, within 1e-6 s of it (regula falsi, Illinois, on the step
+ * length).  Returns 1 when it crossed. */
+int tt_ode_locate_event(const tt_ode_problem *p, const double *y, double *step, double *next,
+                        tt_ode_step_fn fn, void *method);
 
 /* One classical Runge-Kutta 4 step of dt from (t, y) into next; *h_lambda
  * = dt x the stiffness estimate |k3 - k2| / |y3 - y2| over the components

@@ -97,3 +97,41 @@ tt_status tt_ode_jacobian_radius(const tt_ode_problem *p, double t, const double
     *radius = jac.radius;
     return st;
 }
+
+#define EVENT_TIME_TOL 1e-6 /* [s] */
+
+int tt_ode_locate_event(const tt_ode_problem *p, const double *y, double *step, double *next,
+                        tt_ode_step_fn fn, void *method)
+{
+    if (!p->event)
+        return 0;
+    double g_lo = p->event(p->ctx, y), g_hi = p->event(p->ctx, next);
+    if (!(g_lo <= 0.0 && g_hi > 0.0))
+        return 0;
+    double s_lo = 0.0, s_hi = *step, trial[N_MAX];
+    int side = 0;
+    for (int it = 0; it < 60 && s_hi - s_lo > EVENT_TIME_TOL; ++it) {
+        double s = s_hi - g_hi * (s_hi - s_lo) / (g_hi - g_lo);
+        if (!(s > s_lo && s < s_hi))
+            s = 0.5 * (s_lo + s_hi);
+        if (!fn(method, s, trial))
+            break;
+        const double g = p->event(p->ctx, trial);
+        if (g > 0.0) {
+            s_hi = s;
+            g_hi = g;
+            memcpy(next, trial, (size_t)p->n * sizeof next[0]);
+            if (side == 1) /* Illinois: halve the stale end's weight */
+                g_lo *= 0.5;
+            side = 1;
+        } else {
+            s_lo = s;
+            g_lo = g;
+            if (side == -1)
+                g_hi *= 0.5;
+            side = -1;
+        }
+    }
+    *step = s_hi;
+    return 1;
+}

@@ -217,12 +217,21 @@ static tt_status system_accept(void *ctx, double t, const double *y, tt_error *e
 static const unsigned force_states = BIT(TT_QC_V) | BIT(TT_QC_OMEGA) | BIT(TT_QC_XW) | BIT(TT_QC_VW) |
                                      BIT(TT_QC_XQ) | BIT(TT_QC_VQ) | BIT(TT_QC_SLIP_INTEGRAL);
 
+/* Immobilisation: the hub sinkage reaching the limit. */
+static double sinkage_event(void *ctx, const double *y)
+{
+    const qc_system *sys = ctx;
+    const tt_quarter_car *qc = sys->qc;
+    return qc->mode == TT_QC_HORIZONTAL ? -1.0
+                                        : y[TT_QC_XW] - qc->model->sinkage_limit * qc->tyre->radius;
+}
+
 static tt_ode_problem problem_of(qc_system *sys, tt_ode_stats *stats)
 {
     const tt_torque_kind kind = sys->qc->torque.kind;
     const tt_ode_problem p = {TT_QC_STATES, system_rhs, system_accept, sys, &sys->state->evaluations,
                               sys->state->evaluation_limit, TT_QC_V, TT_QC_VQ, force_states,
-                              kind == TT_TORQUE_RAMP || kind == TT_TORQUE_SERIES, stats};
+                              kind == TT_TORQUE_RAMP || kind == TT_TORQUE_SERIES, stats, sinkage_event};
     return p;
 }
 

@@ -129,6 +129,20 @@ static double ros_step(const tt_ode_problem *p, double t, const double *y, const
     return tt_ode_error_norm(n, e, y, next, rtol, atol);
 }
 
+/* A ROS34PW2 step for the event search. */
+typedef struct ros_method {
+    const tt_ode_problem *p;
+    double t, rtol, atol;
+    const double *y, *f0;
+    const tt_ode_jacobian *jac;
+} ros_method;
+
+static int ros_trial(void *method, double s, double *next)
+{
+    const ros_method *m = method;
+    return isfinite(ros_step(m->p, m->t, m->y, m->f0, m->jac, s, m->rtol, m->atol, next));
+}
+
 #define EXPLICIT_STABILITY 1.0 /* h rho below which Dormand-Prince is not held back (its probe: above) */
 
 tt_status tt_ode_ros_advance(const tt_ode_problem *p, double *t, double *y, double t_end, double rtol,
@@ -155,7 +169,7 @@ tt_status tt_ode_ros_advance(const tt_ode_problem *p, double *t, double *y, doub
         }
         const double remaining = t_end - *t;
         const int last = *h >= remaining;
-        const double step = last ? remaining : *h;
+        double step = last ? remaining : *h;
         const double error = ros_step(p, *t, y, f0, &jac, step, rtol, atol, next);
         if (!(error <= 1.0)) {
             if (p->stats)
@@ -170,8 +184,10 @@ tt_status tt_ode_ros_advance(const tt_ode_problem *p, double *t, double *y, doub
             }
             continue;
         }
+        ros_method trial = {p, *t, rtol, atol, y, f0, &jac};
+        const int event = tt_ode_locate_event(p, y, &step, next, ros_trial, &trial);
         memcpy(y, next, (size_t)p->n * sizeof y[0]);
-        *t = last ? t_end : *t + step;
+        *t = last && !event ? t_end : *t + step;
         if (!last)
             *h = step * (error > 0.0 ? fmin(5.0, 0.9 * pow(error, -1.0 / 3.0)) : 5.0);
         jac.age++;

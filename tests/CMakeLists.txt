@@ -14,6 +14,15 @@ target_include_directories(test_vector_math PRIVATE ${CMOCKA_INCLUDE_DIR} ${PROJ
 target_link_libraries(test_vector_math PRIVATE terratyre_static ${CMOCKA_LIBRARY} m)
 add_test(NAME test_vector_math COMMAND test_vector_math)
 
+# the integrators against closed forms (internal header)
+add_executable(test_ode test_ode.c)
+target_include_directories(test_ode PRIVATE ${CMOCKA_INCLUDE_DIR} ${PROJECT_SOURCE_DIR}/src/core)
+target_link_libraries(test_ode PRIVATE terratyre_static ${CMOCKA_LIBRARY} m)
+add_test(NAME test_ode COMMAND test_ode)
+
+# stiff runs: the default integrator against the implicit method at rtol 1e-10 on every terrain
+add_test(NAME stiff_runs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/stiff_runs.py $<TARGET_FILE:terratyre_cli>)
+
 # every choice name accepted by the CLI, the readers and the help (the CLI objects in dry-run mode)
 add_executable(test_choices test_choices.c $<TARGET_OBJECTS:tt_cli_objects>)
 target_include_directories(test_choices PRIVATE ${CMOCKA_INCLUDE_DIR})

@@ -1,5 +1,6 @@
 /* Benchmarks: median time per call over many calls, one thread.  Prints
  * figures; asserts nothing (speed is measured here, not in the tests). */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -63,6 +64,109 @@ static double median_time(const job *j, int calls)
     return t[BATCHES / 2];
 }
 
+/* One quarter-car run from the report's initial state to t_end [s]: the
+ * median wall time of reps runs, the end state and the work. */
+typedef struct qc_run {
+    double wall, v, omega, hub;
+    long evaluations;
+    tt_status status;
+} qc_run;
+
+static qc_run time_qc(const tt_quarter_car *qc, const tt_qc_integrator *integ, double t_end, int reps)
+{
+    qc_run r = {0};
+    double t[5];
+    for (int rep = 0; rep < reps; ++rep) {
+        tt_qc_state s;
+        tt_qc_init(&s, 1.0, 2.5);
+        double h = 1e-3;
+        const double t0 = now();
+        r.status = tt_qc_run(qc, &s, t_end, integ, &h, NULL);
+        t[rep] = now() - t0;
+        r.v = s.y[TT_QC_V];
+        r.omega = s.y[TT_QC_OMEGA];
+        r.hub = s.y[TT_QC_XW];
+        r.evaluations = s.evaluations;
+    }
+    qsort(t, (size_t)reps, sizeof t[0], cmp);
+    r.wall = t[reps / 2];
+    sink_cache += r.v;
+    return r;
+}
+
+static double end_state_error(const qc_run *a, const qc_run *ref)
+{
+    const double e[] = {fabs(a->v - ref->v) / fabs(ref->v), fabs(a->omega - ref->omega) / fabs(ref->omega),
+                        fabs(a->hub - ref->hub) / fabs(ref->hub)};
+    return fmax(e[0], fmax(e[1], e[2]));
+}
+
+static void car_on(tt_quarter_car *qc, const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
+                   double torque)
+{
+    memset(qc, 0, sizeof *qc);
+    qc->soil = soil;
+    qc->tyre = tyre;
+    qc->model = model;
+    qc->vehicle = tt_vehicle_default();
+    qc->torque.kind = TT_TORQUE_CONSTANT;
+    qc->torque.value = torque;
+}
+
+/* The default scenario (LETE sand, 1000 N m, 10 s) with each integrator
+ * against a tight reference, then the stiffest stall of tests/stiff_runs.py
+ * (Upland sandy loam, 500 N m, 4 s): evaluations per simulated second. */
+static void quarter_car_runs(const tt_terrain_library *lib, int lete)
+{
+    const tt_tyre tyre = tt_tyre_default();
+    const tt_model full = tt_model_default(), rigid = tt_model_stage(TT_STAGE_TREAD);
+    tt_quarter_car qc;
+    car_on(&qc, &lib->entries[lete].soil, &tyre, &full, 1000.0);
+    const tt_qc_integrator tight = {TT_INTEGRATOR_ADAPTIVE, 1e-3, 1e-11, 1e-13};
+    const qc_run ref = time_qc(&qc, &tight, 10.0, 1);
+    const struct {
+        const char *label;
+        const tt_model *model;
+        tt_qc_integrator integ;
+        double target_x;
+    } runs[] = {
+        {"quarter car 10 s, default (adaptive rtol 1e-8), pneumatic", &full, {TT_INTEGRATOR_ADAPTIVE, 1e-3, 1e-8, 1e-10}, 100},
+        {"quarter car 10 s, adaptive rtol 1e-7, pneumatic", &full, {TT_INTEGRATOR_ADAPTIVE, 1e-3, 1e-7, 1e-9}, 100},
+        {"quarter car 10 s, RK4 1 ms, pneumatic", &full, {TT_INTEGRATOR_RK4, 1e-3, 0, 0}, 40},
+        {"quarter car 10 s, RK4 1 ms, rigid", &rigid, {TT_INTEGRATOR_RK4, 1e-3, 0, 0}, 0},
+    };
+    for (size_t i = 0; i < sizeof runs / sizeof runs[0]; ++i) {
+        qc.model = runs[i].model;
+        const qc_run r = time_qc(&qc, &runs[i].integ, 10.0, 5);
+        printf("  %-62s %9.3f s   (%.0fx real time", runs[i].label, r.wall, 10.0 / r.wall);
+        if (runs[i].target_x > 0)
+            printf(", target >= %.0fx", runs[i].target_x);
+        printf("; %ld evaluations", r.evaluations);
+        if (runs[i].model == &full)
+            printf("; end state %.1e from adaptive rtol 1e-11", end_state_error(&r, &ref));
+        printf(")\n");
+    }
+    const tt_terrain *upland = &tt_terrain_library_find(lib, "Upland sandy loam")->soil;
+    car_on(&qc, upland, &tyre, &full, 500.0);
+    const tt_qc_integrator tight_implicit = {TT_INTEGRATOR_ROSENBROCK, 1e-3, 1e-11, 1e-13};
+    const qc_run stiff_ref = time_qc(&qc, &tight_implicit, 4.0, 1);
+    const struct {
+        const char *label;
+        tt_qc_integrator integ;
+    } stiff[] = {
+        {"stiff stall 4 s, RK4 1 ms (beyond its stability limit)", {TT_INTEGRATOR_RK4, 1e-3, 0, 0}},
+        {"stiff stall 4 s, RK4 20 us (stable)", {TT_INTEGRATOR_RK4, 2e-5, 0, 0}},
+        {"stiff stall 4 s, Dormand-Prince rtol 1e-8", {TT_INTEGRATOR_DP5, 1e-3, 1e-8, 1e-10}},
+        {"stiff stall 4 s, ROS34PW2 rtol 1e-8", {TT_INTEGRATOR_ROSENBROCK, 1e-3, 1e-8, 1e-10}},
+        {"stiff stall 4 s, default (adaptive rtol 1e-8)", {TT_INTEGRATOR_ADAPTIVE, 1e-3, 1e-8, 1e-10}},
+    };
+    for (size_t i = 0; i < sizeof stiff / sizeof stiff[0]; ++i) {
+        const qc_run r = time_qc(&qc, &stiff[i].integ, 4.0, 1);
+        printf("  %-62s %9.3f s   (%.0f evaluations per simulated s; end state %.1e from ROS34PW2 rtol 1e-11)\n",
+               stiff[i].label, r.wall, r.evaluations / 4.0, end_state_error(&r, &stiff_ref));
+    }
+}
+
 int main(void)
 {
     tt_terrain_library lib;
@@ -115,56 +219,7 @@ int main(void)
             printf("  %-62s %9.2f us  (%.2fx scalar)\n", label, us, scalar_us / us);
         }
     }
-    /* quarter car: the default scenario, 10 s simulated */
-    const struct {
-        const char *label;
-        tt_stage stage;
-        int adaptive;
-        double target_s;
-    } runs[] = {
-        {"quarter car 10 s, RK4 1 ms, pneumatic full", TT_STAGE_PNEUMATIC, 0, 0.1},
-        {"quarter car 10 s, RK4 1 ms, rigid full", TT_STAGE_TREAD, 0, 0.02},
-        {"quarter car 10 s, adaptive rtol 1e-7, pneumatic full", TT_STAGE_PNEUMATIC, 1, 0},
-    };
-    const tt_terrain *soil = &lib.entries[lete].soil;
-    const tt_tyre tyre = tt_tyre_default();
-    for (size_t i = 0; i < sizeof runs / sizeof runs[0]; ++i) {
-        const tt_model model = tt_model_stage(runs[i].stage);
-        tt_quarter_car qc;
-        memset(&qc, 0, sizeof qc);
-        qc.soil = soil;
-        qc.tyre = &tyre;
-        qc.model = &model;
-        qc.vehicle = tt_vehicle_default();
-        qc.torque.kind = TT_TORQUE_CONSTANT;
-        qc.torque.value = 1000.0;
-        double t[5];
-        long evals = 0;
-        for (int rep = 0; rep < 5; ++rep) {
-            tt_qc_state s;
-            tt_qc_init(&s, 1.0, 2.5);
-            const double t0 = now();
-            if (runs[i].adaptive) {
-                double h = 1e-3;
-                tt_qc_advance(&qc, &s, 10.0, 1e-7, 1e-9, &h, NULL);
-            } else {
-                for (long k = 1; k <= 10000; ++k) {
-                    tt_qc_step(&qc, &s, 1e-3, NULL);
-                    s.t = k * 1e-3;
-                }
-            }
-            t[rep] = now() - t0;
-            evals = s.evaluations;
-            sink_cache += s.y[TT_QC_V];
-        }
-        qsort(t, 5, sizeof t[0], cmp);
-        if (runs[i].target_s > 0)
-            printf("  %-62s %9.3f s   (%.0fx real time, %ld force evaluations; target <= %g s)\n",
-                   runs[i].label, t[2], 10.0 / t[2], evals, runs[i].target_s);
-        else
-            printf("  %-62s %9.3f s   (%.0fx real time, %ld force evaluations)\n", runs[i].label, t[2],
-                   10.0 / t[2], evals);
-    }
+    quarter_car_runs(&lib, lete);
     tt_terrain_library_free(&lib);
     return sink_cache == 0.12345 ? 2 : 0; /* keeps the work observable */
 }

@@ -4,7 +4,7 @@ default scenario otherwise, 4 s).
 
 The references are independent methods: ROS34PW2 at rtol 1e-10 (an
 implicit method), and with --rk4 also RK4 at a step far below its stability
-limit (step x stiffness <= 0.3, found from a first RK4 run).  The end
+limit (step x stiffness <= 1, a third of the limit, found from a first RK4 run).  The end
 state (v, omega, hub sinkage) must agree to 1e-4 relative for the default
 integrator and to 1e-6 between the references, or both must say the wheel
 is immobilised at times within 1 ms.  Relative errors are taken against
@@ -65,9 +65,9 @@ def agree(a, b, tol):
 def rk4_reference(tt, tmp, terrain, torque):
     first = run(tt, tmp, terrain, torque, ["--integrator", "rk4", "--dt", "1e-4"])
     hl = first["h_lambda"] or 0.0
-    if hl <= 0.3:
+    if hl <= 1.0:
         return first, 1e-4
-    step = 1e-4 * 0.3 / hl
+    step = 1e-4 * 1.0 / hl
     return run(tt, tmp, terrain, torque, ["--integrator", "rk4", "--dt", f"{step:.3g}"]), step
 
 

@@ -14,7 +14,7 @@ static const char synopsis[] =
     "\n"
     "Runs the quarter car of a scenario file, or the built-in default (the report's set-up:\n"
     "LETE sand, Figure 17 vehicle, v0 = 1 m/s, omega0 = 2.5 rad/s, constant 1000 N m, 10 s,\n"
-    "the adaptive integrator at rtol 1e-8), and writes its time history as CSV.  A summary goes to stderr.\n"
+    "the adaptive integrator at rtol 1e-6), and writes its time history as CSV.  A summary goes to stderr.\n"
     "The run ends at the end time, or earlier when the wheel is immobilised (hub sinkage\n"
     "past the limit) or the state stops being finite; the CSV's last line says which.  An\n"
     "RK4 run whose steps pass the stability limit before a verdict reports that the state\n"

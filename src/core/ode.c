@@ -131,7 +131,7 @@ tt_status tt_ode_dp5_advance(const tt_ode_problem *p, double *t, double *y, doub
                              double atol, double *h, int watch, int *switched, tt_error *err)
 {
     double k[7][TT_ODE_MAX_STATES], tmp[TT_ODE_MAX_STATES], y6[TT_ODE_MAX_STATES];
-    int stiff_steps = 0, calm_steps = 0;
+    int stiff_steps = 0, calm_steps = 0, rejected = 0;
     long accepted = 0;
     *switched = 0;
     tt_status st = tt_ode_eval(p, *t, y, k[0], err);
@@ -152,6 +152,7 @@ tt_status tt_ode_dp5_advance(const tt_ode_problem *p, double *t, double *y, doub
             if (p->stats)
                 p->stats->rejected++;
             *h = step * (isfinite(error) ? fmax(0.2, 0.9 * pow(error, -0.2)) : 0.25);
+            rejected = 1;
             if (*h < 1e-12 * fmax(1.0, fabs(*t))) {
                 if (stage_st == TT_OK || stage_st == TT_IMMOBILISED) {
                     tt_error_set(err, "immobilised at t = %.6g s: the hub sinkage runs past the "
@@ -171,7 +172,9 @@ tt_status tt_ode_dp5_advance(const tt_ode_problem *p, double *t, double *y, doub
         memcpy(y, tmp, (size_t)p->n * sizeof y[0]);
         memcpy(k[0], k[6], sizeof k[0]);
         *t = last && !event ? t_end : *t + step;
-        const double grow = error > 0.0 ? fmin(5.0, 0.9 * pow(error, -0.2)) : 5.0;
+        /* no growth right after a rejection (Hairer): it would be rejected again */
+        const double grow = fmin(rejected ? 1.0 : 5.0, error > 0.0 ? 0.9 * pow(error, -0.2) : 5.0);
+        rejected = 0;
         if (!last)
             *h = step * grow;
         if (p->stats)

@@ -151,7 +151,7 @@ tt_status tt_ode_ros_advance(const tt_ode_problem *p, double *t, double *y, doub
     double f0[N_MAX], next[N_MAX];
     tt_ode_jacobian jac;
     jac.age = -1;
-    int calm_steps = 0;
+    int calm_steps = 0, rejected = 0;
     *switched = 0;
     tt_status st = tt_ode_eval(p, *t, y, f0, err);
     if (st != TT_OK)
@@ -175,6 +175,7 @@ tt_status tt_ode_ros_advance(const tt_ode_problem *p, double *t, double *y, doub
             if (p->stats)
                 p->stats->rejected++;
             *h = step * (isfinite(error) ? fmax(0.2, 0.9 * pow(error, -1.0 / 3.0)) : 0.25);
+            rejected = 1;
             if (jac.age > 0) /* an old Jacobian may be why */
                 jac.age = -1;
             if (*h < 1e-12 * fmax(1.0, fabs(*t))) {
@@ -189,7 +190,8 @@ tt_status tt_ode_ros_advance(const tt_ode_problem *p, double *t, double *y, doub
         memcpy(y, next, (size_t)p->n * sizeof y[0]);
         *t = last && !event ? t_end : *t + step;
         if (!last)
-            *h = step * (error > 0.0 ? fmin(5.0, 0.9 * pow(error, -1.0 / 3.0)) : 5.0);
+            *h = step * fmin(rejected ? 1.0 : 5.0, error > 0.0 ? 0.9 * pow(error, -1.0 / 3.0) : 5.0);
+        rejected = 0;
         jac.age++;
         if (p->stats)
             p->stats->implicit_steps++;

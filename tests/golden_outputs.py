@@ -1,12 +1,13 @@
 """Golden outputs: the CSV of the README's commands and of examples/*.toml
-agree with the files in tests/golden/ (written by the main of 2026-12-14,
-after issue 8, before the design refactor; the simulate runs but
-report_constant_torque, which names RK4, again after issue 11, when the
-default became the adaptive integrator at rtol 1e-6) to 1e-12 relative,
-text fields identical.  A printed value carries only its digits: where 1e-12 is finer
-than one unit in the golden text's last digit, that unit is the tolerance
-(a result moved by 1e-15 can round to the neighbouring printed value).  A change meant to alter results regenerates them with --write
-and says so in its note.
+agree with the files in tests/golden/ to 1e-12 relative, text fields
+identical.  The files were written by the main of 2026-12-14 after issue 8;
+the simulate runs other than report_constant_torque (which names RK4) again
+after issue 11, when the default became the adaptive integrator at rtol 1e-7
+with rows from its continuous extension.  A printed value carries only its
+digits: where 1e-12 is finer than one unit in the golden text's last digit,
+that unit is the tolerance (a result moved by 1e-15 can round to the
+neighbouring printed value).  A change meant to alter results regenerates
+them with --write and says so in its note.
 
 Usage: golden_outputs.py TERRATYRE [--write]
 """

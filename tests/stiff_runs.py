@@ -11,7 +11,12 @@ is immobilised at times within 1 ms.  Relative errors are taken against
 max(|reference|, floor) with floors of 1e-3 m/s, 1e-3 rad/s and 1e-4 m, so
 a stalled car's near-zero speed is compared on a physical scale.
 
-Usage: stiff_runs.py TERRATYRE [--rk4] [--terrains N]
+A stall on a strong soil can make the wheel-spin stiffness reach ~3e6 1/s
+(Heavy clay 1), where RK4 needs steps of 3e-7 s (50 million force
+evaluations for 4 s); --rk4-min-step S (default 1e-5) skips the RK4
+reference where it would need a smaller step, and says so.
+
+Usage: stiff_runs.py TERRATYRE [--rk4 [--rk4-min-step S]] [--terrains N|FIRST:LAST]
 """
 import concurrent.futures
 import os
@@ -62,34 +67,40 @@ def agree(a, b, tol):
     return a["verdict"] == b["verdict"] == "end" and e <= tol, e
 
 
-def rk4_reference(tt, tmp, terrain, torque):
+def rk4_reference(tt, tmp, terrain, torque, min_step):
     first = run(tt, tmp, terrain, torque, ["--integrator", "rk4", "--dt", "1e-4"])
     hl = first["h_lambda"] or 0.0
     if hl <= 1.0:
         return first, 1e-4
     step = 1e-4 * 1.0 / hl
+    if step < min_step:
+        return None, step
     return run(tt, tmp, terrain, torque, ["--integrator", "rk4", "--dt", f"{step:.3g}"]), step
 
 
-def case(tt, tmp, terrain, torque, with_rk4):
+def case(tt, tmp, terrain, torque, with_rk4, min_step):
     res = {"default": run(tt, tmp, terrain, torque, []),
            "implicit": run(tt, tmp, terrain, torque, ["--integrator", "rosenbrock", "--rtol", "1e-10",
                                                       "--atol", "1e-12"])}
     if with_rk4:
-        res["rk4"], res["rk4_step"] = rk4_reference(tt, tmp, terrain, torque)
+        res["rk4"], res["rk4_step"] = rk4_reference(tt, tmp, terrain, torque, min_step)
     return terrain, torque, res
 
 
 def main():
     tt = sys.argv[1]
     with_rk4 = "--rk4" in sys.argv
+    min_step = float(sys.argv[sys.argv.index("--rk4-min-step") + 1]) if "--rk4-min-step" in sys.argv else 1e-5
+    skipped = 0
     names = terrains(tt)
-    if "--terrains" in sys.argv:
-        names = names[: int(sys.argv[sys.argv.index("--terrains") + 1])]
+    if "--terrains" in sys.argv:  # FIRST:LAST (0-based, inclusive) or a count
+        spec = sys.argv[sys.argv.index("--terrains") + 1]
+        first, _, last = spec.rpartition(":") if ":" in spec else ("0", "", str(int(spec) - 1))
+        names = names[int(first): int(last) + 1]
     failed = 0
     worst_default = worst_refs = 0.0
     with tempfile.TemporaryDirectory() as tmp, concurrent.futures.ThreadPoolExecutor(os.cpu_count()) as pool:
-        jobs = [pool.submit(case, tt, tmp, n, q, with_rk4) for n in names for q in TORQUES]
+        jobs = [pool.submit(case, tt, tmp, n, q, with_rk4, min_step) for n in names for q in TORQUES]
         print(f"{'terrain':24s} {'T':>5s} {'verdict':>12s} {'default':>9s} {'evals':>7s} {'implicit':>8s}"
               + ("   rk4 step  rk4 vs implicit" if with_rk4 else ""))
         for job in jobs:
@@ -99,7 +110,10 @@ def main():
                     f"{r['default']['evals']:7d} {r['implicit']['evals']:8d}")
             if r["default"]["verdict"] == "end":
                 worst_default = max(worst_default, e)
-            if with_rk4:
+            if with_rk4 and r["rk4"] is None:
+                skipped += 1
+                line += f"   {r['rk4_step']:.2e}  (RK4 skipped: step below {min_step:g} s)"
+            elif with_rk4:
                 ok2, e2 = agree(r["rk4"], r["implicit"], 1e-6)
                 line += f"   {r['rk4_step']:.2e}  {e2:.2e}"
                 ok = ok and ok2
@@ -110,7 +124,8 @@ def main():
                 line += "   FAIL"
             print(line)
     print(f"stiff runs: {len(jobs) - failed} passed, {failed} failed; worst default vs implicit "
-          f"reference {worst_default:.2e}" + (f", worst RK4 vs implicit {worst_refs:.2e}" if with_rk4 else ""))
+          f"reference {worst_default:.2e}"
+          + (f", worst RK4 vs implicit {worst_refs:.2e} ({skipped} too stiff for RK4)" if with_rk4 else ""))
     return 1 if failed else 0
 
 

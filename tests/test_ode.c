@@ -41,7 +41,7 @@ static outcome solve(int method, double lambda, double rtol, long limit)
     stiff_problem sp = {lambda};
     outcome o = {0.0, 0, {0, 0, 0, 0, 0, 0}, TT_OK};
     const tt_ode_problem p = {3, prothero_robinson, accept_all, &sp, &o.evaluations, limit, 0, 2,
-                              7u, 1, &o.stats, NULL};
+                              7u, 1, &o.stats, NULL, NULL};
     double y[3] = {1.0, 0.0, 1.0}, t = 0.0, h = 1e-4;
     int switched = 0, stiff = 0;
     if (method == DP5)
@@ -124,7 +124,7 @@ static void a_terminal_event_is_located(void **state)
     for (int method = DP5; method <= ROS; ++method) {
         long evaluations = 0;
         const tt_ode_problem p = {1, uniform_motion, stop_past, NULL, &evaluations, 0, 0, 0, 1u, 0, NULL,
-                                  passes_0_3};
+                                  passes_0_3, NULL};
         double y[1] = {0.0}, t = 0.0, h = 0.25; /* steps of 0.25 s would stop at 0.5 */
         int switched;
         const tt_status st = method == DP5
@@ -136,6 +136,54 @@ static void a_terminal_event_is_located(void **state)
     }
 }
 
+/* samples every 0.07 s from the continuous extensions, against the closed form */
+typedef struct sampled {
+    int count;
+    double worst, last_t;
+} sampled;
+
+static int check_sample(void *ctx, double t, const double *y)
+{
+    sampled *s = ctx;
+    const double exact[3] = {cos(t), sin(t), cos(t)};
+    for (int i = 0; i < 3; ++i)
+        s->worst = fmax(s->worst, fabs(y[i] - exact[i]));
+    s->count++;
+    s->last_t = t;
+    return 0;
+}
+
+static void output_rows_come_from_the_continuous_extensions(void **state)
+{
+    (void)state;
+    for (int method = DP5; method <= ROS; ++method) {
+        stiff_problem sp = {-1e3};
+        long evaluations = 0, plain = 0;
+        sampled got = {0, 0.0, 0.0};
+        tt_ode_samples rows;
+        tt_ode_samples_init(&rows, 0.0, 0.07, 2.0);
+        rows.fn = check_sample;
+        rows.ctx = &got;
+        const tt_ode_problem p = {3, prothero_robinson, accept_all, &sp, &evaluations, 0, 0, 2, 7u, 1, NULL, NULL,
+                                  &rows};
+        double y[3] = {1.0, 0.0, 1.0}, t = 0.0, h = 1e-4;
+        int switched;
+        const tt_status st = method == DP5
+                                 ? tt_ode_dp5_advance(&p, &t, y, 2.0, 1e-8, 1e-11, &h, 0, &switched, NULL)
+                                 : tt_ode_ros_advance(&p, &t, y, 2.0, 1e-8, 1e-11, &h, 0, &switched, NULL);
+        assert_int_equal(st, TT_OK);
+        assert_int_equal(got.count, 29); /* 0.07, ..., 1.96, and 2 */
+        assert_double_equal(got.last_t, 2.0, 0.0);
+        assert_true(got.worst <= 1e-7);
+        /* the same run without rows: the rows cost no steps */
+        const outcome o = solve(method, -1e3, 1e-8, 0);
+        plain = o.evaluations;
+        printf("method %d: rows within %.2e of the closed form; %ld evaluations with rows, %ld without\n",
+               method, got.worst, evaluations, plain);
+        assert_int_equal(evaluations, plain);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -143,6 +191,7 @@ int main(void)
         cmocka_unit_test(the_implicit_method_is_l_stable),
         cmocka_unit_test(the_adaptive_driver_switches_only_when_stiff),
         cmocka_unit_test(a_terminal_event_is_located),
+        cmocka_unit_test(output_rows_come_from_the_continuous_extensions),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

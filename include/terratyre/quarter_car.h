@@ -220,6 +220,20 @@ typedef struct tt_qc_integrator {
 TT_API tt_status tt_qc_run(const tt_quarter_car *qc, tt_qc_state *state, double t_end,
                            const tt_qc_integrator *integrator, double *h, tt_error *err);
 
+/* A row of output: the state at an output time; non-zero stops the run. */
+typedef int (*tt_qc_row_fn)(void *ctx, const tt_qc_state *row);
+
+/* tt_qc_run to t_end, handing on_row the state at t0 + k interval
+ * (k = 1, 2, ...; the last row at t_end exactly, t0 the state's time).  The
+ * error-controlled integrators give those states from their continuous
+ * extensions (Dormand-Prince's of order 4, a cubic Hermite for ROS34PW2),
+ * so the rows do not cut their steps; RK4 ends a sub-step on each row.
+ * When the run stops early (immobilised) the rows before that time have
+ * been handed on and the state is where it stopped.  [s] */
+TT_API tt_status tt_qc_run_rows(const tt_quarter_car *qc, tt_qc_state *state, double t_end, double interval,
+                                const tt_qc_integrator *integrator, double *h, tt_qc_row_fn on_row, void *ctx,
+                                tt_error *err);
+
 /* Forces and outputs at the current state. */
 TT_API tt_status tt_qc_output_at(const tt_quarter_car *qc, const tt_qc_state *state, tt_qc_output *out,
                           tt_error *err);

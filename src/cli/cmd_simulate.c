@@ -14,7 +14,7 @@ static const char synopsis[] =
     "\n"
     "Runs the quarter car of a scenario file, or the built-in default (the report's set-up:\n"
     "LETE sand, Figure 17 vehicle, v0 = 1 m/s, omega0 = 2.5 rad/s, constant 1000 N m, 10 s,\n"
-    "the adaptive integrator at rtol 1e-6), and writes its time history as CSV.  A summary goes to stderr.\n"
+    "the adaptive integrator at rtol 1e-7), and writes its time history as CSV.  A summary goes to stderr.\n"
     "The run ends at the end time, or earlier when the wheel is immobilised (hub sinkage\n"
     "past the limit) or the state stops being finite; the CSV's last line says which.  An\n"
     "RK4 run whose steps pass the stability limit before a verdict reports that the state\n"
@@ -230,6 +230,29 @@ static void write_row(FILE *f, const tt_qc_state *s, const tt_qc_output *o)
             s->y[TT_QC_E_DAMPER], s->y[TT_QC_E_SOIL]);
 }
 
+/* Rows as the run hands them on: the outputs at the state, written. */
+typedef struct row_writer {
+    const tt_quarter_car *qc;
+    FILE *f;
+    tt_qc_state *last_good; /* the last row written */
+    long done, total;
+    tt_status failed;
+    tt_error err;
+} row_writer;
+
+static int write_state_row(void *ctx, const tt_qc_state *row)
+{
+    row_writer *w = ctx;
+    tt_qc_output o;
+    w->failed = tt_qc_output_at(w->qc, row, &o, &w->err);
+    if (w->failed != TT_OK)
+        return 1;
+    write_row(w->f, row, &o);
+    *w->last_good = *row;
+    cli_progress("simulate", ++w->done, w->total);
+    return 0;
+}
+
 /* The run's summary on stderr, with a warning for anything inexact. */
 static void print_summary(const tt_quarter_car *qc, const tt_qc_state *fin, const char *status, double wall)
 {
@@ -349,22 +372,20 @@ int cmd_simulate(int argc, char **argv, int dry_run)
     tt_status st = tt_qc_output_at(&qc, &state, &o, &err);
     if (st == TT_OK)
         write_row(out.f, &state, &o);
-    const long rows = (long)ceil(sc.end_time / sc.output_interval - 1e-9);
     double h = sc.step;
     const tt_qc_integrator integrator = {sc.adaptive, sc.step, sc.rtol, sc.atol};
+    row_writer rows = {&qc, out.f, &last_good, 0, (long)ceil(sc.end_time / sc.output_interval - 1e-9),
+                       TT_OK, {""}};
     clock_t c0 = clock();
-    for (long k = 1; k <= rows && st == TT_OK; ++k) {
-        last_good = state;
-        const double t_row = k == rows ? sc.end_time : k * sc.output_interval; /* a short last row */
-        st = tt_qc_run(&qc, &state, t_row, &integrator, &h, &err);
-        if (st == TT_OK || st == TT_IMMOBILISED || st == TT_NOT_CONVERGED) {
-            tt_status so = tt_qc_output_at(&qc, &state, &o, st == TT_OK ? &err : NULL);
-            if (so == TT_OK)
-                write_row(out.f, &state, &o);
-            else if (st == TT_OK)
-                st = so;
-        }
-        cli_progress("simulate", k, rows);
+    if (st == TT_OK)
+        st = tt_qc_run_rows(&qc, &state, sc.end_time, sc.output_interval, &integrator, &h, write_state_row,
+                            &rows, &err);
+    if (rows.failed != TT_OK) { /* an output row's forces could not be evaluated */
+        st = rows.failed;
+        err = rows.err;
+    } else if (st == TT_IMMOBILISED || st == TT_NOT_CONVERGED) { /* the state where it stopped */
+        if (tt_qc_output_at(&qc, &state, &o, NULL) == TT_OK)
+            write_row(out.f, &state, &o);
     }
     const double wall = (double)(clock() - c0) / CLOCKS_PER_SEC;
     const char *status = ending(st);

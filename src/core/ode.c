@@ -112,6 +112,35 @@ static tt_status dp5_stages(const tt_ode_problem *p, double t, const double *y, 
     return st;
 }
 
+/* Dormand-Prince's continuous extension of order 4 (Hairer, Norsett and
+ * Wanner, Solving ODEs I, II.6), over a step of h from y0 to y1 with
+ * stages k; scale maps the reported interval (shortened by an event) onto
+ * the step. */
+static const double dp_d[7] = {-12715105075.0 / 11282082432.0, 0.0, 87487479700.0 / 32700410799.0,
+                               -10690763975.0 / 1880347072.0, 701980252875.0 / 199316789632.0,
+                               -1453857185.0 / 822651844.0, 69997945.0 / 29380423.0};
+
+typedef struct dp5_dense {
+    int n;
+    double h, scale;
+    const double *y0, *y1;
+    double (*k)[TT_ODE_MAX_STATES];
+} dp5_dense;
+
+static void dp5_at(const void *step, double theta, double *y)
+{
+    const dp5_dense *d = step;
+    const double th = theta * d->scale, th1 = 1.0 - th;
+    for (int i = 0; i < d->n; ++i) {
+        const double diff = d->y1[i] - d->y0[i], bspl = d->h * d->k[0][i] - diff;
+        double r5 = 0.0;
+        for (int j = 0; j < 7; ++j)
+            r5 += dp_d[j] * d->k[j][i];
+        r5 *= d->h;
+        y[i] = d->y0[i] + th * (diff + th1 * (bspl + th * (diff - d->h * d->k[6][i] - bspl + th1 * r5)));
+    }
+}
+
 /* A Dormand-Prince step for the event search (scratch stages). */
 typedef struct dp5_method {
     const tt_ode_problem *p;
@@ -138,11 +167,8 @@ tt_status tt_ode_dp5_advance(const tt_ode_problem *p, double *t, double *y, doub
     if (st != TT_OK)
         return st;
     while (*t < t_end) {
-        if (p->evaluation_limit > 0 && *p->evaluations >= p->evaluation_limit) {
-            tt_error_set(err, "the run reached its limit of %ld force evaluations at t = %g s",
-                         p->evaluation_limit, *t);
+        if (tt_ode_budget_spent(p, *t, err))
             return TT_NOT_CONVERGED;
-        }
         const double remaining = t_end - *t;
         const int last = *h >= remaining;
         double step = last ? remaining : *h;
@@ -165,13 +191,22 @@ tt_status tt_ode_dp5_advance(const tt_ode_problem *p, double *t, double *y, doub
             continue;
         }
         const double h_lambda = step_lambda(p, k, y6, tmp, step);
+        double full_end[TT_ODE_MAX_STATES];
+        memcpy(full_end, tmp, sizeof full_end);
+        const double full_step = step;
         dp5_method trial = {p, *t, y, k[0]};
         const int event = tt_ode_locate_event(p, y, &step, tmp, dp5_trial, &trial);
+        const double t_new = last && !event ? t_end : *t + step;
+        if (p->samples) {
+            const dp5_dense dense = {p->n, full_step, step / full_step, y, full_end, k};
+            if (!tt_ode_emit(p->samples, p->n, *t, t_new, tmp, dp5_at, &dense))
+                return tt_ode_stopped(*t, err);
+        }
         /* accept; the 7th stage is the derivative at the new point (FSAL;
          * after an event the run ends there, so it is not needed) */
         memcpy(y, tmp, (size_t)p->n * sizeof y[0]);
         memcpy(k[0], k[6], sizeof k[0]);
-        *t = last && !event ? t_end : *t + step;
+        *t = t_new;
         /* no growth right after a rejection (Hairer): it would be rejected again */
         const double grow = fmin(rejected ? 1.0 : 5.0, error > 0.0 ? 0.9 * pow(error, -0.2) : 5.0);
         rejected = 0;

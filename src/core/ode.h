@@ -15,6 +15,31 @@ typedef tt_status (*tt_ode_rhs)(void *ctx, double t, const double *y, double *dy
 /* After an accepted adaptive step: commit side state, judge the new state. */
 typedef tt_status (*tt_ode_accept)(void *ctx, double t, const double *y, tt_error *err);
 
+/* Evenly spaced output times inside an error-controlled run: after each
+ * accepted step the methods hand fn the state at every due time up to the
+ * step's end, from their continuous extension, so the output does not cut
+ * the steps. */
+typedef struct tt_ode_samples {
+    double t0, every, end; /* t0 + k every for k = 1 .. K-1, then end (K: as many as fit) */
+    long k, count;         /* the next k; K */
+    int (*fn)(void *ctx, double t, const double *y); /* non-zero stops the run */
+    void *ctx;
+} tt_ode_samples;
+
+/* The times of a sampling: K = ceil((end - t0) / every), the last at end. */
+void tt_ode_samples_init(tt_ode_samples *s, double t0, double every, double end);
+
+/* y at t0 + theta (t1 - t0) of the step being reported. */
+typedef void (*tt_ode_interpolant)(const void *step, double theta, double *y);
+
+/* Hands the due samples in (t0, t1] to s->fn, the one at t1 being y1;
+ * returns 0 when fn asked to stop. */
+int tt_ode_emit(tt_ode_samples *s, int n, double t0, double t1, const double *y1,
+                tt_ode_interpolant at, const void *step);
+
+/* The status of a run whose sample callback asked it to stop. */
+tt_status tt_ode_stopped(double t, tt_error *err);
+
 /* Work done, for the caller's report. */
 typedef struct tt_ode_stats {
     long explicit_steps, implicit_steps, rejected, jacobians;
@@ -35,6 +60,7 @@ typedef struct tt_ode_problem {
     /* Terminal event g(y): an error-controlled step that takes g from <= 0
      * to > 0 is shortened to end just past the crossing (NULL: none). */
     double (*event)(void *ctx, const double *y);
+    tt_ode_samples *samples; /* NULL: none */
 } tt_ode_problem;
 
 /* One step of length s of a method from the point it holds, into next;
@@ -96,6 +122,9 @@ tt_status tt_ode_auto_advance(const tt_ode_problem *p, double *t, double *y, dou
 /* The scaled RMS norm of an error vector against y and next. */
 double tt_ode_error_norm(int n, const double *e, const double *y, const double *next, double rtol,
                          double atol);
+
+/* 1 (and the message) when the problem's evaluation limit is reached. */
+int tt_ode_budget_spent(const tt_ode_problem *p, double t, tt_error *err);
 
 /* One counted rhs call. */
 tt_status tt_ode_eval(const tt_ode_problem *p, double t, const double *y, double *dy, tt_error *err);

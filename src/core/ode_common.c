@@ -4,6 +4,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "error.h"
 #include "ode.h"
 
 #define N_MAX TT_ODE_MAX_STATES
@@ -12,6 +13,16 @@ tt_status tt_ode_eval(const tt_ode_problem *p, double t, const double *y, double
 {
     (*p->evaluations)++;
     return p->rhs(p->ctx, t, y, dy, err);
+}
+
+int tt_ode_budget_spent(const tt_ode_problem *p, double t, tt_error *err)
+{
+    if (p->evaluation_limit > 0 && *p->evaluations >= p->evaluation_limit) {
+        tt_error_set(err, "the run reached its limit of %ld force evaluations at t = %g s",
+                     p->evaluation_limit, t);
+        return 1;
+    }
+    return 0;
 }
 
 double tt_ode_error_norm(int n, const double *e, const double *y, const double *next, double rtol,
@@ -133,5 +144,44 @@ int tt_ode_locate_event(const tt_ode_problem *p, const double *y, double *step, 
         }
     }
     *step = s_hi;
+    return 1;
+}
+
+tt_status tt_ode_stopped(double t, tt_error *err)
+{
+    tt_error_set(err, "the run was stopped by its output at t = %g s", t);
+    return TT_ERR_INVALID;
+}
+
+void tt_ode_samples_init(tt_ode_samples *s, double t0, double every, double end)
+{
+    s->t0 = t0;
+    s->every = every;
+    s->end = end;
+    s->k = 1;
+    s->count = (long)fmax(1.0, ceil((end - t0) / every - 1e-9));
+}
+
+static double sample_time(const tt_ode_samples *s, long k)
+{
+    return k >= s->count ? s->end : s->t0 + (double)k * s->every;
+}
+
+int tt_ode_emit(tt_ode_samples *s, int n, double t0, double t1, const double *y1,
+                tt_ode_interpolant at, const void *step)
+{
+    double y[N_MAX];
+    while (s->k <= s->count) {
+        const double tk = sample_time(s, s->k);
+        if (tk > t1)
+            break;
+        if (tk == t1)
+            memcpy(y, y1, (size_t)n * sizeof y[0]);
+        else
+            at(step, (tk - t0) / (t1 - t0), y);
+        s->k++;
+        if (s->fn(s->ctx, tk, y) != 0)
+            return 0;
+    }
     return 1;
 }

@@ -1,6 +1,6 @@
 /* Quarter car (MODEL.md section 11): the equations of motion over the
- * contact forces, and the fixed-step and adaptive integration of them
- * (src/core/ode.c).  The work and loss integrals are carried as extra
+ * contact forces, and the outputs at a state.  Their integration is in
+ * quarter_car_run.c.  The work and loss integrals are carried as extra
  * states, so the energy books are closed by the same integrator that moves
  * the car. */
 #include "terratyre/quarter_car.h"
@@ -9,10 +9,9 @@
 #include <string.h>
 
 #include "error.h"
-#include "ode.h"
+#include "quarter_car_model.h"
 #include "torque_input.h"
 
-_Static_assert(TT_QC_STATES <= TT_ODE_MAX_STATES, "the integrators hold every state");
 
 tt_status tt_quarter_car_validate(const tt_quarter_car *qc, tt_error *err)
 {
@@ -68,14 +67,9 @@ double tt_qc_torque(const tt_quarter_car *qc, double t, const double *y)
                            tt_qc_slip(qc, y[TT_QC_V], y[TT_QC_OMEGA]));
 }
 
-typedef struct forces {
-    double slip, Fz, Fx, My, torque, drag;
-    tt_contact contact;
-    int in_contact;
-} forces;
 
 /* F_z, F_x and M_y from the soil at the state (none in the air). */
-static tt_status soil_forces(const tt_quarter_car *qc, double t, const double *y, double *r_star, forces *f,
+static tt_status soil_forces(const tt_quarter_car *qc, double t, const double *y, double *r_star, tt_qc_forces *f,
                              tt_qc_counters *count, tt_error *err)
 {
     const double r = qc->tyre->radius;
@@ -114,8 +108,8 @@ static tt_status soil_forces(const tt_quarter_car *qc, double t, const double *y
 
 /* Right-hand side.  r_star is the warm start, updated; counts what the
  * contact evaluation could not converge. */
-static tt_status derivatives(const tt_quarter_car *qc, double t, const double *y, double *r_star,
-                             double *dy, forces *f, tt_qc_counters *count, tt_error *err)
+tt_status tt_qc_derivatives(const tt_quarter_car *qc, double t, const double *y, double *r_star,
+                            double *dy, tt_qc_forces *f, tt_qc_counters *count, tt_error *err)
 {
     const tt_vehicle *veh = &qc->vehicle;
     memset(f, 0, sizeof *f);
@@ -168,7 +162,7 @@ static tt_status derivatives(const tt_quarter_car *qc, double t, const double *y
     return TT_OK;
 }
 
-static int finite_state(const double *y)
+int tt_qc_finite_state(const double *y)
 {
     for (int i = 0; i < TT_QC_STATES; ++i)
         if (!isfinite(y[i]))
@@ -176,7 +170,7 @@ static int finite_state(const double *y)
     return 1;
 }
 
-static tt_status check_immobilised(const tt_quarter_car *qc, const tt_qc_state *s, tt_error *err)
+tt_status tt_qc_check_immobilised(const tt_quarter_car *qc, const tt_qc_state *s, tt_error *err)
 {
     const double limit = qc->model->sinkage_limit * qc->tyre->radius;
     if (qc->mode != TT_QC_HORIZONTAL && s->y[TT_QC_XW] > limit) {
@@ -188,181 +182,13 @@ static tt_status check_immobilised(const tt_quarter_car *qc, const tt_qc_state *
     return TT_OK;
 }
 
-/* The integrators' view of the car: the warm start travels with the calls. */
-typedef struct qc_system {
-    const tt_quarter_car *qc;
-    tt_qc_state *state;
-    double r_star;
-    forces f;
-} qc_system;
-
-static tt_status system_rhs(void *ctx, double t, const double *y, double *dy, tt_error *err)
-{
-    qc_system *sys = ctx;
-    return derivatives(sys->qc, t, y, &sys->r_star, dy, &sys->f, &sys->state->counters, err);
-}
-
-static tt_status system_accept(void *ctx, double t, const double *y, tt_error *err)
-{
-    (void)t;
-    (void)y; /* the state's own arrays, already updated */
-    qc_system *sys = ctx;
-    sys->state->r_star = sys->r_star;
-    return check_immobilised(sys->qc, sys->state, err);
-}
-
-/* The states the forces depend on (the distance and the energies feed
- * nothing back on homogeneous ground). */
-#define BIT(i) (1u << (i))
-static const unsigned force_states = BIT(TT_QC_V) | BIT(TT_QC_OMEGA) | BIT(TT_QC_XW) | BIT(TT_QC_VW) |
-                                     BIT(TT_QC_XQ) | BIT(TT_QC_VQ) | BIT(TT_QC_SLIP_INTEGRAL);
-
-/* Immobilisation: the hub sinkage reaching the limit. */
-static double sinkage_event(void *ctx, const double *y)
-{
-    const qc_system *sys = ctx;
-    const tt_quarter_car *qc = sys->qc;
-    return qc->mode == TT_QC_HORIZONTAL ? -1.0
-                                        : y[TT_QC_XW] - qc->model->sinkage_limit * qc->tyre->radius;
-}
-
-static tt_ode_problem problem_of(qc_system *sys, tt_ode_stats *stats)
-{
-    const tt_torque_kind kind = sys->qc->torque.kind;
-    const tt_ode_problem p = {TT_QC_STATES, system_rhs, system_accept, sys, &sys->state->evaluations,
-                              sys->state->evaluation_limit, TT_QC_V, TT_QC_VQ, force_states,
-                              kind == TT_TORQUE_RAMP || kind == TT_TORQUE_SERIES, stats, sinkage_event};
-    return p;
-}
-
-/* A verdict after steps beyond the stability limit is the integrator's. */
-static tt_status diverged_or(tt_status st, const tt_qc_state *s, double dt, double t, tt_error *err)
-{
-    if (s->last_over_step > 0 && s->steps + 1 - s->last_over_step <= TT_QC_DIVERGENCE_WINDOW) {
-        tt_error_set(err, "the state diverged at t = %g s: the RK4 step %g s is beyond its stability "
-                          "limit (step x stiffness up to %.3g, stable below %.3g); try a smaller step "
-                          "(--dt) or the adaptive integrator",
-                     t, dt, s->max_h_lambda, TT_QC_RK4_STABILITY);
-        return TT_ERR_DIVERGED;
-    }
-    return st;
-}
-
-tt_status tt_qc_step(const tt_quarter_car *qc, tt_qc_state *state, double dt, tt_error *err)
-{
-    if (!(dt > 0.0) || !isfinite(dt)) {
-        tt_error_set(err, "step dt = %g s must be a positive time", dt);
-        return TT_ERR_INVALID;
-    }
-    qc_system sys = {.qc = qc, .state = state, .r_star = state->r_star};
-    const tt_ode_problem p = problem_of(&sys, NULL);
-    const double t = state->t;
-    double y[TT_QC_STATES], h_lambda;
-    tt_status st = tt_ode_rk4_step(&p, t, state->y, dt, y, &h_lambda, err);
-    if (st != TT_OK)
-        return st == TT_IMMOBILISED || st == TT_ERR_NONFINITE ? diverged_or(st, state, dt, t, err) : st;
-    tt_qc_state next = *state;
-    memcpy(next.y, y, sizeof y);
-    next.steps++;
-    if (h_lambda > next.max_h_lambda)
-        next.max_h_lambda = h_lambda;
-    const int over = h_lambda > TT_QC_RK4_STABILITY;
-    next.unstable_run = over ? next.unstable_run + 1 : 0;
-    if (over)
-        next.last_over_step = next.steps;
-    if (next.unstable_run >= TT_QC_UNSTABLE_RUN)
-        next.unstable_steps++;
-    if (!finite_state(next.y)) {
-        tt_error_set(err, "the state became non-finite in the step from t = %g s", t);
-        return diverged_or(TT_ERR_NONFINITE, &next, dt, t, err);
-    }
-    next.t = t + dt;
-    next.r_star = sys.r_star;
-    st = check_immobilised(qc, &next, err);
-    if (st == TT_IMMOBILISED && diverged_or(st, &next, dt, t, err) == TT_ERR_DIVERGED) {
-        state->unstable_steps = next.unstable_steps;
-        state->last_over_step = next.last_over_step;
-        state->max_h_lambda = next.max_h_lambda;
-        return TT_ERR_DIVERGED; /* the state stays at the last good one */
-    }
-    *state = next;
-    return st;
-}
-
-static tt_status advance_with(const tt_quarter_car *qc, tt_qc_state *state, tt_integrator method,
-                              double t_end, double rtol, double atol, double *h, tt_error *err)
-{
-    if (!(rtol > 0.0) || !(atol > 0.0) || !(*h > 0.0) || !isfinite(t_end)) {
-        tt_error_set(err, "adaptive integration needs rtol = %g > 0, atol = %g > 0, step %g s > 0",
-                     rtol, atol, *h);
-        return TT_ERR_INVALID;
-    }
-    qc_system sys = {.qc = qc, .state = state, .r_star = state->r_star};
-    tt_ode_stats stats = {0, 0, 0, 0, 0, 0};
-    const tt_ode_problem p = problem_of(&sys, &stats);
-    int switched;
-    tt_status st;
-    if (method == TT_INTEGRATOR_DP5)
-        st = tt_ode_dp5_advance(&p, &state->t, state->y, t_end, rtol, atol, h, 0, &switched, err);
-    else if (method == TT_INTEGRATOR_ROSENBROCK)
-        st = tt_ode_ros_advance(&p, &state->t, state->y, t_end, rtol, atol, h, 0, &switched, err);
-    else
-        st = tt_ode_auto_advance(&p, &state->t, state->y, t_end, rtol, atol, h, &state->stiff, err);
-    tt_qc_work *w = &state->work;
-    w->explicit_steps += stats.explicit_steps;
-    w->implicit_steps += stats.implicit_steps;
-    w->rejected_steps += stats.rejected;
-    w->jacobians += stats.jacobians;
-    w->to_implicit += stats.to_implicit;
-    w->to_explicit += stats.to_explicit;
-    return st;
-}
-
-tt_status tt_qc_advance(const tt_quarter_car *qc, tt_qc_state *state, double t_end, double rtol,
-                        double atol, double *h, tt_error *err)
-{
-    return advance_with(qc, state, TT_INTEGRATOR_ADAPTIVE, t_end, rtol, atol, h, err);
-}
-
-tt_status tt_qc_run(const tt_quarter_car *qc, tt_qc_state *state, double t_end,
-                    const tt_qc_integrator *integrator, double *h, tt_error *err)
-{
-    if (!(t_end >= state->t) || !isfinite(t_end)) {
-        tt_error_set(err, "the run's end t = %g s is before its state's time %g s", t_end, state->t);
-        return TT_ERR_INVALID;
-    }
-    if ((unsigned)integrator->adaptive >= TT_INTEGRATOR_COUNT) {
-        tt_error_set(err, "integrator = %d is not one of the %d integrators", integrator->adaptive,
-                     TT_INTEGRATOR_COUNT);
-        return TT_ERR_INVALID;
-    }
-    if (integrator->adaptive != TT_INTEGRATOR_RK4)
-        return advance_with(qc, state, (tt_integrator)integrator->adaptive, t_end, integrator->rtol,
-                            integrator->atol, h, err);
-    if (!(integrator->step > 0.0)) {
-        tt_error_set(err, "step = %g s must be a positive time", integrator->step);
-        return TT_ERR_INVALID;
-    }
-    /* equal sub-steps no longer than step; time t0 + j dt, the end exactly */
-    const double t0 = state->t, span = t_end - t0;
-    const long n = (long)fmax(1.0, ceil(span / integrator->step - 1e-9));
-    const double dt = span / (double)n;
-    tt_status st = TT_OK;
-    for (long j = 1; j <= n && st == TT_OK && span > 0.0; ++j) {
-        st = tt_qc_step(qc, state, dt, err);
-        if (st >= 0)
-            state->t = j == n ? t_end : t0 + (double)j * dt;
-    }
-    return st;
-}
-
 tt_status tt_qc_output_at(const tt_quarter_car *qc, const tt_qc_state *state, tt_qc_output *out,
                           tt_error *err)
 {
     double dy[TT_QC_STATES];
     double r_star = state->r_star;
-    forces f;
-    const tt_status st = derivatives(qc, state->t, state->y, &r_star, dy, &f, NULL, err);
+    tt_qc_forces f;
+    const tt_status st = tt_qc_derivatives(qc, state->t, state->y, &r_star, dy, &f, NULL, err);
     if (st != TT_OK)
         return st;
     const double *y = state->y;

@@ -129,6 +129,24 @@ static double ros_step(const tt_ode_problem *p, double t, const double *y, const
     return tt_ode_error_norm(n, e, y, next, rtol, atol);
 }
 
+/* Output inside a step: the cubic Hermite through (y0, f0) and (y1, f1),
+ * of the method's own order 3. */
+typedef struct hermite {
+    int n;
+    double h;
+    const double *y0, *y1, *f0, *f1;
+} hermite;
+
+static void hermite_at(const void *step, double theta, double *y)
+{
+    const hermite *s = step;
+    const double t2 = theta * theta, t3 = t2 * theta;
+    const double h00 = 2.0 * t3 - 3.0 * t2 + 1.0, h10 = t3 - 2.0 * t2 + theta;
+    const double h01 = 3.0 * t2 - 2.0 * t3, h11 = t3 - t2;
+    for (int i = 0; i < s->n; ++i)
+        y[i] = h00 * s->y0[i] + h10 * s->h * s->f0[i] + h01 * s->y1[i] + h11 * s->h * s->f1[i];
+}
+
 /* A ROS34PW2 step for the event search. */
 typedef struct ros_method {
     const tt_ode_problem *p;
@@ -157,11 +175,8 @@ tt_status tt_ode_ros_advance(const tt_ode_problem *p, double *t, double *y, doub
     if (st != TT_OK)
         return st;
     while (*t < t_end) {
-        if (p->evaluation_limit > 0 && *p->evaluations >= p->evaluation_limit) {
-            tt_error_set(err, "the run reached its limit of %ld force evaluations at t = %g s",
-                         p->evaluation_limit, *t);
+        if (tt_ode_budget_spent(p, *t, err))
             return TT_NOT_CONVERGED;
-        }
         if (jac.age < 0 || jac.age >= JACOBIAN_AGE) {
             st = tt_ode_jacobian_at(p, *t, y, f0, &jac, err);
             if (st != TT_OK)
@@ -187,8 +202,19 @@ tt_status tt_ode_ros_advance(const tt_ode_problem *p, double *t, double *y, doub
         }
         ros_method trial = {p, *t, rtol, atol, y, f0, &jac};
         const int event = tt_ode_locate_event(p, y, &step, next, ros_trial, &trial);
+        const double t_new = last && !event ? t_end : *t + step;
+        double f1[N_MAX];
+        st = tt_ode_eval(p, t_new, next, f1, err); /* the next step's f0, and the output's slope */
+        if (st != TT_OK)
+            return st;
+        if (p->samples) {
+            const hermite dense = {p->n, t_new - *t, y, next, f0, f1};
+            if (!tt_ode_emit(p->samples, p->n, *t, t_new, next, hermite_at, &dense))
+                return tt_ode_stopped(*t, err);
+        }
         memcpy(y, next, (size_t)p->n * sizeof y[0]);
-        *t = last && !event ? t_end : *t + step;
+        memcpy(f0, f1, sizeof f0);
+        *t = t_new;
         if (!last)
             *h = step * fmin(rejected ? 1.0 : 5.0, error > 0.0 ? 0.9 * pow(error, -1.0 / 3.0) : 5.0);
         rejected = 0;
@@ -196,9 +222,6 @@ tt_status tt_ode_ros_advance(const tt_ode_problem *p, double *t, double *y, doub
         if (p->stats)
             p->stats->implicit_steps++;
         st = p->accept(p->ctx, *t, y, err);
-        if (st != TT_OK)
-            return st;
-        st = tt_ode_eval(p, *t, y, f0, err);
         if (st != TT_OK)
             return st;
         calm_steps = step * jac.radius < EXPLICIT_STABILITY ? calm_steps + 1 : 0;

@@ -69,7 +69,7 @@ tt_status tt_scenario_default(tt_scenario *sc, tt_error *err)
     sc->output_interval = 0.01;
     sc->adaptive = TT_INTEGRATOR_ADAPTIVE;
     sc->step = 1e-3;
-    sc->rtol = 1e-6;
+    sc->rtol = 1e-7;
     sc->atol = 1e-10;
     return TT_OK;
 }

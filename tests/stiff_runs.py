@@ -68,14 +68,19 @@ def agree(a, b, tol):
 
 
 def rk4_reference(tt, tmp, terrain, torque, min_step):
-    first = run(tt, tmp, terrain, torque, ["--integrator", "rk4", "--dt", "1e-4"])
-    hl = first["h_lambda"] or 0.0
-    if hl <= 1.0:
-        return first, 1e-4
-    step = 1e-4 * 1.0 / hl
-    if step < min_step:
-        return None, step
-    return run(tt, tmp, terrain, torque, ["--integrator", "rk4", "--dt", f"{step:.3g}"]), step
+    """RK4 at a step whose own run kept step x stiffness <= 1: a coarser run's
+    trajectory can miss the stiffest part, so the step is refined until the
+    run that is used confirms it."""
+    step = 1e-4
+    for _ in range(5):
+        r = run(tt, tmp, terrain, torque, ["--integrator", "rk4", "--dt", f"{step:.3g}"])
+        hl = r["h_lambda"] or 0.0
+        if hl <= 1.0:
+            return r, step
+        step = float(f"{0.9 * step / hl:.3g}")
+        if step < min_step:
+            return None, step
+    return None, step
 
 
 def case(tt, tmp, terrain, torque, with_rk4, min_step):

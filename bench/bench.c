@@ -130,8 +130,9 @@ static void quarter_car_runs(const tt_terrain_library *lib, int lete)
         tt_qc_integrator integ;
         double target_x;
     } runs[] = {
-        {"quarter car 10 s, default (adaptive rtol 1e-8), pneumatic", &full, {TT_INTEGRATOR_ADAPTIVE, 1e-3, 1e-8, 1e-10}, 100},
-        {"quarter car 10 s, adaptive rtol 1e-7, pneumatic", &full, {TT_INTEGRATOR_ADAPTIVE, 1e-3, 1e-7, 1e-9}, 100},
+        {"quarter car 10 s, default (adaptive rtol 1e-7), pneumatic", &full, {TT_INTEGRATOR_ADAPTIVE, 1e-3, 1e-7, 1e-10}, 100},
+        {"quarter car 10 s, adaptive rtol 1e-6, pneumatic", &full, {TT_INTEGRATOR_ADAPTIVE, 1e-3, 1e-6, 1e-10}, 0},
+        {"quarter car 10 s, adaptive rtol 1e-8, pneumatic", &full, {TT_INTEGRATOR_ADAPTIVE, 1e-3, 1e-8, 1e-10}, 0},
         {"quarter car 10 s, RK4 1 ms, pneumatic", &full, {TT_INTEGRATOR_RK4, 1e-3, 0, 0}, 40},
         {"quarter car 10 s, RK4 1 ms, rigid", &rigid, {TT_INTEGRATOR_RK4, 1e-3, 0, 0}, 0},
     };
@@ -156,9 +157,9 @@ static void quarter_car_runs(const tt_terrain_library *lib, int lete)
     } stiff[] = {
         {"stiff stall 4 s, RK4 1 ms (beyond its stability limit)", {TT_INTEGRATOR_RK4, 1e-3, 0, 0}},
         {"stiff stall 4 s, RK4 20 us (stable)", {TT_INTEGRATOR_RK4, 2e-5, 0, 0}},
-        {"stiff stall 4 s, Dormand-Prince rtol 1e-8", {TT_INTEGRATOR_DP5, 1e-3, 1e-8, 1e-10}},
-        {"stiff stall 4 s, ROS34PW2 rtol 1e-8", {TT_INTEGRATOR_ROSENBROCK, 1e-3, 1e-8, 1e-10}},
-        {"stiff stall 4 s, default (adaptive rtol 1e-8)", {TT_INTEGRATOR_ADAPTIVE, 1e-3, 1e-8, 1e-10}},
+        {"stiff stall 4 s, Dormand-Prince rtol 1e-7", {TT_INTEGRATOR_DP5, 1e-3, 1e-7, 1e-10}},
+        {"stiff stall 4 s, ROS34PW2 rtol 1e-7", {TT_INTEGRATOR_ROSENBROCK, 1e-3, 1e-7, 1e-10}},
+        {"stiff stall 4 s, default (adaptive rtol 1e-7)", {TT_INTEGRATOR_ADAPTIVE, 1e-3, 1e-7, 1e-10}},
     };
     for (size_t i = 0; i < sizeof stiff / sizeof stiff[0]; ++i) {
         const qc_run r = time_qc(&qc, &stiff[i].integ, 4.0, 1);
@@ -187,8 +188,8 @@ int main(void)
         {"contact, rigid Wong-Reece + return, no tread, all terrains", TT_STAGE_WONG_REECE, 0, -1, 2000, 0},
         {"contact, pneumatic full (r* to 1e-9 r), LETE sand", TT_STAGE_PNEUMATIC, 0, lete, 200, 20},
         {"contact, pneumatic full, all 23 terrains x slips 0..0.9", TT_STAGE_PNEUMATIC, 0, -1, 200, 20},
-        {"load balance (3 kN), pneumatic full, LETE sand", TT_STAGE_PNEUMATIC, 1, lete, 20, 200},
-        {"load balance (3 kN), pneumatic full, all 23 terrains", TT_STAGE_PNEUMATIC, 1, -1, 23, 200},
+        {"load balance (3 kN), pneumatic full, LETE sand", TT_STAGE_PNEUMATIC, 1, lete, 20, 100},
+        {"load balance (3 kN), pneumatic full, all 23 terrains", TT_STAGE_PNEUMATIC, 1, -1, 23, 100},
     };
     printf("terratyre %s benchmark: median time per call over %d batches, one thread\n",
            TERRATYRE_VERSION, BATCHES);

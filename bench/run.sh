@@ -4,9 +4,14 @@
 set -eu
 build=${1:-build}
 "$build/terratyre_bench"
-start=$(date +%s.%N)
-"$build/terratyre" sweep --terrain all --load 5493.6 --slip 0:0.9:0.01 -o "$build/bench_sweep.csv" 2>/dev/null
-end=$(date +%s.%N)
-rows=$(grep -vc '^#' "$build/bench_sweep.csv")
-printf '  %-62s %9.3f s   (target <= 2 s; %d rows)\n' "terratyre sweep --terrain all (23 x 91 slips, full model)" \
-    "$(echo "$end - $start" | bc -l)" "$((rows - 1))"
+sweep() { # sweep THREADS LABEL TARGET
+    local start end rows
+    start=$(date +%s.%N)
+    "$build/terratyre" sweep --terrain all --load 5493.6 --slip 0:0.9:0.01 --threads "$1" \
+        -o "$build/bench_sweep.csv" 2>/dev/null
+    end=$(date +%s.%N)
+    rows=$(grep -vc '^#' "$build/bench_sweep.csv")
+    printf '  %-62s %9.3f s   (%s%d rows)\n' "$2" "$(echo "$end - $start" | bc -l)" "$3" "$((rows - 1))"
+}
+sweep 1 "terratyre sweep --terrain all (23 x 91 slips), 1 thread" ""
+sweep "$(nproc)" "terratyre sweep --terrain all, $(nproc) threads" "target <= 0.25 s on 2 cores; "

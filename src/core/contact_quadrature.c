@@ -80,12 +80,14 @@ static double segment_u(const tt_shape *s, const segment *g, double theta)
     return pow(g->kind == MAP_GRADED_LO ? t : 1.0 - t, 1.0 / s->grading);
 }
 
-/* The lug-shear branch indicator at u, for crossing detection. */
-static double cross_sample(const tt_shape *s, const segment *g, double u)
+/* The lug-shear branch indicator at u, for crossing detection, and the lug
+ * depth there. */
+static double cross_sample(const tt_shape *s, const segment *g, double u, double *z_lug)
 {
     double dtheta;
     tt_point pt;
     tt_stress_at(s, segment_theta(s, g, u, &dtheta), &pt);
+    *z_lug = pt.z_lug;
     return pt.cross;
 }
 
@@ -96,15 +98,13 @@ static double cross_sample(const tt_shape *s, const segment *g, double u)
  * that jump). */
 static int end_sample(const tt_shape *s, const segment *g, double u, double *cross)
 {
+    double z_lug;
     if (g->kind == MAP_LINEAR || u != 0.0) {
-        *cross = cross_sample(s, g, u);
+        *cross = cross_sample(s, g, u, &z_lug);
         return 1;
     }
-    double dtheta;
-    tt_point pt;
-    tt_stress_at(s, segment_theta(s, g, 1e-4, &dtheta), &pt);
-    *cross = pt.cross;
-    return pt.z_lug > 1024.0 * DBL_EPSILON * (s->r + s->t);
+    *cross = cross_sample(s, g, 1e-4, &z_lug);
+    return z_lug > 1024.0 * DBL_EPSILON * (s->r + s->t);
 }
 
 static int sign_change(double a, double b)
@@ -177,7 +177,8 @@ static int integrate_piece(const tt_shape *s, const segment *g, double u0, doubl
         const double pv = sc[i + 1] + (uv - su[i + 1]) * (d1 + curv * (uv - su[i]));
         if (!sign_change(pv, sc[i + 1]) && pv != 0.0)
             continue;
-        const double cv = cross_sample(s, g, uv);
+        double z_lug;
+        const double cv = cross_sample(s, g, uv, &z_lug);
         if (sign_change(cv, sc[i + 1])) {
             const int k = uv < su[i + 1] ? i : i + 1;
             add_bracket(crossings, &found, max_crossings, su[k], uv, sc[k], cv);
@@ -195,7 +196,8 @@ typedef struct crossing_ctx {
 static double cross_at(double u, void *ctx)
 {
     const crossing_ctx *c = ctx;
-    return cross_sample(c->s, c->g, u);
+    double z_lug;
+    return cross_sample(c->s, c->g, u, &z_lug);
 }
 
 static void sort_small(double *v, int n)

@@ -5,7 +5,6 @@
  * mean scalar. */
 #include "vector_math.h"
 
-
 static const tt_vm scalar = {TT_MATH_SCALAR, tt_vm_exp_scalar, tt_vm_log_scalar,
                              tt_vm_expm1_scalar, tt_vm_sincos_scalar};
 static const tt_vm baseline = {TT_MATH_BASELINE, tt_vm_exp_baseline, tt_vm_log_baseline,

@@ -1,5 +1,6 @@
-/* Explicit Runge-Kutta integrators: the classical RK4 step and the
- * adaptive Dormand-Prince 5(4) pair with FSAL. */
+/* Explicit Runge-Kutta integrators: the classical RK4 step, and the
+ * adaptive Dormand-Prince 5(4) pair with FSAL, its stiffness test, its
+ * continuous extension for output and event location. */
 #include "ode.h"
 
 #include <math.h>

@@ -589,19 +589,30 @@ static void quarter_car_checks(const api *f, const description *d, const char *r
     f->GetBooleanStatus(w, fmi2Terminated, &terminated);
     CHECK(st == fmi2Discard && terminated && strstr(lw.last, "immobilised"), "immobilised: status %d, %s", st,
           lw.last);
+    /* fmi2LastSuccessfulTime is the time of the state: the RK4 sub-step
+     * (1 ms) where the sinkage passed the limit, inside the discarded step */
+    double last_time = NAN;
+    CHECK(f->GetRealStatus(w, fmi2LastSuccessfulTime, &last_time) == fmi2OK, "last successful time");
+    const double step_start = (k - 1) * h;
+    CHECK(last_time > step_start && last_time <= step_start + h &&
+              fabs(last_time * 1e3 - round(last_time * 1e3)) < 1e-9,
+          "last successful time %.17g s: a 1 ms sub-step inside the discarded step from %g s", last_time,
+          step_start);
     /* a stiff stall (wheel-spin stiffness ~1e5 1/s) at 1 ms sub-steps: RK4 is
      * beyond its stability limit, and the host hears it */
     host_log ls = {0};
     fmi2Component s = instantiate(f, d, "stiff", &ls);
     set_string(f, s, d, "terrain", "Upland sandy loam");
     initialise(f, s, &ls);
-    int warned = 0;
-    for (k = 0; k < 400 && !warned; ++k) {
+    int warned = 0, after = 0;
+    for (k = 0; k < 400 && after < 5; ++k) { /* and steps on after a warning */
         set_real(f, s, d, "torque", 500.0);
         st = f->DoStep(s, k * h, h, fmi2True);
-        warned = st == fmi2Warning;
+        CHECK(st == fmi2OK || st == fmi2Warning, "stiff stall step %d: status %d, %s", k, st, ls.last);
+        warned |= st == fmi2Warning;
+        after += warned;
     }
-    CHECK(warned && ls.warnings > 0 && strstr(ls.last, "beyond the stability limit"),
+    CHECK(warned && after == 5 && ls.warnings > 0 && strstr(ls.last, "beyond the stability limit"),
           "a stiff stall at 1 ms warns: status %d, %d warnings, %s", st, ls.warnings, ls.last);
     f->FreeInstance(a);
     f->FreeInstance(b);

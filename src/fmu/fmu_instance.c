@@ -77,6 +77,7 @@ void fmu_instance_defaults(fmu_instance *inst)
     inst->flag[FMU_FLAG_FROM_LIBRARY] = 1;
     inst->time = 0.0;
     inst->terminated = 0;
+    inst->ended_at = 0.0;
     inst->dirty = 1;
     inst->r_star = 0.0;
     inst->model->defaults(inst);
@@ -619,8 +620,10 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2R
         return fmi2Error;
     }
     const fmi2Status st = inst->model->step(inst, currentCommunicationPoint, communicationStepSize);
-    if (st == fmi2OK || st == fmi2Discard) {
-        inst->time = currentCommunicationPoint + communicationStepSize;
+    if (st == fmi2OK || st == fmi2Warning || st == fmi2Discard) {
+        /* after a discard the state is from the time the model stopped: that is
+         * fmi2LastSuccessfulTime, not the end of the step asked for */
+        inst->time = st == fmi2Discard ? inst->ended_at : currentCommunicationPoint + communicationStepSize;
         inst->dirty = 0;
     }
     if (st == fmi2Error)

@@ -52,7 +52,8 @@ typedef struct fmu_instance {
     int logging;
     fmu_phase phase;
     double time;
-    int terminated; /* the model ended the run (immobilised) */
+    int terminated;      /* the model ended the run (immobilised) */
+    double ended_at;     /* the time of the state the model ended with [s] */
     tt_terrain_library library;
     tt_terrain_entry terrain; /* resolved at initialisation */
     tt_terrain soil;          /* explicit terrain values */

@@ -134,6 +134,7 @@ static fmi2Status step(fmu_instance *inst, double t, double h)
                 inst->qstate.max_h_lambda, TT_QC_RK4_STABILITY);
     if (st == TT_IMMOBILISED) {
         inst->terminated = 1;
+        inst->ended_at = inst->qstate.t;
         fmu_log(inst, fmi2Discard, "logEvents", "%s", err.message);
         outputs(inst);
         return fmi2Discard;

@@ -118,7 +118,11 @@ endif()
 
 # Installation: headers, libraries, pkg-config and CMake package config
 install(DIRECTORY include/terratyre DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/terratyre)
+install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/terratyre)
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/terratyre/docs)
+install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/terratyre/examples)
+# the built-in library as a template for one's own terrain file
+install(FILES data/terrains.toml DESTINATION ${CMAKE_INSTALL_DATADIR}/terratyre)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/terratyre/version.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/terratyre)
 install(TARGETS terratyre terratyre_static EXPORT terratyreTargets
@@ -135,5 +139,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/terratyreConfigVers
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/terratyreConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/terratyreConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/terratyre)
+file(RELATIVE_PATH TT_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
+string(REGEX REPLACE "/$" "" TT_PC_TO_PREFIX "${TT_PC_TO_PREFIX}")
 configure_file(cmake/terratyre.pc.in ${CMAKE_CURRENT_BINARY_DIR}/terratyre.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/terratyre.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -42,6 +42,9 @@ typedef struct description {
     char fmi_version[16], guid[128], identifier[64];
     var vars[128];
     int count, outputs_listed, depth, well_formed;
+    int in_outputs;             /* inside <Outputs> */
+    char output_deps[128][256]; /* dependencies of each Unknown in Outputs */
+    int output_deps_count, deps_absent;
 } description;
 
 static void on_start(void *data, const XML_Char *el, const XML_Char **attr)
@@ -82,15 +85,28 @@ static void on_start(void *data, const XML_Char *el, const XML_Char **attr)
                 v->has_start = 1;
                 snprintf(v->start, sizeof v->start, "%s", attr[i + 1]);
             }
+    } else if (strcmp(el, "Outputs") == 0) {
+        d->in_outputs = 1;
     } else if (strcmp(el, "Unknown") == 0) {
         d->outputs_listed++;
+        if (d->in_outputs && d->output_deps_count < 128) {
+            char *deps = d->output_deps[d->output_deps_count++];
+            int found = 0;
+            for (int i = 0; attr[i]; i += 2)
+                if (strcmp(attr[i], "dependencies") == 0) {
+                    snprintf(deps, 256, "%s", attr[i + 1]);
+                    found = 1;
+                }
+            d->deps_absent += !found;
+        }
     }
 }
 
 static void on_end(void *data, const XML_Char *el)
 {
-    (void)data;
-    (void)el;
+    description *d = data;
+    if (strcmp(el, "Outputs") == 0)
+        d->in_outputs = 0;
 }
 
 static int parse_description(const char *path, description *d)
@@ -649,6 +665,17 @@ int main(int argc, char **argv)
         CHECK(d.vars[i].type[0], "%s has a type", d.vars[i].name);
     }
     CHECK(d.outputs_listed == 2 * outputs, "every output in Outputs and InitialUnknowns");
+    /* direct feedthrough: the tyre's outputs list exactly its inputs (1-based
+     * indices); the quarter car's list none (they act through a step) */
+    char inputs[256] = "";
+    for (int i = 0; i < d.count; ++i)
+        if (strcmp(d.vars[i].causality, "input") == 0)
+            snprintf(inputs + strlen(inputs), sizeof inputs - strlen(inputs), "%s%d", inputs[0] ? " " : "", i + 1);
+    const int tyre = strcmp(d.identifier, "terratyre_tyre") == 0;
+    CHECK(d.output_deps_count == outputs && d.deps_absent == 0, "every output declares its dependencies");
+    for (int i = 0; i < d.output_deps_count; ++i)
+        CHECK(strcmp(d.output_deps[i], tyre ? inputs : "") == 0, "output %d depends on '%s', expected '%s'", i,
+              d.output_deps[i], tyre ? inputs : "");
     snprintf(path, sizeof path, "%s/binaries/linux64/%s.so", dir, d.identifier);
     api f;
     if (!load(&f, path)) {

@@ -112,14 +112,26 @@ static void write_variables(FILE *f, const fmu_model *model, fmu_instance *inst)
             fprintf(f, " unit=\"%s\"", v->unit);
         fprintf(f, "/>\n    </ScalarVariable>\n");
     }
+    /* Outputs: direct feedthrough lists the inputs; otherwise none (an empty
+     * list: the output depends on no input within the step).  The initial
+     * unknowns keep the default, a dependence on every known. */
     fprintf(f, "  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n");
-    for (int pass = 0; pass < 2; ++pass) {
-        if (pass == 1)
-            fprintf(f, "    </Outputs>\n    <InitialUnknowns>\n");
-        for (size_t i = 0; i < model->count; ++i)
-            if (model->variables[i].causality == FMU_OUTPUT)
-                fprintf(f, "      <Unknown index=\"%zu\"/>\n", i + 1);
+    for (size_t i = 0; i < model->count; ++i) {
+        if (model->variables[i].causality != FMU_OUTPUT)
+            continue;
+        fprintf(f, "      <Unknown index=\"%zu\" dependencies=\"", i + 1);
+        const char *sep = "";
+        for (size_t j = 0; j < model->count && model->direct_feedthrough; ++j)
+            if (model->variables[j].causality == FMU_INPUT) {
+                fprintf(f, "%s%zu", sep, j + 1);
+                sep = " ";
+            }
+        fprintf(f, "\"/>\n");
     }
+    fprintf(f, "    </Outputs>\n    <InitialUnknowns>\n");
+    for (size_t i = 0; i < model->count; ++i)
+        if (model->variables[i].causality == FMU_OUTPUT)
+            fprintf(f, "      <Unknown index=\"%zu\"/>\n", i + 1);
     fprintf(f, "    </InitialUnknowns>\n  </ModelStructure>\n");
 }
 

@@ -78,6 +78,7 @@ typedef struct fmu_model {
     fmi2Status (*initialize)(fmu_instance *inst);
     fmi2Status (*step)(fmu_instance *inst, double t, double h);
     fmi2Status (*outputs)(fmu_instance *inst);
+    int direct_feedthrough; /* 1: the outputs follow the inputs at once (ModelStructure) */
 } fmu_model;
 
 extern const fmu_model fmu_this_model;

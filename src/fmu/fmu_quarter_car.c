@@ -160,4 +160,5 @@ const fmu_model fmu_this_model = {
     initialize,
     step,
     outputs,
+    0, /* the outputs are the state's: an input acts through the next step */
 };

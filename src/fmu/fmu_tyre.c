@@ -96,4 +96,5 @@ const fmu_model fmu_this_model = {
     initialize,
     step,
     outputs,
+    1, /* stateless: the forces follow the inputs without a step */
 };

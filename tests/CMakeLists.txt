@@ -20,9 +20,12 @@ target_include_directories(test_ode PRIVATE ${CMOCKA_INCLUDE_DIR} ${PROJECT_SOUR
 target_link_libraries(test_ode PRIVATE terratyre_static ${CMOCKA_LIBRARY} m)
 add_test(NAME test_ode COMMAND test_ode)
 
-# the install, moved, used by a downstream Makefile through pkg-config
-add_test(NAME install_downstream
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_downstream.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+# the install, moved, used by a downstream Makefile through pkg-config (a
+# plain build: a sanitized library needs its runtime in the downstream link)
+if(NOT TT_SANITIZE)
+  add_test(NAME install_downstream
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_downstream.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+endif()
 
 # stiff runs: the default integrator against the implicit method at rtol 1e-10 on every terrain
 add_test(NAME stiff_runs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/stiff_runs.py $<TARGET_FILE:terratyre_cli>)

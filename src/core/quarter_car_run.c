@@ -131,9 +131,11 @@ static int row_at(void *ctx, double t, const double *y)
     return sink->fn(sink->ctx, &row);
 }
 
+/* An error-controlled run to t_end; with on_row, rows every interval from
+ * the method's continuous extension. */
 static tt_status advance_with(const tt_quarter_car *qc, tt_qc_state *state, tt_integrator method,
-                              double t_end, double rtol, double atol, double *h, tt_ode_samples *rows,
-                              tt_error *err)
+                              double t_end, double rtol, double atol, double *h, double interval,
+                              tt_qc_row_fn on_row, void *ctx, tt_error *err)
 {
     if (!(rtol > 0.0) || !(atol > 0.0) || !(*h > 0.0) || !isfinite(t_end)) {
         tt_error_set(err, "adaptive integration needs rtol = %g > 0, atol = %g > 0, step %g s > 0",
@@ -142,9 +144,14 @@ static tt_status advance_with(const tt_quarter_car *qc, tt_qc_state *state, tt_i
     }
     qc_system sys = {.qc = qc, .state = state, .r_star = state->r_star};
     tt_ode_stats stats = {0, 0, 0, 0, 0, 0};
-    if (rows)
-        ((row_sink *)rows->ctx)->sys = &sys;
-    const tt_ode_problem p = problem_of(&sys, &stats, rows);
+    row_sink sink = {&sys, on_row, ctx};
+    tt_ode_samples rows;
+    if (on_row) {
+        tt_ode_samples_init(&rows, state->t, interval, t_end);
+        rows.fn = row_at;
+        rows.ctx = &sink;
+    }
+    const tt_ode_problem p = problem_of(&sys, &stats, on_row ? &rows : NULL);
     int switched;
     tt_status st;
     if (method == TT_INTEGRATOR_DP5)
@@ -166,7 +173,7 @@ static tt_status advance_with(const tt_quarter_car *qc, tt_qc_state *state, tt_i
 tt_status tt_qc_advance(const tt_quarter_car *qc, tt_qc_state *state, double t_end, double rtol,
                         double atol, double *h, tt_error *err)
 {
-    return advance_with(qc, state, TT_INTEGRATOR_ADAPTIVE, t_end, rtol, atol, h, NULL, err);
+    return advance_with(qc, state, TT_INTEGRATOR_ADAPTIVE, t_end, rtol, atol, h, 0.0, NULL, NULL, err);
 }
 
 static tt_status check_run(const tt_qc_state *state, double t_end, const tt_qc_integrator *integrator,
@@ -196,7 +203,7 @@ tt_status tt_qc_run(const tt_quarter_car *qc, tt_qc_state *state, double t_end,
         return checked;
     if (integrator->adaptive != TT_INTEGRATOR_RK4)
         return advance_with(qc, state, (tt_integrator)integrator->adaptive, t_end, integrator->rtol,
-                            integrator->atol, h, NULL, err);
+                            integrator->atol, h, 0.0, NULL, NULL, err);
     /* equal sub-steps no longer than step; time t0 + j dt, the end exactly */
     const double t0 = state->t, span = t_end - t0;
     const long n = (long)fmax(1.0, ceil(span / integrator->step - 1e-9));
@@ -221,17 +228,13 @@ tt_status tt_qc_run_rows(const tt_quarter_car *qc, tt_qc_state *state, double t_
         tt_error_set(err, "the output interval %g s must be a positive time", interval);
         return TT_ERR_INVALID;
     }
-    tt_ode_samples rows;
-    tt_ode_samples_init(&rows, state->t, interval, t_end);
-    if (integrator->adaptive != TT_INTEGRATOR_RK4) {
-        row_sink sink = {NULL, on_row, ctx};
-        rows.fn = row_at;
-        rows.ctx = &sink;
+    if (integrator->adaptive != TT_INTEGRATOR_RK4)
         return advance_with(qc, state, (tt_integrator)integrator->adaptive, t_end, integrator->rtol,
-                            integrator->atol, h, &rows, err);
-    }
+                            integrator->atol, h, interval, on_row, ctx, err);
+    tt_ode_samples rows; /* RK4: the same row times, each a sub-step's end */
+    tt_ode_samples_init(&rows, state->t, interval, t_end);
     const double t0 = state->t;
-    for (long k = 1; k <= rows.count && st == TT_OK; ++k) { /* RK4: sub-steps end on the rows */
+    for (long k = 1; k <= rows.count && st == TT_OK; ++k) {
         const double t_row = k == rows.count ? t_end : t0 + (double)k * interval;
         st = tt_qc_run(qc, state, t_row, integrator, h, err);
         if (st == TT_OK && on_row(ctx, state) != 0) {

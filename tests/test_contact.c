@@ -445,6 +445,7 @@ static void bekker_slip_law(void **state)
                 tt_terrain with = *plain;
                 with.law = TT_LAW_BEKKER_SLIP;
                 with.n1 = 0.0;
+                with.n2 = NAN; /* not given: n1 on the skid side too */
                 tt_contact a, b;
                 assert_int_equal(tt_contact_eval(plain, &tyre, &model, 0.04, slip, &a, NULL), TT_OK);
                 assert_int_equal(tt_contact_eval(&with, &tyre, &model, 0.04, slip, &b, NULL), TT_OK);
@@ -452,6 +453,11 @@ static void bekker_slip_law(void **state)
                 with.n1 = 0.3;
                 tt_terrain shifted = *plain;
                 shifted.n = plain->n + 0.3 * fabs(slip);
+                assert_int_equal(tt_contact_eval(&with, &tyre, &model, 0.04, slip, &a, NULL), TT_OK);
+                assert_int_equal(tt_contact_eval(&shifted, &tyre, &model, 0.04, slip, &b, NULL), TT_OK);
+                assert_memory_equal(&a, &b, sizeof a);
+                with.n2 = 0.55; /* its own skid growth: read only at i < 0 */
+                shifted.n = plain->n + (slip < 0.0 ? 0.55 : 0.3) * fabs(slip);
                 assert_int_equal(tt_contact_eval(&with, &tyre, &model, 0.04, slip, &a, NULL), TT_OK);
                 assert_int_equal(tt_contact_eval(&shifted, &tyre, &model, 0.04, slip, &b, NULL), TT_OK);
                 assert_memory_equal(&a, &b, sizeof a);
@@ -469,6 +475,9 @@ static void bekker_slip_law(void **state)
     assert_int_equal(tt_terrain_library_parse(text, "t.toml", &one, &err), TT_OK);
     assert_int_equal(one.entries[0].soil.law, TT_LAW_BEKKER_SLIP);
     assert_double_equal(tt_terrain_exponent(&one.entries[0].soil, -0.5), 1.2, 1e-15);
+    size_t count;
+    const tt_param_info *table = tt_terrain_params(&count);
+    assert_int_equal(one.entries[0].provenance[tt_param_find(table, count, "n2") - table], TT_PROVENANCE_MISSING);
     tt_terrain_library_free(&one);
     tt_terrain_library_free(&lib);
 }

@@ -34,6 +34,9 @@ typedef enum tt_choice_id {
     TT_CHOICE_INTEGRATOR,   /* tt_integrator, "integrator" */
     TT_CHOICE_MATH,         /* tt_math, "math" */
     TT_CHOICE_BRAKING,      /* tt_braking, "braking" */
+    TT_CHOICE_FIT_KIND,     /* tt_fit_kind, "kind" of a fit's data */
+    TT_CHOICE_FIT_LOSS,     /* tt_fit_loss, "loss" */
+    TT_CHOICE_FIT_TARGET,   /* tt_fit_target, a fit's measured quantity */
     TT_CHOICE_COUNT
 } tt_choice_id;
 

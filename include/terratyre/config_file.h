@@ -3,7 +3,7 @@
  *
  *   # comment                 key = 1.5e3          key = "text \"quoted\""
  *   [section]                 key = true           key = ["a", "b"]
- *   [[array_section]]
+ *   [[array_section]]         key = [1.5e3, -2]
  *
  * Numbers are parsed strictly: trailing garbage ("0.79x"), hex, NaN and
  * infinities are errors.  Duplicate keys and duplicate [sections] are
@@ -28,7 +28,7 @@ typedef enum tt_value_type {
     TT_VALUE_NUMBER,
     TT_VALUE_STRING,
     TT_VALUE_BOOL,
-    TT_VALUE_LIST /* list of strings */
+    TT_VALUE_LIST /* list of strings or numbers, each kept as its text */
 } tt_value_type;
 
 typedef struct tt_config_entry {

@@ -22,7 +22,7 @@ extern "C" {
     X(TT_LAW_BEKKER, "bekker", "p = (kc/b + kphi) z^n")                                      \
     X(TT_LAW_WONG_REECE, "wong-reece", "p = (k1 + b k2) (z/b)^n")                            \
     X(TT_LAW_REECE, "reece", "p = (c kc' + gamma b kphi') (z/b)^n")                     \
-    X(TT_LAW_BEKKER_SLIP, "bekker-slip", "Bekker with n = n + n1 |i| (Ishigami et al. 2007)")
+    X(TT_LAW_BEKKER_SLIP, "bekker-slip", "Bekker with n = n + n1 |i| (Ishigami et al. 2007), n + n2 |i| under skid")
 
 typedef enum tt_pressure_law {
     TT_LAW_LIST(TT_CHOICE_ENUM)
@@ -52,6 +52,8 @@ typedef struct tt_terrain {
     double Au;         /* growth of the unloading slope with sinkage [Pa/m^2] */
     double c1;         /* Wong-Reece maximum-stress coefficient [-] */
     double c2;         /* Wong-Reece maximum-stress slip coefficient [-] */
+    double n2;         /* growth of the exponent with |slip| under skid, i < 0 [-]
+                        * (bekker-slip law; NaN: n1 on both sides) */
 } tt_terrain;
 
 /* The numeric fields of tt_terrain with units and ranges. */
@@ -64,7 +66,8 @@ TT_API int tt_terrain_param_applies(tt_pressure_law law, const tt_param_info *in
 TT_API const char *tt_pressure_law_name(tt_pressure_law law);
 TT_API int tt_pressure_law_from_name(const char *name);
 
-/* The sinkage exponent at slip [-]: n, or n + n1 |slip| for bekker-slip. */
+/* The sinkage exponent at slip [-]: n, or for bekker-slip n + n1 slip when
+ * driving and n + n2 |slip| under skid (n2 not given: n1). */
 TT_API double tt_terrain_exponent(const tt_terrain *soil, double slip);
 
 /* Checks every field the law uses (finite, in range).  Fields of the other

@@ -21,8 +21,11 @@ typedef enum tt_provenance {
     TT_PROVENANCE_ASSUMED = 1,  /* a documented assumption ([assumed] or assumed = [...]) */
     TT_PROVENANCE_OVERRIDE = 2, /* set by the user for this run */
     TT_PROVENANCE_UNUSED = 3,   /* not read by this terrain's pressure law */
-    TT_PROVENANCE_MISSING = 4   /* not given (NaN): only a model that reads it refuses */
+    TT_PROVENANCE_MISSING = 4,  /* not given (NaN): only a model that reads it refuses */
+    TT_PROVENANCE_FITTED = 5    /* fitted to measurements (terratyre fit): fitted = [...] */
 } tt_provenance;
+
+#define TT_TERRAIN_FIT_MAX 16 /* fitted values a record's covariance may cover */
 
 typedef struct tt_terrain_entry {
     char name[64];
@@ -33,6 +36,13 @@ typedef struct tt_terrain_entry {
     double moisture;           /* moisture content [%] (when has_moisture) */
     tt_terrain soil;           /* SI */
     tt_provenance provenance[TT_TERRAIN_PARAM_MAX]; /* by tt_terrain_params() index */
+    char fitted_source[384];   /* "fitted to FILE, DATE" (fitted_source in the file) */
+    /* The covariance of the fitted values (covariance = [...], row-major, SI
+     * with phi in rad), in the order of fitted_param (tt_terrain_params()
+     * indices); fitted_count 0 when the record has none. */
+    int fitted_count;
+    int fitted_param[TT_TERRAIN_FIT_MAX];
+    double covariance[TT_TERRAIN_FIT_MAX * TT_TERRAIN_FIT_MAX];
 } tt_terrain_entry;
 
 typedef struct tt_terrain_library {

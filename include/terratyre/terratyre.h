@@ -3,6 +3,7 @@
 #define TERRATYRE_H
 
 #include "terratyre/contact.h"
+#include "terratyre/fit.h"
 #include "terratyre/model.h"
 #include "terratyre/param.h"
 #include "terratyre/quarter_car.h"

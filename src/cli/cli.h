@@ -138,6 +138,7 @@ int cmd_sweep(int argc, char **argv, int dry_run);
 int cmd_distribution(int argc, char **argv, int dry_run);
 int cmd_simulate(int argc, char **argv, int dry_run);
 int cmd_check(int argc, char **argv, int dry_run);
+int cmd_fit(int argc, char **argv, int dry_run);
 /* Runs "terratyre argv[0] ..." (argv[0] is the command name). */
 int cli_dispatch(int argc, char **argv, int dry_run);
 
@@ -149,9 +150,12 @@ typedef struct cli_row {
     const tt_contact *contact;
     int evaluations;
     double max_load;
+    const double *extra; /* more columns after the shared ones (sweep --uncertainty) */
+    int extra_count;
 } cli_row;
 
-void cli_write_columns(FILE *f);
+/* The shared columns; extra: ",name,..." of the rows' extra columns, or NULL. */
+void cli_write_columns(FILE *f, const char *extra);
 void cli_write_row(FILE *f, const cli_row *row, double radius);
 /* One result to -o or stdout, as CSV (--csv) or a readable block; returns
  * the exit status for st. */

@@ -67,7 +67,7 @@ int cmd_sinkage(int argc, char **argv, int dry_run)
         return st == TT_ERR_NONFINITE ? EXIT_MODEL : EXIT_USAGE;
     }
     const cli_row row = {c.terrains[0].name, c.model_labels[0], cli_status_word(st), o.load,
-                         o.slip, res.z0, &res.contact, res.evaluations, res.max_load};
+                         o.slip, res.z0, &res.contact, res.evaluations, res.max_load, NULL, 0};
     if (st != TT_OK)
         cli_error("%s", err.message);
     rc = cli_emit_result(&c, &row, "load-balanced sinkage", st);

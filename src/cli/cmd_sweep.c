@@ -23,7 +23,7 @@ static const char synopsis[] =
     "the forces at the limit and the largest load carried.\n"
     "\n";
 
-enum { OPT_LOAD = 1, OPT_SINKAGE, OPT_SLIP, OPT_THREADS, OPT_PLOT };
+enum { OPT_LOAD = 1, OPT_SINKAGE, OPT_SLIP, OPT_THREADS, OPT_PLOT, OPT_UNCERTAINTY };
 static const cli_option own_rows[] = {
     {"--load", "W,...", CLI_NUMBERS, 1e-6, 1e9, 0, CLI_NO_TABLE, NULL, "vertical loads [N]", OPT_LOAD},
     {"--sinkage", "Z,...", CLI_NUMBERS, 1e-12, 100.0, 0, CLI_NO_TABLE, NULL, "hub sinkages [m] instead of loads",
@@ -36,7 +36,15 @@ static const cli_option own_rows[] = {
     {"--plot", "FIG", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL,
      "also draw the sweep to FIG (.png, .svg or .pdf) with gnuplot: W (or z0) and DP\n"
      "against slip; the data goes to -o FILE or FIG.csv, the script to FIG.gp", OPT_PLOT},
+    {"--uncertainty", "linear|samples=N", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL,
+     "the band of W, DP, M and z0 from a fitted terrain's covariance (terratyre fit -o):\n"
+     "linearised, or from N draws; columns KEY_std and the 95 % band KEY_lo, KEY_hi",
+     OPT_UNCERTAINTY},
 };
+
+#define BAND_COLUMNS ",W_N_std,W_N_lo,W_N_hi,DP_N_std,DP_N_lo,DP_N_hi,M_Nm_std,M_Nm_lo,M_Nm_hi," \
+                     "z0_m_std,z0_m_lo,z0_m_hi"
+#define BAND_VALUES 12
 
 typedef struct options {
     double values[MAX_VALUES];
@@ -45,6 +53,8 @@ typedef struct options {
     int slip_count;
     int threads; /* 0: every core */
     const char *plot;
+    int uncertainty; /* 0 off, 1 linearised, 2 sampled */
+    int samples;
 } options;
 
 static int parse_slips(options *o, const char *text)
@@ -97,6 +107,21 @@ static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
     }
     if (opt->id == OPT_SLIP)
         return parse_slips(o, v->text);
+    if (opt->id == OPT_UNCERTAINTY) {
+        double n = 0.0;
+        if (strcmp(v->text, "linear") == 0) {
+            o->uncertainty = 1;
+            return 0;
+        }
+        if (strncmp(v->text, "samples=", 8) == 0 && cli_number("--uncertainty samples", v->text + 8, 2, 1e6, &n) == 0 &&
+            n == floor(n)) {
+            o->uncertainty = 2;
+            o->samples = (int)n;
+            return 0;
+        }
+        cli_error("--uncertainty %s must be linear or samples=N (N whole, 2 to 1e6)", v->text);
+        return -1;
+    }
     if (opt->id == OPT_THREADS) {
         if (v->number != floor(v->number)) {
             cli_error("--threads %s must be a whole number of threads", v->text);
@@ -114,6 +139,62 @@ typedef struct sweep_job {
     const options *o;
 } sweep_job;
 
+/* The fitted values of a terrain that still are (not overridden since)
+ * and their covariance; 0 when there are none. */
+static int fitted_values(const tt_terrain_entry *e, const char **keys, double *covariance)
+{
+    const tt_param_info *params = tt_terrain_params(NULL);
+    int keep[TT_TERRAIN_FIT_MAX], n = 0;
+    for (int j = 0; j < e->fitted_count; ++j)
+        if (e->provenance[e->fitted_param[j]] == TT_PROVENANCE_FITTED)
+            keep[n++] = j;
+    for (int a = 0; a < n; ++a) {
+        keys[a] = params[e->fitted_param[keep[a]]].key;
+        for (int b = 0; b < n; ++b)
+            covariance[a * n + b] = e->covariance[keep[a] * e->fitted_count + keep[b]];
+    }
+    return n;
+}
+
+/* W, DP, M, z0: std, lo, hi each, at one row (NaN where the row failed). */
+static int uncertainty_band(const cli *c, int t, int m, const options *o, double value, double slip,
+                            tt_status row_status, double *band, char *msg, size_t size)
+{
+    for (int k = 0; k < BAND_VALUES; ++k)
+        band[k] = NAN;
+    if (row_status != TT_OK)
+        return 0; /* immobilised: no band about a state that is not there */
+    const char *keys[TT_TERRAIN_FIT_MAX];
+    double cov[TT_TERRAIN_FIT_MAX * TT_TERRAIN_FIT_MAX];
+    const int n = fitted_values(&c->terrains[t], keys, cov);
+    tt_fit_row row = tt_fit_row_empty(TT_FIT_WHEEL);
+    row.slip = slip;
+    if (o->by_sinkage)
+        row.sinkage = value;
+    else
+        row.load = value;
+    const int targets[4] = {o->by_sinkage ? TT_TARGET_LOAD : -1, TT_TARGET_DP, TT_TARGET_TORQUE,
+                            o->by_sinkage ? -1 : TT_TARGET_SINKAGE};
+    tt_fit_band b;
+    tt_error err;
+    if (tt_fit_band_predict(&c->terrains[t].soil, &c->tyre, &c->models[m], keys, n, cov, &row,
+                            o->uncertainty == 2 ? o->samples : 0, 1, &b, &err) != TT_OK) {
+        snprintf(msg, size, "%s at slip %g: uncertainty: %s", c->terrains[t].name, slip, err.message);
+        return -1;
+    }
+    for (int k = 0; k < 4; ++k) {
+        if (targets[k] < 0) { /* the value held: no spread */
+            band[3 * k] = 0.0;
+            band[3 * k + 1] = band[3 * k + 2] = value;
+            continue;
+        }
+        band[3 * k] = b.std[targets[k]];
+        band[3 * k + 1] = b.lower[targets[k]];
+        band[3 * k + 2] = b.upper[targets[k]];
+    }
+    return 0;
+}
+
 /* One chain of rows: a terrain, stage and load (or sinkage) over every
  * slip, each load balance warm-started from the last.  Chains are
  * independent, so they run in parallel.  -1 with a message on an error. */
@@ -129,7 +210,7 @@ static int sweep_chain(void *ctx, int job, FILE *f, char *msg, size_t size)
         const double slip = o->slips[k];
         tt_error err;
         cli_row row = {c->terrains[t].name, c->model_labels[m], "ok", o->values[v],
-                       slip, o->values[v], NULL, 1, 0.0};
+                       slip, o->values[v], NULL, 1, 0.0, NULL, 0};
         tt_status st;
         tt_contact contact;
         tt_sinkage sink;
@@ -153,6 +234,13 @@ static int sweep_chain(void *ctx, int job, FILE *f, char *msg, size_t size)
             return -1;
         }
         row.status = cli_status_word(st);
+        double band[BAND_VALUES];
+        if (o->uncertainty) {
+            if (uncertainty_band(c, t, m, o, o->values[v], slip, st, band, msg, size) != 0)
+                return -1;
+            row.extra = band;
+            row.extra_count = BAND_VALUES;
+        }
         cli_write_row(f, &row, c->tyre.radius);
     }
     return 0;
@@ -180,6 +268,16 @@ static int check_request(options *o, cli *c, plot_request *plot)
         for (int t = 0; t < c->terrain_count; ++t)
             if (plot_check_name(c->terrains[t].name) != 0)
                 return -1;
+    }
+    for (int t = 0; t < c->terrain_count && o->uncertainty; ++t) {
+        const char *keys[TT_TERRAIN_FIT_MAX];
+        double cov[TT_TERRAIN_FIT_MAX * TT_TERRAIN_FIT_MAX];
+        if (fitted_values(&c->terrains[t], keys, cov) == 0) {
+            cli_error("--uncertainty: terrain \"%s\" carries no covariance of fitted values (fit one with "
+                      "terratyre fit -o FILE and read it with --terrain-file FILE)",
+                      c->terrains[t].name);
+            return -1;
+        }
     }
     const double rows = (double)c->terrain_count * c->model_count * o->value_count * o->slip_count;
     return cli_check_work(c, rows, "result rows");
@@ -214,7 +312,12 @@ int cmd_sweep(int argc, char **argv, int dry_run)
     }
     cli_write_header(out.f, c, o->by_sinkage ? "slip sweep at given hub sinkage"
                                              : "slip sweep at given load (load-balanced sinkage)");
-    cli_write_columns(out.f);
+    if (o->uncertainty == 1)
+        fprintf(out.f, "# uncertainty: linearised from the fitted covariance; KEY_lo, KEY_hi = value -+ 1.96 std\n");
+    else if (o->uncertainty == 2)
+        fprintf(out.f, "# uncertainty: %d draws from the fitted covariance; KEY_lo, KEY_hi = 2.5 and 97.5 "
+                       "percentiles\n", o->samples);
+    cli_write_columns(out.f, o->uncertainty ? BAND_COLUMNS : NULL);
     const sweep_job job = {c, o};
     const int chains = c->terrain_count * c->model_count * o->value_count;
     const int ok = cli_run_ordered(o->threads > 0 ? o->threads : cli_cores(), chains, sweep_chain,
@@ -223,7 +326,7 @@ int cmd_sweep(int argc, char **argv, int dry_run)
         rc = ok ? EXIT_USAGE : EXIT_MODEL;
     if (rc == EXIT_OK && o->plot) {
         FILE *script = plot_begin(&plot, "terratyre sweep");
-        const sweep_plot sp = {c, o->by_sinkage, o->values, o->value_count, o->slip_count};
+        const sweep_plot sp = {c, o->by_sinkage, o->values, o->value_count, o->slip_count, o->uncertainty != 0};
         if (script)
             plot_sweep_script(script, &sp);
         if (!script || plot_finish(&plot, script) != 0)

@@ -40,3 +40,14 @@ void escape_comment(FILE *f, const char *s)
     for (; *s; ++s)
         fputc(is_control((unsigned char)*s) ? '?' : *s, f);
 }
+
+void escape_toml(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (; *s; ++s) {
+        if (*s == '"' || *s == '\\')
+            fputc('\\', f);
+        fputc((unsigned char)*s < 0x20 || *s == 0x7f ? '?' : *s, f);
+    }
+    fputc('"', f);
+}

@@ -19,6 +19,10 @@ void escape_gnuplot(FILE *f, const char *s);
  * characters, which would start a new uncommented line, become '?'. */
 void escape_comment(FILE *f, const char *s);
 
+/* A basic TOML string of the terrain files: quoted, \" and \\ escaped,
+ * control characters (which the files refuse) written as '?'. */
+void escape_toml(FILE *f, const char *s);
+
 /* 1 if s holds a control character (refused in output paths). */
 int has_control_character(const char *s);
 

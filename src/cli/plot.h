@@ -52,6 +52,7 @@ typedef struct sweep_plot {
     const double *values;
     int value_count;
     int slip_count; /* rows per series, in the CSV's order: terrain, stage, value */
+    int band;       /* the CSV has the 95 % band columns (--uncertainty) */
 } sweep_plot;
 void plot_sweep_script(FILE *f, const sweep_plot *p);
 

@@ -54,6 +54,14 @@ void plot_sweep_script(FILE *f, const sweep_plot *p)
                 for (int v = 0; v < p->value_count; ++v, ++series) {
                     if (series)
                         fprintf(f, ", \\\n     ");
+                    if (p->band) { /* the 95 % band under the line */
+                        const char *stem = panel == 1 ? "DP_N" : p->by_sinkage ? "W_N" : "z0_m";
+                        fprintf(f, "data every ::%ld::%ld using (column('slip')):(column('%s_lo')):"
+                                   "(column('%s_hi')) with filledcurves fs transparent solid 0.2 noborder "
+                                   "lc %d notitle, \\\n     ",
+                                (long)series * p->slip_count, (long)(series + 1) * p->slip_count - 1, stem, stem,
+                                1 + series % 8);
+                    }
                     /* the series' rows by position: names never take part in selection */
                     fprintf(f, "data every ::%ld::%ld using (column('slip')):(strcol('status') eq 'ok' ? "
                                "column('%s') : NaN) with lines lw 2 lc %d dt %d title ",

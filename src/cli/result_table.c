@@ -6,7 +6,7 @@
 
 #define DEG (180.0 / M_PI)
 
-void cli_write_columns(FILE *f)
+void cli_write_columns(FILE *f, const char *extra)
 {
     fputs("# columns: terrain, stage, load [N] (target; W when sinkage is given), slip [-], "
           "status, hub sinkage z0 [m], soil sinkage [m], W [N], DP [N], M [N m], thrust [N], "
@@ -16,8 +16,9 @@ void cli_write_columns(FILE *f)
           f);
     fputs("terrain,stage,load_N,slip,status,z0_m,soil_sinkage_m,W_N,DP_N,M_Nm,thrust_N,"
           "compaction_N,efficiency,theta_f_deg,theta_r_deg,theta_m_deg,r_star_m,deflection_m,"
-          "contact_length_m,contact_area_m2,passes,evaluations,max_load_N\n",
+          "contact_length_m,contact_area_m2,passes,evaluations,max_load_N",
           f);
+    fprintf(f, "%s\n", extra ? extra : "");
 }
 
 void cli_write_row(FILE *f, const cli_row *row, double radius)
@@ -26,12 +27,15 @@ void cli_write_row(FILE *f, const cli_row *row, double radius)
     escape_csv(f, row->terrain);
     fprintf(f,
             ",%s,%.10g,%.10g,%s,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.6g,%.8g,%.8g,"
-            "%.8g,%.10g,%.6g,%.8g,%.8g,%d,%d,%.10g\n",
+            "%.8g,%.10g,%.6g,%.8g,%.8g,%d,%d,%.10g",
             row->stage, row->load, row->slip, row->status, row->z0,
             c->soil_sinkage, c->W, c->DP, c->M, c->thrust, c->compaction,
             tt_tractive_efficiency(c, row->slip, radius), c->theta_f * DEG, c->theta_r * DEG,
             c->theta_m * DEG, c->r_star, c->deflection, c->contact_length, c->contact_area,
             c->passes, row->evaluations, row->max_load);
+    for (int k = 0; k < row->extra_count; ++k)
+        fprintf(f, ",%.10g", row->extra[k]);
+    fputc('\n', f);
 }
 
 void cli_print_result(FILE *f, const cli_row *row, double radius)
@@ -70,7 +74,7 @@ int cli_emit_result(const cli *c, const cli_row *row, const char *what, tt_statu
         return EXIT_USAGE;
     if (table) {
         cli_write_header(out.f, c, what);
-        cli_write_columns(out.f);
+        cli_write_columns(out.f, NULL);
         cli_write_row(out.f, row, c->tyre.radius);
     } else {
         cli_print_result(out.f, row, c->tyre.radius);

@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "terratyre/fit.h"
 #include "terratyre/model.h"
 #include "terratyre/quarter_car.h"
 #include "terratyre/terrain.h"
@@ -26,6 +27,9 @@ NAMES(TT_WHEEL_TORQUE_LIST, wheel_torque)
 NAMES(TT_INTEGRATOR_LIST, integrator)
 NAMES(TT_MATH_LIST, math)
 NAMES(TT_BRAKING_LIST, braking)
+NAMES(TT_FIT_KIND_LIST, fit_kind)
+NAMES(TT_FIT_LOSS_LIST, fit_loss)
+NAMES(TT_FIT_TARGET_LIST, fit_target)
 
 #define ROW(key, what, stem, count) {key, what, count, stem##_names, stem##_descriptions}
 static const tt_choice_info table[TT_CHOICE_COUNT] = {
@@ -41,6 +45,9 @@ static const tt_choice_info table[TT_CHOICE_COUNT] = {
     ROW("integrator", "quarter-car integrator", integrator, TT_INTEGRATOR_COUNT),
     ROW("math", "kernels of exp, log, expm1, sincos over the nodes", math, TT_MATH_COUNT),
     ROW("braking", "negative slip with the Wong-Reece distribution", braking, TT_BRAKING_COUNT),
+    ROW("data_kind", "kind of measured data a fit reads", fit_kind, TT_FIT_KIND_COUNT),
+    ROW("loss", "loss of a fit on the standardised residuals", fit_loss, TT_FIT_LOSS_COUNT),
+    ROW("target", "measured quantity a fit matches", fit_target, TT_TARGET_COUNT),
 };
 
 const tt_choice_info *tt_choices(size_t *count)

@@ -25,10 +25,13 @@ static double fixed_exponent(const tt_terrain *soil, double slip)
     return soil->n;
 }
 
-/* Ishigami et al. (2007): n = n0 + n1 |i|, the wheel digging in with slip */
+/* Ishigami et al. (2007): n = n0 + n1 |i|, the wheel digging in with slip;
+ * a locked or skidding wheel digs in at its own rate n2 when it is given
+ * (Pavlov & Johnson's smooth-wheel sand needs it: docs/calibration.md) */
 static double slip_exponent(const tt_terrain *soil, double slip)
 {
-    return soil->n + soil->n1 * fabs(slip);
+    const double growth = slip < 0.0 && !isnan(soil->n2) ? soil->n2 : soil->n1;
+    return soil->n + growth * fabs(slip);
 }
 
 #define FIELD(name) offsetof(tt_terrain, name)
@@ -37,7 +40,7 @@ static const tt_law_row rows[TT_LAW_COUNT] = {
     [TT_LAW_BEKKER] = {{FIELD(kc), FIELD(kphi), 0}, bekker, fixed_exponent},
     [TT_LAW_WONG_REECE] = {{FIELD(k1), FIELD(k2), 0}, wong_reece, fixed_exponent},
     [TT_LAW_REECE] = {{FIELD(kc_prime), FIELD(kphi_prime), 0}, reece, fixed_exponent},
-    [TT_LAW_BEKKER_SLIP] = {{FIELD(kc), FIELD(kphi), FIELD(n1), 0}, bekker, slip_exponent},
+    [TT_LAW_BEKKER_SLIP] = {{FIELD(kc), FIELD(kphi), FIELD(n1), FIELD(n2), 0}, bekker, slip_exponent},
 };
 
 const tt_law_row *tt_law_row_of(tt_pressure_law law)

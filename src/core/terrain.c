@@ -33,6 +33,8 @@ static const tt_param_info params[] = {
     {"c2", "-", FIELD(c2), -1.0, 1.0, TT_PARAM_OPTIONAL,
      "Wong-Reece maximum-stress slip coefficient (read by theta_m = total, entry)", NULL, 0},
     {"n1", "-", FIELD(n1), -1.0, 5.0, 0, "growth of the sinkage exponent with |slip|", NULL, 0},
+    {"n2", "-", FIELD(n2), -1.0, 5.0, TT_PARAM_OPTIONAL,
+     "growth of the sinkage exponent with |slip| under skid (bekker-slip; not given: n1)", NULL, 0},
 };
 
 _Static_assert(sizeof params / sizeof params[0] <= TT_TERRAIN_PARAM_MAX,

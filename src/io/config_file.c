@@ -198,20 +198,56 @@ static int read_string(tt_config *c, const cursor *cur, const char **pp, text_bu
     return 0;
 }
 
-/* A [list] of quoted strings starting at *pp (at the bracket), the items
- * kept in buf separated by NULs; errors said. */
+static const char *number_feature(const char *t);
+static int strip_digit_separators(char *t);
+
+/* A number in a list (a covariance, ...): checked as a value is, kept as
+ * its text; the reader of the key converts it. */
+static int read_list_number(tt_config *c, const cursor *cur, const char **pp, text_buffer *buf,
+                            const tt_config_entry *e, tt_error *err)
+{
+    const char *start = *pp, *p = start;
+    while (*p && !isspace((unsigned char)*p) && *p != ',' && *p != ']' && *p != '#')
+        ++p;
+    char token[64];
+    const size_t len = (size_t)(p - start);
+    double value;
+    const char *why = "not a number";
+    if (len == 0 || len >= sizeof token) {
+        tt_config_error_at(err, c, cur->line, col(cur, start),
+                           "expected a \"quoted string\", a number or ']' in the list");
+        return -1;
+    }
+    memcpy(token, start, len);
+    token[len] = '\0';
+    const char *feature = number_feature(token);
+    if (feature)
+        return unsupported(c, cur, start, feature, err);
+    if (strip_digit_separators(token) != 0 || tt_parse_number(token, &value, &why) != 0) {
+        tt_config_error_at(err, c, cur->line, col(cur, start), "%s: list item %.*s: %s", e->key, (int)len,
+                           start, why);
+        return -1;
+    }
+    for (const char *q = token; *q; ++q)
+        if (buffer_put(buf, *q) != 0)
+            return tt_config_error_at(err, c, cur->line, 1, "out of memory"), -1;
+    *pp = p;
+    return 0;
+}
+
+/* A [list] of quoted strings or numbers starting at *pp (at the bracket),
+ * the items kept as text in buf separated by NULs; errors said. */
 static int read_list(tt_config *c, const cursor *cur, const char **pp, text_buffer *buf,
                      tt_config_entry *e, tt_error *err)
 {
     const char *p = skip_blank(*pp + 1);
     while (*p != ']') {
-        if (*p != '"' && *p != '\'') {
-            tt_config_error_at(err, c, cur->line, col(cur, p),
-                               "expected a \"quoted string\" or ']' in the list");
+        if (*p == '"' || *p == '\'') {
+            if (read_string(c, cur, &p, buf, err) != 0)
+                return -1;
+        } else if (read_list_number(c, cur, &p, buf, e, err) != 0) {
             return -1;
         }
-        if (read_string(c, cur, &p, buf, err) != 0)
-            return -1;
         if (buffer_put(buf, '\0') != 0) /* the separating NUL */
             return tt_config_error_at(err, c, cur->line, 1, "out of memory"), -1;
         e->list_count++;

@@ -11,8 +11,8 @@
 
 const char *tt_provenance_name(tt_provenance p)
 {
-    static const char *const names[] = {"measured", "assumed", "override", "unused", "not given"};
-    return (unsigned)p < 5 ? names[p] : "unknown";
+    static const char *const names[] = {"measured", "assumed", "override", "unused", "not given", "fitted"};
+    return (unsigned)p < sizeof names / sizeof names[0] ? names[p] : "unknown";
 }
 
 static void set_message(tt_error *err, const char *fmt, const char *a, const char *b)
@@ -213,6 +213,79 @@ static tt_status take_assumed_marks(const tt_config *config, tt_config_table *ta
     return TT_OK;
 }
 
+/* fitted = ["n", ...], fitted_source = "...", covariance = [...]: what
+ * terratyre fit writes.  The covariance must match the fitted list. */
+static tt_status take_fitted(const tt_config *config, tt_config_table *table, tt_terrain_entry *x,
+                             tt_error *err)
+{
+    size_t count;
+    const tt_param_info *params = tt_terrain_params(&count);
+    tt_config_entry *marks = tt_config_take(table, "fitted");
+    tt_config_entry *cov = tt_config_take(table, "covariance");
+    tt_status st = take_string(config, table, "fitted_source", 0, x->fitted_source, sizeof x->fitted_source, err);
+    if (st != TT_OK || !marks) {
+        if (st == TT_OK && cov) {
+            tt_config_error_at(err, config, cov->line, cov->column, "covariance needs fitted = [...]: "
+                               "the values it covers, in its order");
+            st = TT_ERR_INVALID;
+        }
+        return st;
+    }
+    if (marks->type != TT_VALUE_LIST || marks->list_count > TT_TERRAIN_FIT_MAX) {
+        tt_config_error_at(err, config, marks->line, marks->column,
+                           "fitted must be a list of at most %d keys, e.g. [\"n\", \"kphi\"]", TT_TERRAIN_FIT_MAX);
+        return TT_ERR_INVALID;
+    }
+    const char *key = marks->text;
+    for (int k = 0; k < marks->list_count; ++k, key += strlen(key) + 1) {
+        const tt_param_info *info = tt_param_find(params, count, key);
+        const int i = info ? (int)(info - params) : -1;
+        if (i < 0 || x->provenance[i] == TT_PROVENANCE_UNUSED || x->provenance[i] == TT_PROVENANCE_MISSING) {
+            tt_config_error_at(err, config, marks->line, marks->column,
+                               "fitted lists \"%s\", which is not a value this record gives", key);
+            return TT_ERR_INVALID;
+        }
+        for (int j = 0; j < k; ++j)
+            if (x->fitted_param[j] == i) {
+                tt_config_error_at(err, config, marks->line, marks->column, "fitted lists \"%s\" twice", key);
+                return TT_ERR_INVALID;
+            }
+        x->provenance[i] = TT_PROVENANCE_FITTED;
+        x->fitted_param[k] = i;
+    }
+    if (!cov)
+        return TT_OK;
+    const int n = marks->list_count;
+    if (cov->type != TT_VALUE_LIST || cov->list_count != n * n) {
+        tt_config_error_at(err, config, cov->line, cov->column,
+                           "covariance must be a list of %d x %d = %d numbers (row-major, in the order of "
+                           "fitted)", n, n, n * n);
+        return TT_ERR_INVALID;
+    }
+    const char *item = cov->text;
+    for (int k = 0; k < n * n; ++k, item += strlen(item) + 1) {
+        const char *why;
+        if (tt_parse_number(item, &x->covariance[k], &why) != 0) {
+            tt_config_error_at(err, config, cov->line, cov->column, "covariance item %d (\"%s\") is not a "
+                               "number", k + 1, item);
+            return TT_ERR_INVALID;
+        }
+    }
+    for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n; ++b) {
+            const double ab = x->covariance[a * n + b], ba = x->covariance[b * n + a];
+            const double scale = sqrt(fabs(x->covariance[a * n + a] * x->covariance[b * n + b]));
+            if ((a == b && ab < 0.0) || fabs(ab - ba) > 1e-9 * scale || fabs(ab) > scale * (1.0 + 1e-9)) {
+                tt_config_error_at(err, config, cov->line, cov->column,
+                                   "covariance is not a covariance matrix at (%d, %d): it must be symmetric, "
+                                   "with a non-negative diagonal and correlations within [-1, 1]", a + 1, b + 1);
+                return TT_ERR_INVALID;
+            }
+        }
+    x->fitted_count = n;
+    return TT_OK;
+}
+
 tt_status tt_terrain_entry_from_table(const tt_config *config, tt_config_table *table,
                                       tt_config_table *assumed, tt_terrain_entry *entry,
                                       tt_error *err)
@@ -277,6 +350,8 @@ tt_status tt_terrain_entry_from_table(const tt_config *config, tt_config_table *
     }
 
     st = take_assumed_marks(config, table, &x, err);
+    if (st == TT_OK)
+        st = take_fitted(config, table, &x, err);
     if (st != TT_OK)
         return st;
     st = tt_config_check_used(config, table, err);
@@ -462,7 +537,7 @@ tt_status tt_terrain_entry_override(tt_terrain_entry *entry, const char *assignm
     const tt_param_info *info = tt_param_find(params, count, key);
     if (!info) {
         set_message(err, "override '%s': %s is not a terrain value (law, n, n1, kc, kphi, k1, k2, "
-                         "kc_prime, kphi_prime, gamma, c, phi, K, k0, Au, c1, c2)",
+                         "kc_prime, kphi_prime, gamma, c, phi, K, k0, Au, c1, c2, n2)",
                     assignment, key);
         return TT_ERR_INVALID;
     }

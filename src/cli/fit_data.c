@@ -1,0 +1,503 @@
+/* Measured rows for terratyre fit from CSV files (fit_data.h). */
+#include "fit_data.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "terratyre/config_file.h"
+
+#include "cli.h"
+
+#define MAX_FIELDS 256
+#define MAX_ROWS 1000000
+
+#define FIT_COLUMN_KEY(name, key, aliases) key,
+#define FIT_COLUMN_ALIASES(name, key, aliases) aliases,
+static const char *const column_key[] = {FIT_COLUMN_LIST(FIT_COLUMN_KEY)};
+static const char *const column_aliases[] = {FIT_COLUMN_LIST(FIT_COLUMN_ALIASES)};
+
+/* the value column and the _std column of each target */
+static const fit_column target_column[TT_TARGET_COUNT] = {COL_DP, COL_TORQUE, COL_SINKAGE,
+                                                         COL_LOAD, COL_PRESSURE, COL_SHEAR};
+static const fit_column target_std_column[TT_TARGET_COUNT] = {
+    COL_DP_STD, COL_TORQUE_STD, COL_SINKAGE_STD, COL_LOAD_STD, COL_PRESSURE_STD, COL_SHEAR_STD};
+
+int fit_data_columns(fit_data_request *req, const char *text)
+{
+    const char *p = text;
+    while (*p) {
+        const char *end = strchr(p, ',');
+        const size_t len = end ? (size_t)(end - p) : strlen(p);
+        const char *eq = memchr(p, '=', len);
+        int found = -1;
+        for (int k = 0; eq && k < FIT_COLUMN_COUNT; ++k)
+            if (strlen(column_key[k]) == (size_t)(eq - p) && strncmp(p, column_key[k], (size_t)(eq - p)) == 0)
+                found = k;
+        if (found < 0 || eq + 1 >= p + len) {
+            char keys[512] = "";
+            for (int k = 0; k < FIT_COLUMN_COUNT; ++k)
+                snprintf(keys + strlen(keys), sizeof keys - strlen(keys), "%s%s", k ? ", " : "", column_key[k]);
+            cli_error("--columns '%.*s' must be KEY=HEADER with KEY one of %s", (int)len, p, keys);
+            return -1;
+        }
+        char *header = strndup(eq + 1, (size_t)(p + len - eq - 1));
+        if (!header)
+            return -1;
+        req->columns[found] = header; /* freed with the process: a handful of bytes */
+        p += len + (end != NULL);
+    }
+    return 0;
+}
+
+static void trim(char **s)
+{
+    char *a = *s;
+    while (*a == ' ' || *a == '\t')
+        ++a;
+    char *e = a + strlen(a);
+    while (e > a && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r' || e[-1] == '\n'))
+        *--e = '\0';
+    *s = a;
+}
+
+/* Splits a line in place at commas (a field may be "quoted"); -1 if too many. */
+static int split(char *line, char **fields)
+{
+    int n = 0;
+    char *p = line;
+    for (;;) {
+        if (n == MAX_FIELDS)
+            return -1;
+        while (*p == ' ' || *p == '\t')
+            ++p;
+        if (*p == '"') {
+            char *start = ++p, *w = p;
+            while (*p && !(*p == '"' && p[1] != '"')) {
+                if (*p == '"')
+                    ++p; /* "" inside quotes */
+                *w++ = *p++;
+            }
+            if (*p == '"')
+                ++p;
+            char *after = p;
+            *w = '\0';
+            fields[n++] = start;
+            while (*after && *after != ',')
+                ++after;
+            if (!*after)
+                return n;
+            p = after + 1;
+            continue;
+        }
+        fields[n++] = p;
+        char *comma = strchr(p, ',');
+        if (!comma) {
+            trim(&fields[n - 1]);
+            return n;
+        }
+        *comma = '\0';
+        trim(&fields[n - 1]);
+        p = comma + 1;
+    }
+}
+
+static int find_column(char **header, int count, const fit_data_request *req, fit_column col)
+{
+    if (req->columns[col]) {
+        for (int i = 0; i < count; ++i)
+            if (strcmp(header[i], req->columns[col]) == 0)
+                return i;
+        return -2; /* asked for and absent */
+    }
+    const char *a = column_aliases[col];
+    while (*a) {
+        const char *end = strchr(a, ',');
+        const size_t len = end ? (size_t)(end - a) : strlen(a);
+        for (int i = 0; i < count; ++i)
+            if (strlen(header[i]) == len && strncmp(header[i], a, len) == 0)
+                return i;
+        a += len + (end != NULL);
+    }
+    return -1;
+}
+
+/* The group number of a condition key, new keys appended; -1 out of memory. */
+static int group_of(fit_data *d, const char *key)
+{
+    for (int i = 0; i < d->group_count; ++i)
+        if (strcmp(d->group_keys[i], key) == 0)
+            return i;
+    if (d->group_count == d->group_capacity) {
+        const int cap = d->group_capacity ? 2 * d->group_capacity : 64;
+        char **k = realloc(d->group_keys, sizeof(char *) * (size_t)cap);
+        if (!k)
+            return -1;
+        d->group_keys = k;
+        d->group_capacity = cap;
+    }
+    d->group_keys[d->group_count] = strdup(key);
+    return d->group_keys[d->group_count] ? d->group_count++ : -1;
+}
+
+typedef struct reader {
+    const char *path;
+    int line;
+    char **fields;
+    int field_count;
+    int col[FIT_COLUMN_COUNT];
+} reader;
+
+/* The number in column col of the current line; -1 (said) if absent or bad. */
+static int number_at(const reader *r, char **header, fit_column col, double *out)
+{
+    const int i = r->col[col];
+    if (i >= r->field_count || r->fields[i][0] == '\0') {
+        cli_error("%s:%d: no value in column %s", r->path, r->line, header[i]);
+        return -1;
+    }
+    const char *why;
+    if (tt_parse_number(r->fields[i], out, &why) != 0) {
+        cli_error("%s:%d: %s = '%.40s' is not a finite number (%s)", r->path, r->line, header[i], r->fields[i],
+                  why);
+        return -1;
+    }
+    return 0;
+}
+
+static int detect_kind(const reader *r, const fit_data_request *req, const char *path)
+{
+    if (req->kind >= 0)
+        return req->kind;
+    if (r->col[COL_SLIP] >= 0)
+        return TT_FIT_WHEEL;
+    if (r->col[COL_PRESSURE] >= 0)
+        return TT_FIT_PLATE;
+    if (r->col[COL_SHEAR] >= 0)
+        return TT_FIT_SHEAR;
+    cli_error("%s: cannot tell the kind of data: no slip (wheel), pressure (plate) or shear (shear box) "
+              "column; name one with --columns or give --kind",
+              path);
+    return -1;
+}
+
+/* The inputs each kind needs. */
+static int require(const reader *r, const char *path, fit_column col, const char *why)
+{
+    if (r->col[col] >= 0)
+        return 0;
+    cli_error("%s: no %s column (%s); looked for %s%s%s", path, column_key[col], why,
+              r->col[col] == -2 ? "" : column_aliases[col], r->col[col] == -2 ? "the --columns name " : "",
+              r->col[col] == -2 ? "given" : "");
+    return -1;
+}
+
+static int add_row(fit_data *d, const tt_fit_row *row, const char *path)
+{
+    if (d->count == MAX_ROWS) {
+        cli_error("%s: more than %d rows", path, MAX_ROWS);
+        return -1;
+    }
+    if (d->count == d->capacity) {
+        const size_t cap = d->capacity ? 2 * d->capacity : 256;
+        tt_fit_row *rows = realloc(d->rows, sizeof *rows * cap);
+        const char **files = realloc(d->row_file, sizeof *files * cap);
+        if (rows)
+            d->rows = rows;
+        if (files)
+            d->row_file = files;
+        if (!rows || !files) {
+            cli_error("out of memory");
+            return -1;
+        }
+        d->capacity = cap;
+    }
+    d->rows[d->count] = *row;
+    d->row_file[d->count++] = path;
+    return 0;
+}
+
+/* A loading curve of a plate test (consecutive loading rows of one width
+ * and group) must go deeper with every row and never lose pressure. */
+static int check_plate_curve(const tt_fit_row *prev, const tt_fit_row *row, const char *path)
+{
+    if (!prev || prev->kind != TT_FIT_PLATE || !isnan(prev->unload_from) || !isnan(row->unload_from) ||
+        prev->width != row->width || prev->group != row->group)
+        return 0;
+    if (!(row->sinkage > prev->sinkage) || row->measured[TT_TARGET_PRESSURE] < prev->measured[TT_TARGET_PRESSURE]) {
+        cli_error("%s:%d: the plate curve is not monotonic: sinkage %g m and pressure %g Pa after %g m and %g Pa "
+                  "(a loading curve goes deeper and does not lose pressure; start a new test with its own "
+                  "group, or mark unloading rows with unload_from)",
+                  path, row->line, row->sinkage, row->measured[TT_TARGET_PRESSURE], prev->sinkage,
+                  prev->measured[TT_TARGET_PRESSURE]);
+        return -1;
+    }
+    return 0;
+}
+
+/* One data line into a row; -1 (said). */
+static int read_row(fit_data *d, reader *r, char **header, int kind, int input_sinkage, const int *targets,
+                    int file_index)
+{
+    tt_fit_row row = tt_fit_row_empty((tt_fit_kind)kind);
+    row.line = r->line;
+    static const fit_column inputs[3][3] = {{COL_SLIP, COL_LOAD, COL_SINKAGE},
+                                            {COL_WIDTH, COL_SINKAGE, COL_UNLOAD_FROM},
+                                            {COL_NORMAL, COL_DISPLACEMENT, COL_GROUP}};
+    double v[3] = {NAN, NAN, NAN};
+    for (int k = 0; k < 3; ++k) {
+        const fit_column col = inputs[kind][k];
+        if (col == COL_GROUP || r->col[col] < 0)
+            continue;
+        if (kind == TT_FIT_WHEEL && ((col == COL_LOAD && input_sinkage) || (col == COL_SINKAGE && !input_sinkage)))
+            continue;
+        if (kind == TT_FIT_PLATE && col == COL_UNLOAD_FROM && r->col[col] < r->field_count &&
+            r->fields[r->col[col]][0] == '\0')
+            continue; /* an empty unload_from: a loading row */
+        if (number_at(r, header, col, &v[k]) != 0)
+            return -1;
+    }
+    if (kind == TT_FIT_WHEEL) {
+        row.slip = v[0];
+        row.load = v[1];
+        row.sinkage = v[2];
+    } else if (kind == TT_FIT_PLATE) {
+        row.width = v[0];
+        row.sinkage = v[1];
+        row.unload_from = v[2];
+    } else {
+        row.normal = v[0];
+        row.displacement = v[1];
+    }
+    for (int t = 0; t < TT_TARGET_COUNT; ++t) {
+        if (!targets[t])
+            continue;
+        if (number_at(r, header, target_column[t], &row.measured[t]) != 0)
+            return -1;
+        row.sigma[t] = NAN; /* set by the _std column now, or by fit_data_finish */
+        if (r->col[target_std_column[t]] >= 0) {
+            if (number_at(r, header, target_std_column[t], &row.sigma[t]) != 0)
+                return -1;
+            if (!(row.sigma[t] > 0.0)) {
+                cli_error("%s:%d: %s = %g must be a positive standard deviation", r->path, r->line,
+                          header[r->col[target_std_column[t]]], row.sigma[t]);
+                return -1;
+            }
+        }
+    }
+    /* the condition: the group column, else the inputs but the load and
+     * sinkage a testbed only roughly repeats */
+    char key[320];
+    if (r->col[COL_GROUP] >= 0)
+        snprintf(key, sizeof key, "%d|%.256s", file_index, r->fields[r->col[COL_GROUP]]);
+    else if (kind == TT_FIT_WHEEL)
+        snprintf(key, sizeof key, "%d|slip %.2f", file_index, row.slip);
+    else if (kind == TT_FIT_PLATE)
+        snprintf(key, sizeof key, "%d|width %.4g", file_index, row.width);
+    else
+        snprintf(key, sizeof key, "%d|normal %.3g", file_index, row.normal);
+    row.group = group_of(d, key);
+    if (row.group < 0) {
+        cli_error("out of memory");
+        return -1;
+    }
+    tt_error err;
+    tt_fit_row check = row;
+    for (int t = 0; t < TT_TARGET_COUNT; ++t)
+        if (isnan(check.sigma[t]))
+            check.sigma[t] = 1.0;
+    if (kind == TT_FIT_PLATE && check_plate_curve(d->count ? &d->rows[d->count - 1] : NULL, &row, r->path) != 0)
+        return -1;
+    if (tt_fit_row_check(&check, &err) != TT_OK) {
+        cli_error("%s:%d: %s", r->path, r->line, err.message);
+        return -1;
+    }
+    return add_row(d, &row, r->path);
+}
+
+int fit_data_read(fit_data *d, const char *path, const fit_data_request *req)
+{
+    char *text;
+    tt_error err;
+    if (tt_read_text_file(path, &text, &err) != TT_OK) {
+        cli_error("%s", err.message);
+        return -1;
+    }
+    char *fields[MAX_FIELDS], *header_line = NULL, *header[MAX_FIELDS];
+    int header_count = 0, rc = -1, kind = -1, input_sinkage = 0, targets[TT_TARGET_COUNT] = {0};
+    reader r = {path, 0, fields, 0, {0}};
+    const int file_index = d->file_count++;
+    const size_t first_row = d->count;
+    char *save = NULL;
+    for (char *line = text; line; line = save) {
+        char *nl = strchr(line, '\n');
+        save = nl ? nl + 1 : NULL;
+        if (nl)
+            *nl = '\0';
+        ++r.line;
+        char *s = line;
+        if (r.line == 1 && strncmp(s, "\xEF\xBB\xBF", 3) == 0)
+            s += 3;
+        trim(&s);
+        if (*s == '\0' || *s == '#')
+            continue;
+        if (!header_line) {
+            header_line = s;
+            header_count = split(s, header);
+            if (header_count < 0) {
+                cli_error("%s:%d: more than %d columns", path, r.line, MAX_FIELDS);
+                goto done;
+            }
+            for (int k = 0; k < FIT_COLUMN_COUNT; ++k) {
+                r.col[k] = find_column(header, header_count, req, (fit_column)k);
+                if (r.col[k] == -2) {
+                    cli_error("%s:%d: no column '%s' (asked for as %s by --columns)", path, r.line,
+                              req->columns[k], column_key[k]);
+                    goto done;
+                }
+            }
+            if ((kind = detect_kind(&r, req, path)) < 0)
+                goto done;
+            if (kind == TT_FIT_WHEEL) {
+                input_sinkage = req->input_sinkage >= 0 ? req->input_sinkage : r.col[COL_LOAD] < 0;
+                if (require(&r, path, COL_SLIP, "the wheel's slip") != 0 ||
+                    require(&r, path, input_sinkage ? COL_SINKAGE : COL_LOAD,
+                            input_sinkage ? "the hub sinkage the wheel was held at" : "the load on the wheel") != 0)
+                    goto done;
+            } else if (kind == TT_FIT_PLATE) {
+                if (require(&r, path, COL_WIDTH, "the plate width") != 0 ||
+                    require(&r, path, COL_SINKAGE, "the plate sinkage") != 0)
+                    goto done;
+            } else if (require(&r, path, COL_NORMAL, "the normal stress") != 0 ||
+                       require(&r, path, COL_DISPLACEMENT, "the shear displacement") != 0) {
+                goto done;
+            }
+            int any_request = 0, any = 0;
+            for (int t = 0; t < TT_TARGET_COUNT; ++t)
+                any_request |= req->targets[t];
+            for (int t = 0; t < TT_TARGET_COUNT; ++t) {
+                tt_fit_row probe = tt_fit_row_empty((tt_fit_kind)kind);
+                probe.load = input_sinkage ? NAN : 1.0;
+                const int applies = tt_fit_row_has_target(&probe, (tt_fit_target)t);
+                const int present = r.col[target_column[t]] >= 0;
+                if (any_request && req->targets[t] && (!applies || !present)) {
+                    cli_error("%s: --targets %s: %s", path, tt_fit_target_name((tt_fit_target)t),
+                              !applies ? "not a quantity this kind of row predicts" : "no such column in the file");
+                    goto done;
+                }
+                targets[t] = applies && present && (!any_request || req->targets[t]);
+                any |= targets[t];
+            }
+            if (!any) {
+                cli_error("%s: no measured column to fit (a %s file has %s)", path, tt_fit_kind_name((tt_fit_kind)kind),
+                          kind == TT_FIT_WHEEL ? (input_sinkage ? "DP, torque or load" : "DP, torque or sinkage")
+                          : kind == TT_FIT_PLATE ? "pressure" : "shear");
+                goto done;
+            }
+            continue;
+        }
+        r.field_count = split(s, fields);
+        if (r.field_count < 0) {
+            cli_error("%s:%d: more than %d fields", path, r.line, MAX_FIELDS);
+            goto done;
+        }
+        if (r.field_count != header_count) {
+            cli_error("%s:%d: %d fields, the header has %d", path, r.line, r.field_count, header_count);
+            goto done;
+        }
+        if (read_row(d, &r, header, kind, input_sinkage, targets, file_index) != 0)
+            goto done;
+    }
+    if (!header_line)
+        cli_error("%s: no header line (the column names) and no rows", path);
+    else if (d->count == first_row)
+        cli_error("%s: a header and no data rows", path);
+    else
+        rc = 0;
+    for (int t = 0; t < TT_TARGET_COUNT && rc == 0; ++t)
+        d->target_used[t] |= targets[t];
+done:
+    free(text);
+    return rc;
+}
+
+/* The pooled standard deviation of target t within groups of repeats;
+ * NaN when no group has two rows. */
+static double pooled_scatter(const fit_data *d, int t, int *repeats)
+{
+    double ss = 0.0;
+    int dof = 0;
+    *repeats = 0;
+    for (int g = 0; g < d->group_count; ++g) {
+        double sum = 0.0, sum2 = 0.0;
+        int n = 0;
+        for (size_t i = 0; i < d->count; ++i)
+            if (d->rows[i].group == g && !isnan(d->rows[i].measured[t])) {
+                sum += d->rows[i].measured[t];
+                sum2 += d->rows[i].measured[t] * d->rows[i].measured[t];
+                ++n;
+            }
+        if (n >= 2) {
+            ss += fmax(sum2 - sum * sum / n, 0.0);
+            dof += n - 1;
+            ++*repeats;
+        }
+    }
+    return dof > 0 && ss > 0.0 ? sqrt(ss / dof) : NAN;
+}
+
+int fit_data_finish(fit_data *d, const fit_data_request *req)
+{
+    int used = 0;
+    for (int t = 0; t < TT_TARGET_COUNT; ++t)
+        used += d->target_used[t];
+    for (int t = 0; t < TT_TARGET_COUNT; ++t) {
+        if (!d->target_used[t])
+            continue;
+        int missing = 0;
+        for (size_t i = 0; i < d->count; ++i)
+            missing += !isnan(d->rows[i].measured[t]) && isnan(d->rows[i].sigma[t]);
+        const char *name = tt_fit_target_name((tt_fit_target)t);
+        double sigma = NAN;
+        int repeats = 0;
+        if (!isnan(req->sigma[t])) { /* asked for: over any _std column */
+            sigma = req->sigma[t];
+            snprintf(d->sigma_origin[t], sizeof d->sigma_origin[t], "--sigma %s=%g", name, sigma);
+            for (size_t i = 0; i < d->count; ++i)
+                if (!isnan(d->rows[i].measured[t]))
+                    d->rows[i].sigma[t] = sigma;
+            continue;
+        }
+        if (missing == 0) {
+            snprintf(d->sigma_origin[t], sizeof d->sigma_origin[t], "the %s_std column", name);
+            continue;
+        }
+        if (!isnan(sigma = pooled_scatter(d, t, &repeats))) {
+            snprintf(d->sigma_origin[t], sizeof d->sigma_origin[t],
+                     "the scatter of repeats, %.4g (%d repeated conditions)", sigma, repeats);
+        } else if (used == 1) {
+            sigma = 1.0;
+            snprintf(d->sigma_origin[t], sizeof d->sigma_origin[t], "unit weights");
+        } else {
+            cli_error("%s has no %s_std column, no --sigma %s=VALUE and no repeated conditions to estimate "
+                      "its scatter from: with several targets each needs a standard deviation",
+                      name, name, name);
+            return -1;
+        }
+        for (size_t i = 0; i < d->count; ++i)
+            if (!isnan(d->rows[i].measured[t]) && isnan(d->rows[i].sigma[t]))
+                d->rows[i].sigma[t] = sigma;
+    }
+    return 0;
+}
+
+void fit_data_free(fit_data *d)
+{
+    free(d->rows);
+    free(d->row_file);
+    for (int g = 0; g < d->group_count; ++g)
+        free(d->group_keys[g]);
+    free(d->group_keys);
+    memset(d, 0, sizeof *d);
+}

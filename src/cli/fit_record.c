@@ -1,0 +1,86 @@
+/* terratyre fit -o: the fitted terrain as a record of the terrain files
+ * (data/terrains.toml's format), read back with --terrain-file. */
+#include <math.h>
+#include <string.h>
+
+#include "escape.h"
+#include "fit_report.h"
+
+static void key_list(FILE *f, const char *key, const char *const *items, int count)
+{
+    fprintf(f, "%s = [", key);
+    for (int k = 0; k < count; ++k)
+        fprintf(f, "%s\"%s\"", k ? ", " : "", items[k]);
+    fprintf(f, "]\n");
+}
+
+void fit_record_write(FILE *f, const fit_options *o, const cli *c, const tt_fit_problem *p,
+                      const tt_fit_result *r)
+{
+    const tt_terrain_entry *start = &c->terrains[0];
+    size_t count;
+    const tt_param_info *params = tt_terrain_params(&count);
+    fprintf(f, "# Written by terratyre %s fit on %s.\n# Fitted to", TERRATYRE_VERSION, o->date);
+    for (int k = 0; k < o->file_count; ++k) {
+        fputc(' ', f);
+        escape_comment(f, o->files[k]);
+    }
+    fprintf(f, " (%zu rows); chi-square %.6g for %d degrees of freedom.\n# Start: ", p->row_count, r->chi2,
+            r->dof);
+    escape_comment(f, start->name);
+    if (p->rows[0].kind == TT_FIT_WHEEL || p->row_count > 0) {
+        char buf[512];
+        cli_model_summary(&p->model, buf, sizeof buf);
+        fprintf(f, "; wheel rows with tyre r = %g m, b = %g m and model %s (%s).\n", p->tyre.radius, p->tyre.width,
+                c->model_labels[0], buf);
+    }
+    fprintf(f, "# Standard errors:");
+    for (int j = 0; j < p->param_count; ++j)
+        fprintf(f, " %s %.4g%s", p->params[j], r->std_error[j], r->at_bound[j] ? " (at a bound)" : "");
+    fprintf(f, " (SI, phi in rad).\n# covariance: row-major over `fitted`, SI units with phi in rad (phi "
+               "itself is given in degrees).\n");
+    fprintf(f, "[[terrain]]\nname = ");
+    escape_toml(f, o->name);
+    fprintf(f, "\nunits = \"SI\"\nlaw = \"%s\"\nsource = ", tt_pressure_law_name(p->start.law));
+    escape_toml(f, start->source);
+    fprintf(f, "\nfitted_source = \"fitted to ");
+    for (int k = 0; k < o->file_count; ++k) {
+        const char *base = strrchr(o->files[k], '/');
+        base = base ? base + 1 : o->files[k];
+        for (const char *s = base; *s; ++s) /* inside the quotes opened above */
+            fprintf(f, "%s%c", *s == '"' || *s == '\\' ? "\\" : "", (unsigned char)*s < 0x20 ? '?' : *s);
+        fputs(k + 1 < o->file_count ? " and " : "", f);
+    }
+    fprintf(f, ", %s\"\n", o->date);
+    key_list(f, "fitted", p->params, p->param_count);
+    fprintf(f, "covariance = [");
+    for (int k = 0; k < p->param_count * p->param_count; ++k)
+        fprintf(f, "%s%.17g", k ? ", " : "", r->covariance[k]);
+    fprintf(f, "]\n");
+    /* values neither measured by the start's source nor fitted */
+    const char *assumed[TT_TERRAIN_PARAM_MAX];
+    int assumed_count = 0;
+    for (size_t i = 0; i < count; ++i) {
+        int fitted = 0;
+        for (int j = 0; j < p->param_count; ++j)
+            fitted |= strcmp(p->params[j], params[i].key) == 0;
+        if (!fitted && (start->provenance[i] == TT_PROVENANCE_ASSUMED ||
+                        start->provenance[i] == TT_PROVENANCE_OVERRIDE))
+            assumed[assumed_count++] = params[i].key;
+    }
+    if (assumed_count)
+        key_list(f, "assumed", assumed, assumed_count);
+    if (start->has_moisture)
+        fprintf(f, "moisture = %.17g\n", start->moisture);
+    for (size_t i = 0; i < count; ++i) {
+        const tt_provenance pv = start->provenance[i];
+        const double v = tt_param_get(&params[i], &r->soil);
+        int fitted = 0;
+        for (int j = 0; j < p->param_count; ++j)
+            fitted |= strcmp(p->params[j], params[i].key) == 0;
+        if (!tt_terrain_param_applies(p->start.law, &params[i]) || !isfinite(v) ||
+            (pv == TT_PROVENANCE_UNUSED && !fitted))
+            continue;
+        fprintf(f, "%s = %.17g\n", params[i].key, tt_param_to_shown(&params[i], v));
+    }
+}

@@ -316,6 +316,63 @@ static int read_row(fit_data *d, reader *r, char **header, int kind, int input_s
     return add_row(d, &row, r->path);
 }
 
+/* The header line: columns found, the kind, a wheel's input and the
+ * targets; -1 (said). */
+static int read_header(reader *r, char **header, int header_count, const fit_data_request *req, const char *path,
+                       int *kind_out, int *input_sinkage_out, int *targets)
+{
+    int kind, input_sinkage = 0;
+    for (int k = 0; k < FIT_COLUMN_COUNT; ++k) {
+        r->col[k] = find_column(header, header_count, req, (fit_column)k);
+        if (r->col[k] == -2) {
+            cli_error("%s:%d: no column '%s' (asked for as %s by --columns)", path, r->line,
+                      req->columns[k], column_key[k]);
+            return -1;
+        }
+    }
+    if ((kind = detect_kind(r, req, path)) < 0)
+        return -1;
+    if (kind == TT_FIT_WHEEL) {
+        input_sinkage = req->input_sinkage >= 0 ? req->input_sinkage : r->col[COL_LOAD] < 0;
+        if (require(r, path, COL_SLIP, "the wheel's slip") != 0 ||
+            require(r, path, input_sinkage ? COL_SINKAGE : COL_LOAD,
+                    input_sinkage ? "the hub sinkage the wheel was held at" : "the load on the wheel") != 0)
+            return -1;
+    } else if (kind == TT_FIT_PLATE) {
+        if (require(r, path, COL_WIDTH, "the plate width") != 0 ||
+            require(r, path, COL_SINKAGE, "the plate sinkage") != 0)
+            return -1;
+    } else if (require(r, path, COL_NORMAL, "the normal stress") != 0 ||
+               require(r, path, COL_DISPLACEMENT, "the shear displacement") != 0) {
+        return -1;
+    }
+    int any_request = 0, any = 0;
+    for (int t = 0; t < TT_TARGET_COUNT; ++t)
+        any_request |= req->targets[t];
+    for (int t = 0; t < TT_TARGET_COUNT; ++t) {
+        tt_fit_row probe = tt_fit_row_empty((tt_fit_kind)kind);
+        probe.load = input_sinkage ? NAN : 1.0;
+        const int applies = tt_fit_row_has_target(&probe, (tt_fit_target)t);
+        const int present = r->col[target_column[t]] >= 0;
+        if (any_request && req->targets[t] && (!applies || !present)) {
+            cli_error("%s: --targets %s: %s", path, tt_fit_target_name((tt_fit_target)t),
+                      !applies ? "not a quantity this kind of row predicts" : "no such column in the file");
+            return -1;
+        }
+        targets[t] = applies && present && (!any_request || req->targets[t]);
+        any |= targets[t];
+    }
+    if (!any) {
+        cli_error("%s: no measured column to fit (a %s file has %s)", path, tt_fit_kind_name((tt_fit_kind)kind),
+                  kind == TT_FIT_WHEEL ? (input_sinkage ? "DP, torque or load" : "DP, torque or sinkage")
+                  : kind == TT_FIT_PLATE ? "pressure" : "shear");
+        return -1;
+    }
+    *kind_out = kind;
+    *input_sinkage_out = input_sinkage;
+    return 0;
+}
+
 int fit_data_read(fit_data *d, const char *path, const fit_data_request *req)
 {
     char *text;
@@ -349,52 +406,8 @@ int fit_data_read(fit_data *d, const char *path, const fit_data_request *req)
                 cli_error("%s:%d: more than %d columns", path, r.line, MAX_FIELDS);
                 goto done;
             }
-            for (int k = 0; k < FIT_COLUMN_COUNT; ++k) {
-                r.col[k] = find_column(header, header_count, req, (fit_column)k);
-                if (r.col[k] == -2) {
-                    cli_error("%s:%d: no column '%s' (asked for as %s by --columns)", path, r.line,
-                              req->columns[k], column_key[k]);
-                    goto done;
-                }
-            }
-            if ((kind = detect_kind(&r, req, path)) < 0)
+            if (read_header(&r, header, header_count, req, path, &kind, &input_sinkage, targets) != 0)
                 goto done;
-            if (kind == TT_FIT_WHEEL) {
-                input_sinkage = req->input_sinkage >= 0 ? req->input_sinkage : r.col[COL_LOAD] < 0;
-                if (require(&r, path, COL_SLIP, "the wheel's slip") != 0 ||
-                    require(&r, path, input_sinkage ? COL_SINKAGE : COL_LOAD,
-                            input_sinkage ? "the hub sinkage the wheel was held at" : "the load on the wheel") != 0)
-                    goto done;
-            } else if (kind == TT_FIT_PLATE) {
-                if (require(&r, path, COL_WIDTH, "the plate width") != 0 ||
-                    require(&r, path, COL_SINKAGE, "the plate sinkage") != 0)
-                    goto done;
-            } else if (require(&r, path, COL_NORMAL, "the normal stress") != 0 ||
-                       require(&r, path, COL_DISPLACEMENT, "the shear displacement") != 0) {
-                goto done;
-            }
-            int any_request = 0, any = 0;
-            for (int t = 0; t < TT_TARGET_COUNT; ++t)
-                any_request |= req->targets[t];
-            for (int t = 0; t < TT_TARGET_COUNT; ++t) {
-                tt_fit_row probe = tt_fit_row_empty((tt_fit_kind)kind);
-                probe.load = input_sinkage ? NAN : 1.0;
-                const int applies = tt_fit_row_has_target(&probe, (tt_fit_target)t);
-                const int present = r.col[target_column[t]] >= 0;
-                if (any_request && req->targets[t] && (!applies || !present)) {
-                    cli_error("%s: --targets %s: %s", path, tt_fit_target_name((tt_fit_target)t),
-                              !applies ? "not a quantity this kind of row predicts" : "no such column in the file");
-                    goto done;
-                }
-                targets[t] = applies && present && (!any_request || req->targets[t]);
-                any |= targets[t];
-            }
-            if (!any) {
-                cli_error("%s: no measured column to fit (a %s file has %s)", path, tt_fit_kind_name((tt_fit_kind)kind),
-                          kind == TT_FIT_WHEEL ? (input_sinkage ? "DP, torque or load" : "DP, torque or sinkage")
-                          : kind == TT_FIT_PLATE ? "pressure" : "shear");
-                goto done;
-            }
             continue;
         }
         r.field_count = split(s, fields);

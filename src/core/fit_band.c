@@ -44,6 +44,109 @@ static tt_status predict_at(const band_setup *b, const double *x, const tt_fit_r
     return tt_fit_predict(&b->problem, &soil, row, pred, NULL);
 }
 
+/* The delta method: var = g C g^T, g by differences over a thousandth of
+ * each standard deviation. */
+static tt_status linear_band(const band_setup *b, const double *x0, const double *sd, const double *covariance,
+                             const tt_fit_row *row, const double *base, tt_fit_band *out, tt_error *err)
+{
+    const int count = b->count;
+    double g[P_MAX][TT_TARGET_COUNT];
+    for (int j = 0; j < count; ++j) {
+        double x[P_MAX], pred[TT_TARGET_COUNT];
+        memcpy(x, x0, sizeof x);
+        double h = 1e-3 * sd[j];
+        if (h == 0.0) {
+            for (int t = 0; t < TT_TARGET_COUNT; ++t)
+                g[j][t] = 0.0;
+            continue;
+        }
+        x[j] = x0[j] + h;
+        if (predict_at(b, x, row, pred) != TT_OK) { /* at a range's edge: the other side */
+            h = -h;
+            x[j] = x0[j] + h;
+            if (predict_at(b, x, row, pred) != TT_OK) {
+                tt_error_set(err, "the model cannot be evaluated within a thousandth of a standard "
+                                  "deviation of %s", b->info[j]->key);
+                return TT_ERR_DOMAIN;
+            }
+        }
+        for (int t = 0; t < TT_TARGET_COUNT; ++t)
+            g[j][t] = isnan(base[t]) ? 0.0 : (pred[t] - base[t]) / h;
+    }
+    for (int t = 0; t < TT_TARGET_COUNT; ++t) {
+        if (isnan(base[t]))
+            continue;
+        double var = 0.0;
+        for (int j = 0; j < count; ++j)
+            for (int k = 0; k < count; ++k)
+                var += g[j][t] * covariance[j * count + k] * g[k][t];
+        out->std[t] = sqrt(fmax(var, 0.0));
+        out->lower[t] = base[t] - 1.959963984540054 * out->std[t];
+        out->upper[t] = base[t] + 1.959963984540054 * out->std[t];
+    }
+    return TT_OK;
+}
+
+/* Draws x = x0 + L z with L L^T = C (through the eigenvectors, so a
+ * singular covariance of unidentified values still samples). */
+static tt_status sampled_band(const band_setup *b, const double *x0, const double *covariance,
+                              const tt_fit_row *row, const double *base, int samples, unsigned long long seed,
+                              tt_fit_band *out, tt_error *err)
+{
+    const int count = b->count;
+    double w[P_MAX], v[P_MAX * P_MAX], l[P_MAX * P_MAX];
+    tt_sym_eigen(count, covariance, w, v);
+    for (int i = 0; i < count; ++i)
+        for (int k = 0; k < count; ++k)
+            l[i * count + k] = v[i * count + k] * sqrt(fmax(w[k], 0.0));
+    double *values = malloc(sizeof(double) * (size_t)samples * TT_TARGET_COUNT);
+    if (!values) {
+        tt_error_set(err, "out of memory");
+        return TT_ERR_CAPACITY;
+    }
+    uint64_t rng = seed;
+    int good = 0;
+    for (int s = 0; s < samples; ++s) {
+        double z[P_MAX], x[P_MAX], pred[TT_TARGET_COUNT];
+        for (int k = 0; k < count; ++k)
+            z[k] = tt_random_normal(&rng);
+        for (int i = 0; i < count; ++i) {
+            x[i] = x0[i];
+            for (int k = 0; k < count; ++k)
+                x[i] += l[i * count + k] * z[k];
+        }
+        if (predict_at(b, x, row, pred) != TT_OK) {
+            ++out->failed;
+            continue;
+        }
+        for (int t = 0; t < TT_TARGET_COUNT; ++t)
+            values[(size_t)t * samples + good] = pred[t];
+        ++good;
+    }
+    out->samples = good;
+    if (good < 2) {
+        free(values);
+        tt_error_set(err, "%d of %d draws could be evaluated; the covariance reaches outside where the model "
+                          "runs", good, samples);
+        return TT_ERR_DOMAIN;
+    }
+    for (int t = 0; t < TT_TARGET_COUNT; ++t) {
+        if (isnan(base[t]))
+            continue;
+        double *col = values + (size_t)t * samples, mean = 0.0, ss = 0.0;
+        for (int s = 0; s < good; ++s)
+            mean += col[s] / good;
+        for (int s = 0; s < good; ++s)
+            ss += (col[s] - mean) * (col[s] - mean);
+        out->std[t] = sqrt(ss / (good - 1));
+        qsort(col, (size_t)good, sizeof *col, compare);
+        out->lower[t] = quantile(col, good, 0.025);
+        out->upper[t] = quantile(col, good, 0.975);
+    }
+    free(values);
+    return TT_OK;
+}
+
 tt_status tt_fit_band_predict(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
                               const char *const *params, int count, const double *covariance,
                               const tt_fit_row *row, int samples, unsigned long long seed, tt_fit_band *out,
@@ -90,94 +193,6 @@ tt_status tt_fit_band_predict(const tt_terrain *soil, const tt_tyre *tyre, const
         out->value[t] = out->lower[t] = out->upper[t] = base[t];
         out->std[t] = isnan(base[t]) ? NAN : 0.0;
     }
-    if (samples == 0) { /* the delta method: var = g C g^T */
-        double g[P_MAX][TT_TARGET_COUNT];
-        for (int j = 0; j < count; ++j) {
-            double x[P_MAX], pred[TT_TARGET_COUNT];
-            memcpy(x, x0, sizeof x);
-            double h = 1e-3 * sd[j];
-            if (h == 0.0) {
-                for (int t = 0; t < TT_TARGET_COUNT; ++t)
-                    g[j][t] = 0.0;
-                continue;
-            }
-            x[j] = x0[j] + h;
-            if (predict_at(&b, x, row, pred) != TT_OK) { /* at a range's edge: the other side */
-                h = -h;
-                x[j] = x0[j] + h;
-                if ((st = predict_at(&b, x, row, pred)) != TT_OK) {
-                    tt_error_set(err, "the model cannot be evaluated within a thousandth of a standard "
-                                      "deviation of %s", params[j]);
-                    return TT_ERR_DOMAIN;
-                }
-            }
-            for (int t = 0; t < TT_TARGET_COUNT; ++t)
-                g[j][t] = isnan(base[t]) ? 0.0 : (pred[t] - base[t]) / h;
-        }
-        for (int t = 0; t < TT_TARGET_COUNT; ++t) {
-            if (isnan(base[t]))
-                continue;
-            double var = 0.0;
-            for (int j = 0; j < count; ++j)
-                for (int k = 0; k < count; ++k)
-                    var += g[j][t] * covariance[j * count + k] * g[k][t];
-            out->std[t] = sqrt(fmax(var, 0.0));
-            out->lower[t] = base[t] - 1.959963984540054 * out->std[t];
-            out->upper[t] = base[t] + 1.959963984540054 * out->std[t];
-        }
-        return TT_OK;
-    }
-    /* draws x = x0 + L z with L L^T = C (through the eigenvectors, so a
-     * singular covariance of unidentified values still samples) */
-    double w[P_MAX], v[P_MAX * P_MAX], l[P_MAX * P_MAX];
-    tt_sym_eigen(count, covariance, w, v);
-    for (int i = 0; i < count; ++i)
-        for (int k = 0; k < count; ++k)
-            l[i * count + k] = v[i * count + k] * sqrt(fmax(w[k], 0.0));
-    double *values = malloc(sizeof(double) * (size_t)samples * TT_TARGET_COUNT);
-    if (!values) {
-        tt_error_set(err, "out of memory");
-        return TT_ERR_CAPACITY;
-    }
-    uint64_t rng = seed;
-    int good = 0;
-    for (int s = 0; s < samples; ++s) {
-        double z[P_MAX], x[P_MAX], pred[TT_TARGET_COUNT];
-        for (int k = 0; k < count; ++k)
-            z[k] = tt_random_normal(&rng);
-        for (int i = 0; i < count; ++i) {
-            x[i] = x0[i];
-            for (int k = 0; k < count; ++k)
-                x[i] += l[i * count + k] * z[k];
-        }
-        if (predict_at(&b, x, row, pred) != TT_OK) {
-            ++out->failed;
-            continue;
-        }
-        for (int t = 0; t < TT_TARGET_COUNT; ++t)
-            values[(size_t)t * samples + good] = pred[t];
-        ++good;
-    }
-    out->samples = good;
-    if (good < 2) {
-        free(values);
-        tt_error_set(err, "%d of %d draws could be evaluated; the covariance reaches outside where the model "
-                          "runs", good, samples);
-        return TT_ERR_DOMAIN;
-    }
-    for (int t = 0; t < TT_TARGET_COUNT; ++t) {
-        if (isnan(base[t]))
-            continue;
-        double *col = values + (size_t)t * samples, mean = 0.0, ss = 0.0;
-        for (int s = 0; s < good; ++s)
-            mean += col[s] / good;
-        for (int s = 0; s < good; ++s)
-            ss += (col[s] - mean) * (col[s] - mean);
-        out->std[t] = sqrt(ss / (good - 1));
-        qsort(col, (size_t)good, sizeof *col, compare);
-        out->lower[t] = quantile(col, good, 0.025);
-        out->upper[t] = quantile(col, good, 0.975);
-    }
-    free(values);
-    return TT_OK;
+    return samples == 0 ? linear_band(&b, x0, sd, covariance, row, base, out, err)
+                        : sampled_band(&b, x0, covariance, row, base, samples, seed, out, err);
 }

@@ -105,6 +105,80 @@ int tt_ls_jacobian(const tt_ls_problem *p, const double *x, const double *r, con
     return rc;
 }
 
+/* J^T J, J^T (sqrt(w) r) and More's running column scale. */
+static void normal_equations(const tt_ls_problem *p, const double *jac, const tt_ls_state *s, double *a,
+                             double *g, double *scale)
+{
+    const int n = p->n, m = p->m;
+    for (int j = 0; j < n; ++j) {
+        g[j] = 0.0;
+        for (int i = 0; i < m; ++i)
+            g[j] += jac[i * n + j] * sqrt(s->weight[i]) * s->r[i];
+        for (int k = 0; k <= j; ++k) {
+            double v = 0.0;
+            for (int i = 0; i < m; ++i)
+                v += jac[i * n + j] * jac[i * n + k];
+            a[j * n + k] = a[k * n + j] = v;
+        }
+        scale[j] = fmax(scale[j], a[j * n + j]);
+    }
+}
+
+/* What the damped steps of one iteration found. */
+typedef struct step_search {
+    double x[N_MAX];
+    double cost;
+    int accepted, small_step, unevaluable;
+} step_search;
+
+/* Raises the damping until a step of the free parameters lowers the cost,
+ * the step falls below XTOL, or the damping runs out. */
+static void search_step(const tt_ls_problem *p, const tt_ls_state *s, const double *a, const double *g,
+                        const double *scale, const int *free_idx, int nf, double cost, double *lambda,
+                        double *r_new, long *evaluations, step_search *out)
+{
+    const int n = p->n;
+    out->accepted = out->small_step = out->unevaluable = 0;
+    while (*lambda < 1e16) {
+        double ar[N_MAX * N_MAX], br[N_MAX], dr[N_MAX];
+        for (int u = 0; u < nf; ++u) {
+            for (int v = 0; v < nf; ++v)
+                ar[u * nf + v] = a[free_idx[u] * n + free_idx[v]];
+            ar[u * nf + u] += *lambda * fmax(scale[free_idx[u]], 1e-300);
+            br[u] = -g[free_idx[u]];
+        }
+        if (tt_sym_solve(nf, ar, br, dr) != 0) {
+            *lambda *= 4.0;
+            continue;
+        }
+        memcpy(out->x, s->x, sizeof(double) * (size_t)n);
+        double step = 0.0, size = 0.0;
+        for (int u = 0; u < nf; ++u) {
+            const int j = free_idx[u];
+            out->x[j] = clamp(s->x[j] + dr[u], p->lo[j], p->hi[j]);
+            const double d = sqrt(scale[j]) * (out->x[j] - s->x[j]);
+            const double xs = sqrt(scale[j]) * fmax(fabs(s->x[j]), p->typical[j]);
+            step += d * d;
+            size += xs * xs;
+        }
+        if (sqrt(step) <= XTOL * sqrt(size)) {
+            out->small_step = 1;
+            return;
+        }
+        if (evaluate(p, out->x, r_new, evaluations) == 0) {
+            out->cost = weighted_cost(p, r_new, s->weight);
+            if (out->cost < cost) {
+                out->accepted = 1;
+                *lambda = fmax(*lambda / 3.0, 1e-12);
+                return;
+            }
+        } else {
+            out->unevaluable = 1;
+        }
+        *lambda *= 4.0;
+    }
+}
+
 /* One Levenberg-Marquardt run at fixed weights from s->x.  0 converged,
  * 1 iteration limit, -1 out of memory / no Jacobian. */
 static int lm_run(const tt_ls_problem *p, tt_ls_state *s, int *iterations_left)
@@ -125,24 +199,12 @@ static int lm_run(const tt_ls_problem *p, tt_ls_state *s, int *iterations_left)
         --*iterations_left;
         ++s->iterations;
         if (tt_ls_jacobian(p, s->x, s->r, s->weight, jac, &s->evaluations) != 0) {
-            snprintf(s->message, sizeof s->message,
-                     "the model cannot be evaluated next to the current point");
+            snprintf(s->message, sizeof s->message, "the model cannot be evaluated next to the current point");
             rc = -1;
             break;
         }
         double a[N_MAX * N_MAX], g[N_MAX];
-        for (int j = 0; j < n; ++j) {
-            g[j] = 0.0;
-            for (int i = 0; i < m; ++i)
-                g[j] += jac[i * n + j] * sqrt(s->weight[i]) * s->r[i];
-            for (int k = 0; k <= j; ++k) {
-                double v = 0.0;
-                for (int i = 0; i < m; ++i)
-                    v += jac[i * n + j] * jac[i * n + k];
-                a[j * n + k] = a[k * n + j] = v;
-            }
-            scale[j] = fmax(scale[j], a[j * n + j]);
-        }
+        normal_equations(p, jac, s, a, g, scale);
         /* free parameters: not held at a bound by the gradient */
         int free_idx[N_MAX], nf = 0;
         double gmax = 0.0;
@@ -155,65 +217,27 @@ static int lm_run(const tt_ls_problem *p, tt_ls_state *s, int *iterations_left)
             }
         }
         if (nf == 0 || gmax < 1e-10) {
-            snprintf(s->message, sizeof s->message, nf == 0 ? "every parameter is held at a bound"
-                                                            : "the gradient vanishes");
+            snprintf(s->message, sizeof s->message,
+                     nf == 0 ? "every parameter is held at a bound" : "the gradient vanishes");
             rc = 0;
             break;
         }
-        int accepted = 0, small_step = 0, unevaluable = 0;
-        double cost_new = cost, x_new[N_MAX];
-        while (lambda < 1e16) {
-            double ar[N_MAX * N_MAX], br[N_MAX], dr[N_MAX];
-            for (int u = 0; u < nf; ++u) {
-                for (int v = 0; v < nf; ++v)
-                    ar[u * nf + v] = a[free_idx[u] * n + free_idx[v]];
-                ar[u * nf + u] += lambda * fmax(scale[free_idx[u]], 1e-300);
-                br[u] = -g[free_idx[u]];
-            }
-            if (tt_sym_solve(nf, ar, br, dr) != 0) {
-                lambda *= 4.0;
-                continue;
-            }
-            memcpy(x_new, s->x, sizeof(double) * (size_t)n);
-            double step = 0.0, size = 0.0;
-            for (int u = 0; u < nf; ++u) {
-                const int j = free_idx[u];
-                x_new[j] = clamp(s->x[j] + dr[u], p->lo[j], p->hi[j]);
-                const double d = sqrt(scale[j]) * (x_new[j] - s->x[j]);
-                const double xs = sqrt(scale[j]) * fmax(fabs(s->x[j]), p->typical[j]);
-                step += d * d;
-                size += xs * xs;
-            }
-            if (sqrt(step) <= XTOL * sqrt(size)) {
-                small_step = 1;
-                break;
-            }
-            if (evaluate(p, x_new, r_new, &s->evaluations) == 0) {
-                cost_new = weighted_cost(p, r_new, s->weight);
-                if (cost_new < cost) {
-                    accepted = 1;
-                    lambda = fmax(lambda / 3.0, 1e-12);
-                    break;
-                }
-            } else {
-                unevaluable = 1;
-            }
-            lambda *= 4.0;
-        }
-        if (!accepted) {
+        step_search found;
+        search_step(p, s, a, g, scale, free_idx, nf, cost, &lambda, r_new, &s->evaluations, &found);
+        if (!found.accepted) {
             snprintf(s->message, sizeof s->message, "%s%s",
-                     small_step ? "the step fell below the parameter tolerance"
-                                : "no step lowers the cost (the model's own rounding)",
-                     unevaluable ? ", at the edge of the region where the model carries every row "
-                                   "(a step beyond it immobilises a wheel)"
-                                 : "");
+                     found.small_step ? "the step fell below the parameter tolerance"
+                                      : "no step lowers the cost (the model's own rounding)",
+                     found.unevaluable ? ", at the edge of the region where the model carries every row "
+                                         "(a step beyond it immobilises a wheel)"
+                                       : "");
             rc = 0;
             break;
         }
-        const double drop = (cost - cost_new) / fmax(cost, 1e-300);
-        memcpy(s->x, x_new, sizeof(double) * (size_t)n);
+        const double drop = (cost - found.cost) / fmax(cost, 1e-300);
+        memcpy(s->x, found.x, sizeof(double) * (size_t)n);
         memcpy(s->r, r_new, sizeof(double) * (size_t)m);
-        cost = cost_new;
+        cost = found.cost;
         if (drop < FTOL) {
             snprintf(s->message, sizeof s->message, "the cost changed by less than %g", FTOL);
             rc = 0;

@@ -255,7 +255,9 @@ static void exact_data_from_a_bad_start(void **state)
     /* leaving a group out of exact data still predicts it exactly */
     double *cv = malloc(sizeof(double) * n * TT_TARGET_COUNT), rmse[TT_TARGET_COUNT];
     assert_non_null(cv);
-    assert_int_equal(tt_fit_cross_validate(&p, &r, cv, rmse, &err), TT_OK);
+    int unpredicted = -1;
+    assert_int_equal(tt_fit_cross_validate(&p, &r, cv, rmse, &unpredicted, &err), TT_OK);
+    assert_int_equal(unpredicted, 0);
     assert_true(rmse[TT_TARGET_DP] < 1e-3 && rmse[TT_TARGET_PRESSURE] < 1e-2 && rmse[TT_TARGET_SHEAR] < 1e-2);
     for (size_t i = 0; i < n; ++i)
         for (int t = 0; t < TT_TARGET_COUNT; ++t)

@@ -147,10 +147,12 @@ TT_API tt_status tt_fit_bootstrap(const tt_fit_problem *problem, const tt_fit_re
 
 /* Leave-one-group-out: for each group, refits without its rows (from the
  * optimum) and predicts them.  prediction has row_count * TT_TARGET_COUNT
- * entries; rmse[t] is the prediction error per target. */
+ * entries; rmse[t] is the prediction error per target over the rows
+ * predicted.  A left-out row the refit cannot evaluate (a wheel it
+ * predicts immobilised) gets NaN and is counted in *unpredicted. */
 TT_API tt_status tt_fit_cross_validate(const tt_fit_problem *problem, const tt_fit_result *fit,
                                        double *prediction, double rmse[TT_TARGET_COUNT],
-                                       tt_error *err);
+                                       int *unpredicted, tt_error *err);
 
 /* A prediction with its uncertainty from the covariance of fitted values. */
 typedef struct tt_fit_band {

@@ -47,7 +47,8 @@ static const cli_option own_rows[] = {
      "terrain values to fit (any of n n1 n2 kc kphi k1 k2 kc_prime kphi_prime gamma c phi K\n"
      "k0 Au c1 c2 that the start terrain's law reads)", OPT_FIT},
     {"--columns", "KEY=HEADER,...", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL,
-     "the header name of a column (see the KEYs above)", OPT_COLUMNS},
+     "the header name of a column (see the KEYs above); KEY= leaves that column unread\n"
+     "(DP_std= weighs DP by the scatter of repeats instead)", OPT_COLUMNS},
     {"--kind", NULL, CLI_CHOICE, 0, 0, TT_CHOICE_FIT_KIND, CLI_NO_TABLE, NULL,
      "the kind of every data file (default: from its columns)", OPT_KIND},
     {"--wheel-input", "load|sinkage", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL,

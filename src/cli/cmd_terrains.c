@@ -1,4 +1,5 @@
 /* terratyre terrains: the library, with the provenance of every value. */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -34,11 +35,12 @@ static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
 
 static char mark_of(const tt_terrain_entry *e, const char *key)
 {
-    static const char marks[] = {' ', '*', '!', ' '};
+    static const char marks[] = {' ', '*', '!', ' ', '-', '+'}; /* by tt_provenance */
     size_t count;
     const tt_param_info *p = tt_terrain_params(&count);
     const tt_param_info *info = tt_param_find(p, count, key);
-    return info ? marks[e->provenance[info - p]] : ' ';
+    const unsigned pv = info ? (unsigned)e->provenance[info - p] : 0u;
+    return pv < sizeof marks ? marks[pv] : ' ';
 }
 
 /* One terrain: each value in the unit system of its file (the literature's
@@ -74,6 +76,17 @@ static void show_one(FILE *out, const tt_terrain_entry *e)
     fprintf(out, "  measured values: %s\n", e->source);
     if (e->assumed_source[0])
         fprintf(out, "  assumed values:  %s\n", e->assumed_source);
+    if (e->fitted_source[0] || e->fitted_count) {
+        fprintf(out, "  fitted values:   %s", e->fitted_source[0] ? e->fitted_source : "(no fitted_source)");
+        for (int j = 0; j < e->fitted_count; ++j) {
+            const tt_param_info *info = &p[e->fitted_param[j]];
+            const double sd = sqrt(fmax(e->covariance[j * e->fitted_count + j], 0.0));
+            const char *unit = info->shown_unit ? info->shown_unit : strcmp(info->unit, "-") ? info->unit : "";
+            fprintf(out, "%s %s +- %.4g%s%s", j ? "," : "; standard errors", info->key,
+                    sd * fabs(info->shown_scale != 0.0 ? info->shown_scale : 1.0), *unit ? " " : "", unit);
+        }
+        fprintf(out, "\n");
+    }
 }
 
 /* Every terrain in SI with a provenance column per value. */
@@ -82,7 +95,7 @@ static void list_csv(FILE *out, const cli *c)
     size_t count;
     const tt_param_info *p = tt_terrain_params(&count);
     fprintf(out, "# terratyre %s terrain library, SI units (phi in deg); <key>_source: measured, "
-           "assumed, override or unused\nname,law,moisture_pct", TERRATYRE_VERSION);
+           "assumed, override, unused, not given or fitted\nname,law,moisture_pct", TERRATYRE_VERSION);
     for (size_t i = 0; i < count; ++i)
         fprintf(out, ",%s,%s_source", p[i].key, p[i].key);
     fprintf(out, ",source\n");
@@ -124,7 +137,7 @@ static void list_table(FILE *out, const cli *c)
                mark_of(e, "c2"));
     }
     fprintf(out, "\nkc, kphi in kN/m^(n+1), kN/m^(n+2) (bekker); k1, k2 in kPa, kPa/m (wong-reece);\n"
-           "phi in deg, Au in kN/m^4.  * assumed value (see --show NAME for sources)\n");
+           "phi in deg, Au in kN/m^4.  * assumed, + fitted, ! overridden, - not given (see --show NAME for sources)\n");
 }
 
 int cmd_terrains(int argc, char **argv, int dry_run)

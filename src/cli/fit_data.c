@@ -35,7 +35,7 @@ int fit_data_columns(fit_data_request *req, const char *text)
         for (int k = 0; eq && k < FIT_COLUMN_COUNT; ++k)
             if (strlen(column_key[k]) == (size_t)(eq - p) && strncmp(p, column_key[k], (size_t)(eq - p)) == 0)
                 found = k;
-        if (found < 0 || eq + 1 >= p + len) {
+        if (found < 0) {
             char keys[512] = "";
             for (int k = 0; k < FIT_COLUMN_COUNT; ++k)
                 snprintf(keys + strlen(keys), sizeof keys - strlen(keys), "%s%s", k ? ", " : "", column_key[k]);
@@ -105,6 +105,8 @@ static int split(char *line, char **fields)
 
 static int find_column(char **header, int count, const fit_data_request *req, fit_column col)
 {
+    if (req->columns[col] && !req->columns[col][0])
+        return -1; /* KEY= : the file's column of that name is not read */
     if (req->columns[col]) {
         for (int i = 0; i < count; ++i)
             if (strcmp(header[i], req->columns[col]) == 0)

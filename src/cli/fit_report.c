@@ -323,7 +323,8 @@ int fit_report_run(const fit_options *o, const cli *c, const tt_fit_problem *pro
     if (o->cross_validate) {
         double cv_rmse[TT_TARGET_COUNT];
         cv = malloc(sizeof(double) * problem->row_count * TT_TARGET_COUNT);
-        if (!cv || tt_fit_cross_validate(problem, &res, cv, cv_rmse, &err) != TT_OK) {
+        int unpredicted = 0;
+        if (!cv || tt_fit_cross_validate(problem, &res, cv, cv_rmse, &unpredicted, &err) != TT_OK) {
             cli_error("cross-validation: %s", cv ? err.message : "out of memory");
             free(cv);
             return EXIT_MODEL;
@@ -331,6 +332,9 @@ int fit_report_run(const fit_options *o, const cli *c, const tt_fit_problem *pro
         char what[96];
         snprintf(what, sizeof what, "RMSE leaving each of %d conditions out:", o->data.group_count);
         print_rmse(rep, what, cv_rmse, res.target_rows);
+        if (unpredicted)
+            fprintf(rep, "  (%d left-out rows not predicted: the refit without them immobilises the wheel there)\n",
+                    unpredicted);
     }
     int rc = EXIT_OK;
     if (!res.converged) {

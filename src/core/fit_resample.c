@@ -64,8 +64,10 @@ tt_status tt_fit_bootstrap(const tt_fit_problem *problem, const tt_fit_result *f
 }
 
 tt_status tt_fit_cross_validate(const tt_fit_problem *problem, const tt_fit_result *fit,
-                                double *prediction, double rmse[TT_TARGET_COUNT], tt_error *err)
+                                double *prediction, double rmse[TT_TARGET_COUNT], int *unpredicted,
+                                tt_error *err)
 {
+    *unpredicted = 0;
     const size_t count = problem->row_count;
     int *rows = malloc(sizeof(int) * (count ? count : 1));
     unsigned char *done = calloc(count ? count : 1, 1);
@@ -102,8 +104,12 @@ tt_status tt_fit_cross_validate(const tt_fit_problem *problem, const tt_fit_resu
             if (problem->rows[i].group != group)
                 continue;
             double pred[TT_TARGET_COUNT];
-            st = tt_fit_predict(problem, &one.soil, &problem->rows[i], pred, err);
-            for (int t = 0; t < TT_TARGET_COUNT && st == TT_OK; ++t) {
+            if (tt_fit_predict(problem, &one.soil, &problem->rows[i], pred, NULL) != TT_OK) {
+                ++*unpredicted;
+                for (int t = 0; t < TT_TARGET_COUNT; ++t)
+                    pred[t] = NAN;
+            }
+            for (int t = 0; t < TT_TARGET_COUNT; ++t) {
                 const double v = isnan(problem->rows[i].measured[t]) ? NAN : pred[t];
                 prediction[i * TT_TARGET_COUNT + t] = v;
                 if (!isnan(v)) {

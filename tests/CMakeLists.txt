@@ -98,6 +98,11 @@ endif()
 add_test(NAME cli_end_to_end
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_end_to_end.sh $<TARGET_FILE:terratyre_cli>
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# terratyre fit: SciPy's least squares on the same data, and the command as a user drives it
+add_test(NAME scipy_fit_reference
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scipy_fit_reference.py $<TARGET_FILE:terratyre_cli>)
+add_test(NAME fit_cli
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fit_cli.sh $<TARGET_FILE:terratyre_cli> ${PROJECT_SOURCE_DIR})
 add_test(NAME scipy_quarter_car
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scipy_quarter_car.py $<TARGET_FILE:terratyre_cli>)
 add_test(NAME examples

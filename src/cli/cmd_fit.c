@@ -259,6 +259,16 @@ static int build_problem(fit_options *o, const cli *c, tt_fit_problem *p)
         }
         p->params[p->param_count++] = k;
     }
+    int values = 0;
+    for (size_t i = 0; i < o->data.count; ++i)
+        for (int t = 0; t < TT_TARGET_COUNT; ++t)
+            values += !isnan(o->data.rows[i].measured[t]);
+    if (values <= p->param_count) {
+        cli_error("%s%s: %zu rows with %d measured values for %d parameters (--fit %s): a fit needs more values "
+                  "than parameters", o->files[0], o->file_count > 1 ? " and the other files" : "", o->data.count,
+                  values, p->param_count, o->fit);
+        return -1;
+    }
     for (int b = 0; b < o->bound_count; ++b) {
         int j = 0;
         while (j < p->param_count && strcmp(p->params[j], o->bounds[b].info->key) != 0)

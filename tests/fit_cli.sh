@@ -1,0 +1,105 @@
+#!/usr/bin/env bash
+# terratyre fit as a user drives it: bad data files get a clear error at
+# file:line and a non-zero exit, a fit that does not converge says so and
+# writes no record, and the real smooth-wheel data (the example) fits to
+# the repeat scatter with the slip-dependent exponent and not without it.
+# Usage: fit_cli.sh TERRATYRE SOURCE_DIR
+set -u
+tt=$1
+src=$2
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+fail=0
+pass=0
+ok() { pass=$((pass + 1)); echo "ok: $1"; }
+bad() { fail=$((fail + 1)); echo "FAIL: $1"; }
+
+# expect_error NAME PATTERN ARGS...: exit status non-zero, stderr matches
+expect_error() {
+    local name=$1 pattern=$2
+    shift 2
+    if "$tt" "$@" >"$dir/out" 2>"$dir/err"; then
+        bad "$name: exit status 0"
+    elif grep -qE -- "$pattern" "$dir/err"; then
+        ok "$name: $(head -c 200 "$dir/err")"
+    else
+        bad "$name: message '$(cat "$dir/err")' lacks /$pattern/"
+    fi
+}
+
+shear=$dir/shear.csv
+{
+    echo "# a shear-box test"
+    echo "normal_stress_Pa,displacement_m,shear_stress_Pa"
+    for s in 10000 20000 40000; do
+        for j in 0.002 0.005 0.01 0.02 0.04; do
+            /usr/bin/python3 -c "import math; s=$s; j=$j; print(f'{s},{j},{(1040+s*math.tan(math.radians(28)))*(1-math.exp(-j/0.025)):.6f}')"
+        done
+    done
+} >"$shear"
+fitshear=(fit --terrain "Dry sand" --fit c,phi,K)
+
+sed '5s/,[^,]*$/,nan/' "$shear" >"$dir/nan.csv"
+expect_error "NaN in a value" "nan.csv:5: shear_stress_Pa = 'nan' is not a finite number" "${fitshear[@]}" --data "$dir/nan.csv"
+sed '6s/,[^,]*$/,/' "$shear" >"$dir/empty.csv"
+expect_error "an empty field" "empty.csv:6: no value in column shear_stress_Pa" "${fitshear[@]}" --data "$dir/empty.csv"
+sed '7s/,[^,]*$//' "$shear" >"$dir/short.csv"
+expect_error "a short line" "short.csv:7: 2 fields, the header has 3" "${fitshear[@]}" --data "$dir/short.csv"
+sed '2s/displacement_m/j_mm/' "$shear" >"$dir/nocol.csv"
+expect_error "a missing column" "nocol.csv: no displacement column" "${fitshear[@]}" --data "$dir/nocol.csv"
+expect_error "a --columns name not there" "no column 'tau' \(asked for as shear" "${fitshear[@]}" --data "$shear" --columns shear=tau
+expect_error "an unknown --columns key" "--columns 'stress=tau' must be KEY=HEADER" "${fitshear[@]}" --data "$shear" --columns stress=tau
+head -4 "$shear" >"$dir/few.csv"
+expect_error "too few rows" "few.csv: 2 rows with 2 measured values for 3 parameters" "${fitshear[@]}" --data "$dir/few.csv"
+sed '4s/,0.005,/,-0.005,/' "$shear" >"$dir/neg.csv"
+expect_error "a negative displacement" "neg.csv:4: normal stress 10000 Pa and displacement -0.005 m" "${fitshear[@]}" --data "$dir/neg.csv"
+expect_error "a value the law does not read" "the bekker pressure law does not read k1" fit --terrain "Dry sand" --fit c,k1 --data "$shear"
+expect_error "a target the file lacks" "--targets DP: not a quantity this kind of row predicts" "${fitshear[@]}" --data "$shear" --targets DP
+expect_error "no data file" "fit needs --data FILE and --fit" fit --fit c
+expect_error "a missing file" "nothing.csv" "${fitshear[@]}" --data "$dir/nothing.csv"
+printf 'width_m,sinkage_m,pressure_Pa\n0.1,0.01,1000\n0.1,0.02,2000\n0.1,0.015,2500\n0.1,0.03,4000\n' >"$dir/plate.csv"
+expect_error "a plate curve that is not monotonic" "plate.csv:4: the plate curve is not monotonic" fit --terrain "Dry sand" --fit n,kphi --data "$dir/plate.csv"
+printf 'slip,load_N,drawbar_pull_N,sinkage_m\n0.1,2000,100,0.02\n0.2,2000,200,0.03\n' >"$dir/twotargets.csv"
+expect_error "two targets, no sigma" "sigma.*several targets" fit --terrain "Dry sand" --fit K --data "$dir/twotargets.csv"
+
+# a fit stopped by its iteration limit: exit 1, the best point said, no record
+if "$tt" "${fitshear[@]}" --data "$shear" --set c=5000 --starts 1 --max-iterations 1 -o "$dir/rec.toml" \
+    >"$dir/out" 2>"$dir/err"; then
+    bad "an unconverged fit exits 0"
+elif grep -q "did not converge" "$dir/err" && grep -q "NOT CONVERGED" "$dir/out" && grep -qE "^c +[0-9]" "$dir/out" &&
+    [ ! -e "$dir/rec.toml" ]; then
+    ok "an unconverged fit says so, reports its best point and writes no record"
+else
+    bad "unconverged fit: $(cat "$dir/err")"
+fi
+# the exact shear data: recovered, record written and read back
+if "$tt" "${fitshear[@]}" --data "$shear" --set c=3000 -o "$dir/rec.toml" --residuals "$dir/res.csv" >"$dir/out" 2>&1 &&
+    "$tt" check "$dir/rec.toml" >/dev/null &&
+    grep -qE "^c +1040(\.0*)? " "$dir/out" && ! grep -qi nan "$dir/res.csv"; then
+    ok "exact data recovered (c = 1040 Pa), the record checks, residuals written"
+else
+    bad "exact shear data: $(cat "$dir/out")"
+fi
+
+# the real data, through the example
+if bash "$src/examples/calibrate_smooth_sand.sh" "$dir/cal" "$(dirname "$tt")" >"$dir/cal.log" 2>&1; then
+    rmse=($(grep "^RMSE of the fit" "$dir/cal.log" | sed -E 's/.*DP ([0-9.e+-]+) N  sinkage ([0-9.e+-]+) m.*/\1 \2/'))
+    cv=$(grep -c "^RMSE leaving each of 9 conditions out" "$dir/cal.log")
+    echo "   DP, sinkage RMSE: slip-dependent exponent ${rmse[0]} N ${rmse[1]} m; symmetric ${rmse[2]} N ${rmse[3]} m;" \
+        "fixed ${rmse[4]} N ${rmse[5]} m"
+    if /usr/bin/python3 -c "import sys; r=[float(v) for v in sys.argv[1:]]; sys.exit(not (r[0] < 1.2 and r[1] < 0.003 and r[3] > 2*r[1] and r[5] > 2*r[1] and r[4] > r[0]))" "${rmse[@]}" &&
+        [ "$cv" -eq 3 ] && grep -q "8 of 8 starts" "$dir/cal.log"; then
+        ok "real data: the skid side's own exponent growth fits DP to the 1 N repeat scatter and the sinkage to < 3 mm; without it the sinkage misses by over twice that"
+    else
+        bad "real data fits: $(grep -E 'RMSE|starts' "$dir/cal.log")"
+    fi
+    if grep -v '^#' "$dir/cal/prediction_30N.csv" | grep -qi nan || [ ! -s "$dir/cal/fit.png" ]; then
+        bad "the prediction band or the figure"
+    else
+        ok "prediction band at 30 N without NaN, figures drawn"
+    fi
+else
+    bad "the calibration example: $(tail -5 "$dir/cal.log")"
+fi
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]

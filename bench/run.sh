@@ -15,6 +15,17 @@ sweep() { # sweep THREADS LABEL TARGET
 }
 sweep 1 "terratyre sweep --terrain all (23 x 91 slips), 1 thread" ""
 sweep "$(nproc)" "terratyre sweep --terrain all, $(nproc) threads" "target <= 0.25 s on 2 cores; "
+# calibration: six terrain values to the 27 measured smooth-wheel trials (the
+# example's main fit; 8 starts), best of 3 runs of the fit's own clock
+best=
+for run in 1 2 3; do
+    t=$("$build/terratyre" fit --data data/measured/single_wheel_smooth_sand.csv \
+        --terrain-file data/measured/smooth_sand_start.toml --terrain "Smooth sand hand-tuned" \
+        --tyre radius=0.058 --tyre width=0.05 --tyre lug_height=0 --stage wong-reece --sinkage-limit 1 \
+        --columns DP_std= --fit n1,n2,kphi,c,phi,K | sed -nE 's/^converged: .*, ([0-9.e+-]+) s\)$/\1/p')
+    best=$(echo "${best:-$t} $t" | awk '{print ($2 < $1) ? $2 : $1}')
+done
+printf '  %-62s %9.3f s   (target < 5 s)\n' "terratyre fit: 6 values to 27 wheel trials, 8 starts" "$best"
 # the Python package's overhead, built against this build into a temporary folder
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT

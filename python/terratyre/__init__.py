@@ -6,7 +6,8 @@ The C library does the work.  This package only names things:
   own parameter tables;
 - ``contact``, ``sinkage`` and ``distribution`` take numbers or numpy
   arrays, which broadcast.  They loop in C with the GIL released.
-- ``simulate`` runs a quarter-car scenario.
+- ``simulate`` runs a quarter-car scenario;
+- ``fit`` calibrates terrain values to measurements (``terratyre fit``).
 
 Results are mappings from the CLI's CSV column names (``W_N``, ``DP_N``,
 ``M_Nm``, ``status``, ...) to arrays, or to floats for a scalar call.
@@ -329,5 +330,107 @@ def simulate(scenario=None, text=None):
     return Simulation(*_native.simulate(*_scenario_args(scenario, text)))
 
 
+_FIT_INPUTS = ("slip", "load", "sinkage", "width", "unload_from", "normal", "displacement")
+_FIT_TARGETS = ("DP", "torque", "sinkage", "load", "pressure", "shear")
+_FIT_KINDS = ("wheel", "plate", "shear")
+
+
+class FitResult:
+    """What ``fit`` gives back.
+
+    ``terrain`` is the start with the fitted values in (provenance "fitted");
+    ``values``, ``std_errors`` and ``bootstrap_std`` map each fitted key to SI
+    values; ``covariance`` and ``correlation`` are arrays in the order of
+    ``keys``; ``rmse`` (and ``cv_rmse``) map each target to its RMSE;
+    ``predictions`` (and ``cv_predictions``) map each target to one value per
+    row (NaN where the row has no such target).
+    """
+
+    def __init__(self, start, keys, raw):
+        self.keys = list(keys)
+        self.values = dict(zip(keys, raw["values"].tolist()))
+        self.std_errors = dict(zip(keys, raw["std_errors"].tolist()))
+        self.covariance, self.correlation = raw["covariance"], raw["correlation"]
+        for k in ("chi2", "dof", "rmse", "condition", "iterations", "evaluations", "starts_run", "starts_agreeing",
+                  "converged", "message"):
+            setattr(self, k, raw[k])
+        self.predictions = {t: raw["predictions"][:, i] for i, t in enumerate(_FIT_TARGETS)}
+        self.bootstrap_std = dict(zip(keys, raw["bootstrap_std"].tolist())) if "bootstrap_std" in raw else None
+        self.cv_rmse = raw.get("cv_rmse")
+        self.cv_predictions = ({t: raw["cv_predictions"][:, i] for i, t in enumerate(_FIT_TARGETS)}
+                               if "cv_predictions" in raw else None)
+        self.cv_unpredicted = raw.get("cv_unpredicted", 0)
+        self.terrain = start.with_values(**self.values)
+        self.terrain.provenance.update({k: "fitted" for k in keys})
+
+    def __repr__(self):
+        vals = ", ".join(f"{k}={v:.6g}+-{self.std_errors[k]:.3g}" for k, v in self.values.items())
+        return f"FitResult({'converged' if self.converged else 'NOT CONVERGED'}: {vals})"
+
+
+def _fit_table(data, kind):
+    """The rows of data (a mapping of the CLI's column keys to arrays, or a
+    DataFrame) as the extension's table: kind, group, inputs, measured, sigma."""
+    cols = {k: np.asarray(data[k], dtype=float) for k in data.keys() if k not in ("kind", "group")}
+    n = len(next(iter(cols.values()))) if cols else 0
+    if n == 0:
+        raise InputError("fit needs at least one row of data")
+    if "kind" in data.keys():
+        kinds = [str(k) for k in data["kind"]]
+    elif kind is None:
+        kinds = [("wheel" if "slip" in cols else "plate" if "pressure" in cols else "shear")] * n
+    else:
+        kinds = [kind] * n
+    bad = sorted(set(kinds) - set(_FIT_KINDS))
+    if bad:
+        raise InputError(f"kind {bad[0]!r} is not one of {', '.join(_FIT_KINDS)}")
+    kind_id = np.array([_FIT_KINDS.index(k) for k in kinds], dtype=float)
+    nan = np.full(n, np.nan)
+    if "group" in data.keys():
+        labels = [str(g) for g in data["group"]]
+    else:  # the CLI's conditions: a wheel's slip, a plate's width, a shear test's normal stress
+        key = {"wheel": "slip", "plate": "width", "shear": "normal"}
+        labels = [f"{k}|{np.round(cols.get(key[k], nan)[i], 2 if k == 'wheel' else 6)}" for i, k in enumerate(kinds)]
+    group = np.unique(labels, return_inverse=True)[1].astype(float)
+    table = [kind_id, group]
+    wheel_by_sinkage = np.array([k == "wheel" for k in kinds]) & ~np.isfinite(cols.get("load", nan))
+    for k in _FIT_INPUTS:
+        v = cols.get(k, nan)
+        if k == "sinkage":  # a wheel's sinkage is an input only when it has no load
+            v = np.where(np.array([kk != "wheel" for kk in kinds]) | wheel_by_sinkage, v, np.nan)
+        table.append(v)
+    measured, sigma = [], []
+    for t in _FIT_TARGETS:
+        v = cols.get(t, nan)
+        if t == "sinkage":
+            v = np.where(np.array([kk == "wheel" for kk in kinds]) & ~wheel_by_sinkage, v, np.nan)
+        if t == "load":
+            v = np.where(wheel_by_sinkage, v, np.nan)
+        measured.append(v)
+        sigma.append(cols.get(t + "_std", np.ones(n)))
+    return np.column_stack(table + measured + sigma)
+
+
+def fit(data, fit, terrain, tyre=None, model=None, *, kind=None, loss="linear", loss_scale=1.0, starts=8, seed=1,
+        max_iterations=200, absolute_sigma=False, bootstrap=0, cross_validate=False):
+    """Least-squares fit of terrain values to measurements (``terratyre fit``).
+
+    data maps the CLI's column keys to arrays (a dict or a DataFrame): slip,
+    load or sinkage for wheel rows; width, sinkage, unload_from for plate
+    rows; normal, displacement for shear-box rows; the measured DP, torque,
+    sinkage, load, pressure or shear (NaN where a row lacks one) and their
+    KEY_std standard deviations (default 1); optionally kind and group.  fit
+    lists the terrain keys to fit; terrain is the start.  Returns a FitResult;
+    a fit that does not converge has converged False and its best point.
+    """
+    t, y, m = _resolve(terrain, tyre, model)
+    keys = [fit] if isinstance(fit, str) else list(fit)
+    raw = _native.fit(t._packed, y._packed, m._packed, _fit_table(data, kind), keys, loss, float(loss_scale),
+                      int(starts), int(seed), int(max_iterations), int(bool(absolute_sigma)), int(bootstrap),
+                      int(bool(cross_validate)))
+    return FitResult(t, keys, raw)
+
+
 __all__ = ["Error", "InputError", "ModelError", "Terrain", "Tyre", "Model", "terrains", "contact", "sinkage",
-           "distribution", "simulate", "Simulation", "QuarterCar", "slip_from_skid", "CHOICES", "__version__"]
+           "distribution", "simulate", "Simulation", "QuarterCar", "slip_from_skid", "fit", "FitResult", "CHOICES",
+           "__version__"]

@@ -233,3 +233,56 @@ def test_dataframe_and_the_walkthrough(tmp_path):
     assert done.returncode == 0, done.stderr
     for name in ("load_and_pull_with_return", "sinkage_at_quarter_car_load", "constant_torque"):
         assert (tmp_path / f"{name}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+DATA = os.path.join(os.path.dirname(__file__), "..", "..", "data", "measured")
+WHEEL = dict(radius=0.058, width=0.05, lug_height=0.0)
+
+
+def test_fit_is_the_cli_fit(tmp_path):
+    """The measured smooth-wheel trials fitted from Python and by the CLI:
+    the same values and standard errors (the same core)."""
+    import pandas
+
+    data = pandas.read_csv(os.path.join(DATA, "single_wheel_smooth_sand.csv"), comment="#")
+    frame = {"slip": data.slip, "load": data.load_N, "DP": data.drawbar_pull_N, "sinkage": data.sinkage_m,
+             "DP_std": np.full(len(data), 0.4), "sinkage_std": np.full(len(data), 7e-4)}
+    start = tt.Terrain.library("Smooth sand hand-tuned", os.path.join(DATA, "smooth_sand_start.toml"))
+    model = tt.Model("wong-reece", sinkage_limit=1.0)
+    keys = ["n1", "n2", "c", "K"]
+    r = tt.fit(frame, keys, start, tt.Tyre(**WHEEL), model, cross_validate=True)
+    assert r.converged and r.starts_agreeing >= 1 and r.dof == 2 * 27 - 4
+    assert r.terrain.provenance["n2"] == "fitted" and r.cv_unpredicted == 0
+    assert r.rmse["DP"] < 1.5 and set(r.cv_rmse) == {"DP", "sinkage"}
+    np.testing.assert_allclose(r.correlation, r.correlation.T, atol=1e-12)
+    record = tmp_path / "fitted.toml"
+    done = subprocess.run([CLI, "fit", "--data", os.path.join(DATA, "single_wheel_smooth_sand.csv"),
+                           "--terrain-file", os.path.join(DATA, "smooth_sand_start.toml"),
+                           "--terrain", "Smooth sand hand-tuned", "--tyre", "radius=0.058", "--tyre", "width=0.05",
+                           "--tyre", "lug_height=0", "--stage", "wong-reece", "--sinkage-limit", "1",
+                           "--sigma", "DP=0.4,sinkage=7e-4", "--fit", ",".join(keys), "-o", str(record)],
+                          capture_output=True, text=True, env=CLI_ENV)
+    assert done.returncode == 0, done.stderr
+    cli = tt.Terrain.library("single_wheel_smooth_sand", str(record))
+    for k in keys:
+        assert r.values[k] == pytest.approx(cli.values[k], rel=1e-9)
+    # the fitted terrain predicts through the same calls as any other
+    assert tt.sinkage(r.terrain, tt.Tyre(**WHEEL), model, load=23.0, slip=-1.0)["status"] == "ok"
+
+
+def test_fit_recovers_a_shear_box_and_refuses_bad_data():
+    sig, j = np.meshgrid([1e4, 2e4, 4e4], np.linspace(0.001, 0.045, 12), indexing="ij")
+    truth = tt.Terrain("bekker", n=1.1, kc=990, kphi=1.5284e6, c=1040, phi=math.radians(28), K=0.025)
+    tau = (1040 + sig * math.tan(math.radians(28))) * -np.expm1(-j / 0.025)
+    data = {"normal": sig.ravel(), "displacement": j.ravel(), "shear": tau.ravel()}
+    r = tt.fit(data, ["c", "phi", "K"], truth.with_values(c=3000.0, phi=0.3, K=0.01))
+    assert r.values["c"] == pytest.approx(1040, rel=1e-6) and r.values["K"] == pytest.approx(0.025, rel=1e-6)
+    with pytest.raises(tt.InputError, match="1 measured values for 3 parameters"):
+        tt.fit({k: v[:1] for k, v in data.items()}, ["c", "phi", "K"], truth)
+    with pytest.raises(tt.InputError, match="does not read k1"):
+        tt.fit(data, ["c", "k1"], truth)
+    with pytest.raises(tt.InputError, match="kind 'bevameter'"):
+        tt.fit(data, ["c"], truth, kind="bevameter")
+    bad = dict(data, shear=np.where(np.arange(36) == 4, np.nan, data["shear"]))
+    with pytest.raises(tt.InputError, match="line 5: the row has no measured value"):
+        tt.fit(bad, ["c", "phi", "K"], truth)

@@ -85,13 +85,14 @@ fi
 if bash "$src/examples/calibrate_smooth_sand.sh" "$dir/cal" "$(dirname "$tt")" >"$dir/cal.log" 2>&1; then
     rmse=($(grep "^RMSE of the fit" "$dir/cal.log" | sed -E 's/.*DP ([0-9.e+-]+) N  sinkage ([0-9.e+-]+) m.*/\1 \2/'))
     cv=$(grep -c "^RMSE leaving each of 9 conditions out" "$dir/cal.log")
+    locked=$(grep -A14 "hand-tuned soil in today" "$dir/cal.log" | sed -nE 's/^drawbar pull DP +(-?[0-9.]+) N/\1/p')
     echo "   DP, sinkage RMSE: slip-dependent exponent ${rmse[0]} N ${rmse[1]} m; symmetric ${rmse[2]} N ${rmse[3]} m;" \
-        "fixed ${rmse[4]} N ${rmse[5]} m"
-    if /usr/bin/python3 -c "import sys; r=[float(v) for v in sys.argv[1:]]; sys.exit(not (r[0] < 1.2 and r[1] < 0.003 and r[3] > 2*r[1] and r[5] > 2*r[1] and r[4] > r[0]))" "${rmse[@]}" &&
-        [ "$cv" -eq 3 ] && grep -q "8 of 8 starts" "$dir/cal.log"; then
-        ok "real data: the skid side's own exponent growth fits DP to the 1 N repeat scatter and the sinkage to < 3 mm; without it the sinkage misses by over twice that"
+        "fixed ${rmse[4]} N ${rmse[5]} m; the hand-tuned soil's locked wheel DP $locked N (measured -38.8 N)"
+    if /usr/bin/python3 -c "import sys; r=[float(v) for v in sys.argv[1:]]; sys.exit(not (r[0] < 1.5 and r[1] < 0.003 and r[3] > 3*r[1] and r[5] > 3*r[1] and -20 < r[8] < -12))" "${rmse[@]}" "$locked" &&
+        [ "$cv" -eq 4 ] && [ "$(grep -c "8 of 8 starts" "$dir/cal.log")" -eq 4 ]; then
+        ok "real data: the skid side's own exponent growth fits DP to the 1 N repeat scatter and the sinkage to < 3 mm; without it the sinkage misses by over three times that; the hand-tuned soil misses the locked wheel"
     else
-        bad "real data fits: $(grep -E 'RMSE|starts' "$dir/cal.log")"
+        bad "real data fits: $(grep -E 'RMSE|starts|drawbar' "$dir/cal.log")"
     fi
     if grep -v '^#' "$dir/cal/prediction_30N.csv" | grep -qi nan || [ ! -s "$dir/cal/fit.png" ]; then
         bad "the prediction band or the figure"

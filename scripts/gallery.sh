@@ -30,4 +30,12 @@ run simulate --plot "$out/constant_torque.png"
 run simulate examples/ramp_torque.toml --plot "$out/ramp_torque.png"
 # traction control holding 20 % slip
 run simulate examples/traction_control.toml --plot "$out/traction_control.png"
+# calibration on the measured smooth-wheel trials, and a prediction with its band
+wheel=(--tyre radius=0.058 --tyre width=0.05 --tyre lug_height=0 --stage wong-reece --sinkage-limit 1)
+run fit --data data/measured/single_wheel_smooth_sand.csv --terrain-file data/measured/smooth_sand_start.toml \
+    --terrain "Smooth sand hand-tuned" "${wheel[@]}" --columns DP_std= --fit n1,n2,kphi,c,K --name "Smooth sand fitted" \
+    --date 2026-12-15 -o "$out/fitted_smooth_sand.toml" --plot "$out/fit_smooth_sand.png" >/dev/null
+run sweep --terrain-file "$out/fitted_smooth_sand.toml" --terrain "Smooth sand fitted" "${wheel[@]}" --load 30 \
+    --slip -1:0.9:0.02 --uncertainty linear --plot "$out/prediction_band_smooth_sand.png"
+rm -f "$out/fitted_smooth_sand.toml"
 echo "figures in $out/"

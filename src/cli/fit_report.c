@@ -211,14 +211,14 @@ static int write_curves(FILE *f, const fit_options *o, const tt_fit_problem *p, 
         const double mean = sum[c] / count[c];
         const int by_load = kind == TT_FIT_WHEEL && isfinite(p->rows[0].load);
         if (kind == TT_FIT_WHEEL) {
-            snprintf(plot->curve_label[c], sizeof plot->curve_label[c], "fit at the mean %s, %.4g %s", by_load ? "load" : "hub sinkage",
+            snprintf(plot->curve_label[c], sizeof plot->curve_label[c], "fit, mean %s %.3g %s", by_load ? "load" : "sinkage",
                      mean, by_load ? "N" : "m");
             (by_load ? &row.load : &row.sinkage)[0] = mean;
         } else if (kind == TT_FIT_PLATE) {
-            snprintf(plot->curve_label[c], sizeof plot->curve_label[c], "fit, plate width %.4g m", keys[c]);
+            snprintf(plot->curve_label[c], sizeof plot->curve_label[c], "fit, width %.3g m", keys[c]);
             row.width = keys[c];
         } else {
-            snprintf(plot->curve_label[c], sizeof plot->curve_label[c], "fit, normal stress %.4g kPa", keys[c] / 1e3);
+            snprintf(plot->curve_label[c], sizeof plot->curve_label[c], "fit, %.3g kPa", keys[c] / 1e3);
             row.normal = keys[c];
         }
         const double from = kind == TT_FIT_WHEEL ? lo[c] : 0.0;

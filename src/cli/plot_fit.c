@@ -40,8 +40,8 @@ void plot_fit_script(FILE *f, const fit_plot *p)
     }
     const double sx = plot_text_scale_x(), sy = plot_text_scale_y();
     const axis x = input_axis(p->kind);
-    fprintf(f, "set multiplot layout 2,%d margins %.3f,0.97,%.3f,%.3f spacing %.3f,%.3f title \"Fit of ", count,
-            0.08 * sx, 0.16 * sy, 1.0 - 0.1 * sy, 0.08 * sx, 0.07 * sy);
+    fprintf(f, "set multiplot layout 2,%d margins %.3f,0.98,%.3f,%.3f spacing %.3f,%.3f title \"Fit of ", count,
+            0.085 * sx, 0.085 * sy, 1.0 - 0.09 * sy, 0.09 * sx, 0.085 * sy);
     for (int k = 0; k < p->o->file_count; ++k) {
         const char *base = strrchr(p->o->files[k], '/');
         base = base ? base + 1 : p->o->files[k];
@@ -53,9 +53,16 @@ void plot_fit_script(FILE *f, const fit_plot *p)
         }
         fputs(k + 1 < p->o->file_count ? ", " : "", f);
     }
-    fprintf(f, ": %s\\n{/*0.75 measured with 1-sigma bars; fitted values", p->o->fit);
-    fprintf(f, " in the record and report}\" font F13\n");
-    fprintf(f, "set key at screen 0.5,%.3f center bottom horizontal font F10\n", 0.015 * sy);
+    fprintf(f, ": %s\\n{/*0.75 measured with their sigma; residuals (model - measured) / sigma below}\" "
+               "font F13\n", p->o->fit);
+    fprintf(f, "set tics font F10\nset xlabel font F11\nset ylabel font F11\n");
+    /* the key where the curves leave room: the top middle of a V-shaped sinkage
+     * panel, else the top left of rising curves */
+    const int key_panel = count > 1 && p->kind == TT_FIT_WHEEL ? count - 1 : 0;
+    fprintf(f, "set key inside %s font F9 spacing 1.0 samplen 2\n", key_panel ? "top center" : "top left");
+    if (p->kind == TT_FIT_WHEEL)
+        fprintf(f, "set xtics 0.5\n");
+    fprintf(f, "set ytics autofreq\nset mytics 2\n");
     for (int row = 0; row < 2; ++row)
         for (int k = 0; k < count; ++k) {
             const axis y = target_axis(panels[k]);
@@ -64,7 +71,7 @@ void plot_fit_script(FILE *f, const fit_plot *p)
                 fprintf(f, "set ylabel '%s'\n", y.label);
             else
                 fprintf(f, "set ylabel '%s residual [sigma]'\n", y.column);
-            fprintf(f, k == 0 && row == 0 ? "set key\n" : "unset key\n");
+            fprintf(f, k == key_panel && row == 0 ? "set key\n" : "unset key\n");
             if (row == 1) {
                 fprintf(f, "plot 0 with lines lc rgb '#888888' notitle, \\\n     data every ::0::%ld using "
                            "(column('%s')*%g):(column('%s_residual')) with points pt 7 ps 0.8 lc 1 notitle\n",
@@ -75,7 +82,7 @@ void plot_fit_script(FILE *f, const fit_plot *p)
                        "(column('%s_sigma')*%g) with yerrorbars pt 7 ps 0.8 lc 1 title 'measured'",
                     p->data_rows - 1, x.column, x.scale, y.column, y.scale, y.column, y.scale);
             fprintf(f, ", \\\n     data every ::0::%ld using (column('%s')*%g):(column('%s_fit')*%g) with points "
-                       "pt 6 ps 0.9 lc 2 title 'fit at each row'",
+                       "pt 6 ps 0.9 lc 2 title 'fit, each row'",
                     p->data_rows - 1, x.column, x.scale, y.column, y.scale);
             for (int c = 0; c < p->curve_count; ++c) {
                 const long first = p->data_rows + c * p->curve_rows;

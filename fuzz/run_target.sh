@@ -10,6 +10,7 @@ seeds=("$corpus")
 case "$name" in
     config) seeds+=("$src/data" "$src/examples") ;;
     torque_series) seeds+=("$src/examples") ;;
+    fit_data) seeds+=("$src/data/measured") ;;
 esac
 dict=()
 [ -f "$src/fuzz/$name.dict" ] && dict=(-dict="$src/fuzz/$name.dict")

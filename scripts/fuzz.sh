@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-600}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(config torque_series number cli_args)
+[ ${#targets[@]} -gt 0 ] || targets=(config torque_series number cli_args fit_data)
 bash scripts/install-deps.sh
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DTT_SANITIZE=ON \
     -DTT_FUZZ=ON -DTT_BUILD_TESTS=ON >/dev/null

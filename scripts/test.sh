@@ -23,7 +23,7 @@ cmake --build build-sanitize -j"$jobs"
 echo "== clang, libFuzzer targets under ASan + UBSan"
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DTT_SANITIZE=ON \
     -DTT_FUZZ=ON -DTT_FUZZ_SECONDS=30 -DTT_BUILD_TESTS=ON >/dev/null
-cmake --build build-fuzz -j"$jobs" --target fuzz_config fuzz_torque_series fuzz_number fuzz_cli_args
+cmake --build build-fuzz -j"$jobs" --target fuzz_config fuzz_torque_series fuzz_number fuzz_cli_args fuzz_fit_data
 (cd build-fuzz && ctest -R '^fuzz_' --output-on-failure -j"$jobs")
 
 # the closing line (set -e: reached only when everything passed), pytest's count included

@@ -211,6 +211,51 @@ static void an_override_changes_the_law(void **state)
     tt_terrain_library_free(&lib);
 }
 
+/* A record terratyre fit wrote: fitted values marked, the covariance read
+ * as numbers and checked against the fitted list. */
+static void a_fitted_record_carries_its_covariance(void **state)
+{
+    (void)state;
+    const char *head = "[[terrain]]\nname = \"f\"\nunits = \"SI\"\nsource = \"s\"\nn = 1.1\nkc = 0\n"
+                       "kphi = 8e6\nc = 1000\nphi = 29\nK = 0.01\nfitted_source = \"fitted to a.csv, 2026-12-15\"\n";
+    char text[1024];
+    tt_terrain_library lib;
+    tt_error err;
+    snprintf(text, sizeof text, "%sfitted = [\"c\", \"K\"]\ncovariance = [4e4, -1.5, -1.5, 1e-4]\n", head);
+    assert_int_equal(tt_terrain_library_parse(text, "f.toml", &lib, &err), TT_OK);
+    const tt_terrain_entry *e = &lib.entries[0];
+    size_t count;
+    const tt_param_info *p = tt_terrain_params(&count);
+    assert_int_equal(e->fitted_count, 2);
+    assert_string_equal(p[e->fitted_param[0]].key, "c");
+    assert_int_equal(e->provenance[e->fitted_param[1]], TT_PROVENANCE_FITTED);
+    assert_int_equal(e->provenance[tt_param_find(p, count, "kphi") - p], TT_PROVENANCE_MEASURED);
+    assert_double_equal(e->covariance[1], -1.5, 0.0);
+    assert_double_equal(e->covariance[3], 1e-4, 0.0);
+    assert_string_equal(e->fitted_source, "fitted to a.csv, 2026-12-15");
+    assert_string_equal(tt_provenance_name(TT_PROVENANCE_FITTED), "fitted");
+    tt_terrain_library_free(&lib);
+    static const struct {
+        const char *tail, *message;
+    } bad[] = {
+        {"fitted = [\"c\"]\ncovariance = [1, 2]\n", "1 x 1 = 1 numbers"},
+        {"fitted = [\"c\", \"K\"]\ncovariance = [1, 2, 2, 1]\n", "not a covariance matrix at (1, 2)"},
+        {"fitted = [\"c\", \"K\"]\ncovariance = [1, 0, 0.1, 1]\n", "not a covariance matrix"},
+        {"fitted = [\"c\"]\ncovariance = [-1]\n", "not a covariance matrix"},
+        {"fitted = [\"k1\"]\n", "fitted lists \"k1\""},
+        {"fitted = [\"c\", \"c\"]\n", "twice"},
+        {"covariance = [1]\n", "covariance needs fitted"},
+        {"fitted = [\"c\"]\ncovariance = [1e]\n", "list item 1e"},
+        {"fitted = [\"c\"]\ncovariance = [nan]\n", "inf and nan"},
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; ++i) {
+        snprintf(text, sizeof text, "%s%s", head, bad[i].tail);
+        assert_int_equal(tt_terrain_library_parse(text, "f.toml", &lib, &err), TT_ERR_INVALID);
+        if (!strstr(err.message, bad[i].message))
+            fail_msg("'%s': '%s' lacks '%s'", bad[i].tail, err.message, bad[i].message);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -221,6 +266,7 @@ int main(void)
         cmocka_unit_test(loads_a_file_from_disk),
         cmocka_unit_test(values_a_model_never_reads_are_optional),
         cmocka_unit_test(an_override_changes_the_law),
+        cmocka_unit_test(a_fitted_record_carries_its_covariance),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -331,10 +331,7 @@ int cmd_fit(int argc, char **argv, int dry_run)
         cli_error("out of memory");
         return EXIT_MODEL;
     }
-    o->request.kind = -1;
-    o->request.input_sinkage = -1;
-    for (int t = 0; t < TT_TARGET_COUNT; ++t)
-        o->request.sigma[t] = NAN;
+    o->request = fit_data_request_default();
     const tt_fit_problem defaults = tt_fit_problem_default();
     o->loss_scale = defaults.loss_scale;
     o->starts = defaults.starts;
@@ -355,6 +352,13 @@ int cmd_fit(int argc, char **argv, int dry_run)
         goto done;
     tt_fit_problem problem;
     if (build_problem(o, c, &problem) != 0)
+        goto done;
+    /* a wheel row is a load balance per evaluation: bound the fits' rows */
+    double wheel_rows = 0.0;
+    for (size_t i = 0; i < o->data.count; ++i)
+        wheel_rows += o->data.rows[i].kind == TT_FIT_WHEEL;
+    const double fits = o->starts + o->bootstrap + (o->cross_validate ? o->data.group_count : 0);
+    if (cli_check_work(c, wheel_rows * fits * (problem.param_count + 1), "wheel rows x fits x (values + 1)") != 0)
         goto done;
     default_name(o);
     today(o);

@@ -24,6 +24,17 @@ static const fit_column target_column[TT_TARGET_COUNT] = {COL_DP, COL_TORQUE, CO
 static const fit_column target_std_column[TT_TARGET_COUNT] = {
     COL_DP_STD, COL_TORQUE_STD, COL_SINKAGE_STD, COL_LOAD_STD, COL_PRESSURE_STD, COL_SHEAR_STD};
 
+fit_data_request fit_data_request_default(void)
+{
+    fit_data_request req;
+    memset(&req, 0, sizeof req);
+    req.kind = -1;
+    req.input_sinkage = -1;
+    for (int t = 0; t < TT_TARGET_COUNT; ++t)
+        req.sigma[t] = NAN;
+    return req;
+}
+
 int fit_data_columns(fit_data_request *req, const char *text)
 {
     const char *p = text;
@@ -383,6 +394,13 @@ int fit_data_read(fit_data *d, const char *path, const fit_data_request *req)
         cli_error("%s", err.message);
         return -1;
     }
+    const int rc = fit_data_parse(d, text, path, req);
+    free(text);
+    return rc;
+}
+
+int fit_data_parse(fit_data *d, char *text, const char *path, const fit_data_request *req)
+{
     char *fields[MAX_FIELDS], *header_line = NULL, *header[MAX_FIELDS];
     int header_count = 0, rc = -1, kind = -1, input_sinkage = 0, targets[TT_TARGET_COUNT] = {0};
     reader r = {path, 0, fields, 0, {0}};
@@ -433,7 +451,6 @@ int fit_data_read(fit_data *d, const char *path, const fit_data_request *req)
     for (int t = 0; t < TT_TARGET_COUNT && rc == 0; ++t)
         d->target_used[t] |= targets[t];
 done:
-    free(text);
     return rc;
 }
 

@@ -52,8 +52,15 @@ typedef struct fit_data {
 /* Maps --columns "KEY=HEADER,..." into req; -1 (said) on an unknown key. */
 int fit_data_columns(fit_data_request *req, const char *text);
 
-/* Reads one CSV file and appends its rows; -1 (said, file:line). */
+/* Reads one CSV file and appends its rows; -1 (said, file:line).  path
+ * must outlive data (rows point at it). */
 int fit_data_read(fit_data *data, const char *path, const fit_data_request *req);
+
+/* The same from a file's text (cut in place); path labels it. */
+int fit_data_parse(fit_data *data, char *text, const char *path, const fit_data_request *req);
+
+/* A request with nothing asked: every column by its default names. */
+fit_data_request fit_data_request_default(void);
 
 /* After every file: the sigma of targets without a _std column (--sigma,
  * else the pooled scatter of repeated conditions, else 1 for a single

@@ -2,7 +2,7 @@ find_library(CMOCKA_LIBRARY cmocka REQUIRED)
 find_path(CMOCKA_INCLUDE_DIR cmocka.h REQUIRED)
 
 foreach(name test_terrain_library test_contact test_sinkage test_quarter_car test_hostile_input
-             test_model_combinations test_fit)
+             test_model_combinations test_fit test_gradeability)
   add_executable(${name} ${name}.c)
   target_include_directories(${name} PRIVATE ${CMOCKA_INCLUDE_DIR})
   target_link_libraries(${name} PRIVATE terratyre_static ${CMOCKA_LIBRARY} m)
@@ -103,6 +103,8 @@ add_test(NAME scipy_fit_reference
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scipy_fit_reference.py $<TARGET_FILE:terratyre_cli>)
 add_test(NAME fit_cli
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fit_cli.sh $<TARGET_FILE:terratyre_cli> ${PROJECT_SOURCE_DIR})
+# slopes: level ground unchanged, the gradeability against the quarter car on the slope
+add_test(NAME slope_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slope_cli.sh $<TARGET_FILE:terratyre_cli>)
 add_test(NAME scipy_quarter_car
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scipy_quarter_car.py $<TARGET_FILE:terratyre_cli>)
 add_test(NAME examples

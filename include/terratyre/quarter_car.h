@@ -90,6 +90,9 @@ typedef struct tt_quarter_car {
     tt_wheel_torque wheel_torque;
     double horizontal_gain;    /* TT_QC_HORIZONTAL: F_x per unit slip [N] */
     double horizontal_sinkage; /* TT_QC_HORIZONTAL: the fixed hub sinkage reported [m] */
+    double ground_slope;       /* alpha [rad], uphill positive, |alpha| < pi/2: x runs along the
+                                * ground, the hub and body move normal to it, gravity pulls
+                                * g sin(alpha) back and g cos(alpha) into the ground */
 } tt_quarter_car;
 
 #define TT_QC_RK4_STABILITY 2.785 /* RK4's stability limit on the negative real axis */

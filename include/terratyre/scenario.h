@@ -13,6 +13,7 @@
  *   [torque]   kind; value, rate, limit, file (CSV t,T), target_slip, kp, ki
  *   [run]      end_time, output_interval, integrator, step, rtol, atol,
  *              mode, horizontal_gain, horizontal_sinkage
+ *   [path]     slope [deg], uphill positive
  * The string settings (stage, pressure, ..., kind, integrator, mode) take
  * the names of their choice tables (terratyre/choice.h). */
 #ifndef TERRATYRE_SCENARIO_H
@@ -46,6 +47,7 @@ typedef struct tt_scenario {
     int adaptive;              /* a tt_integrator: RK4 with step; the others with rtol, atol */
     double step;               /* [s] */
     double rtol, atol;         /* [-], [state units] */
+    double slope;              /* ground slope [rad], uphill positive ([path] slope in deg) */
 } tt_scenario;
 
 TT_API tt_status tt_scenario_default(tt_scenario *sc, tt_error *err);
@@ -66,6 +68,9 @@ TT_API void tt_scenario_free(tt_scenario *sc);
 
 /* Numeric run settings (end_time, step, ...) with ranges, for overrides. */
 TT_API const tt_param_info *tt_scenario_run_params(size_t *count);
+
+/* The [path] settings (slope), the same way. */
+TT_API const tt_param_info *tt_scenario_path_params(size_t *count);
 
 /* The quarter car the scenario describes (points into sc). */
 TT_API void tt_scenario_quarter_car(const tt_scenario *sc, tt_quarter_car *qc);

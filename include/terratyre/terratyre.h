@@ -4,6 +4,7 @@
 
 #include "terratyre/contact.h"
 #include "terratyre/fit.h"
+#include "terratyre/gradeability.h"
 #include "terratyre/model.h"
 #include "terratyre/param.h"
 #include "terratyre/quarter_car.h"

@@ -139,6 +139,7 @@ int cmd_distribution(int argc, char **argv, int dry_run);
 int cmd_simulate(int argc, char **argv, int dry_run);
 int cmd_check(int argc, char **argv, int dry_run);
 int cmd_fit(int argc, char **argv, int dry_run);
+int cmd_gradeability(int argc, char **argv, int dry_run);
 /* Runs "terratyre argv[0] ..." (argv[0] is the command name). */
 int cli_dispatch(int argc, char **argv, int dry_run);
 
@@ -150,9 +151,21 @@ typedef struct cli_row {
     const tt_contact *contact;
     int evaluations;
     double max_load;
-    const double *extra; /* more columns after the shared ones (sweep --uncertainty) */
+    const double *extra; /* more columns after the shared ones (--slope, --uncertainty) */
     int extra_count;
+    const char *extra_names; /* ",name,..." of the extra columns (contact, sinkage) */
 } cli_row;
+
+/* --slope DEG of sinkage and sweep: the load is the weight, the soil
+ * carries W cos(alpha), the wheel pulls W sin(alpha) up the slope. */
+#define CLI_SLOPE_COLUMNS ",slope_deg,normal_load_N,grade_resistance_N,net_pull_N"
+#define CLI_SLOPE_VALUES 4
+#define CLI_SLOPE_HELP                                                                        \
+    "ground slope [deg], uphill positive: the load is the weight, the soil carries\n"       \
+    "its normal part W cos(alpha) and the net pull is DP - W sin(alpha) (columns\n"         \
+    "slope_deg, normal_load_N, grade_resistance_N, net_pull_N)"
+/* The four slope columns of a row at weight [N], slope [deg] and drawbar pull [N]. */
+void cli_slope_values(double weight, double slope_deg, double pull, double *values);
 
 /* The shared columns; extra: ",name,..." of the rows' extra columns, or NULL. */
 void cli_write_columns(FILE *f, const char *extra);

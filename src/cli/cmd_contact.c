@@ -67,7 +67,7 @@ int cmd_contact(int argc, char **argv, int dry_run)
         return st == TT_ERR_NONFINITE ? EXIT_MODEL : EXIT_USAGE;
     }
     const cli_row row = {c.terrains[0].name, c.model_labels[0], cli_status_word(st), res.W,
-                         o.slip, o.sinkage, &res, 1, res.W, NULL, 0};
+                         o.slip, o.sinkage, &res, 1, res.W, NULL, 0, NULL};
     rc = cli_emit_result(&c, &row, "forces at a given hub sinkage", st);
     cli_free(&c);
     return rc;

@@ -26,7 +26,8 @@ static const char synopsis[] =
     "\n"
     "run:\n";
 
-enum { OPT_TORQUE = 1, OPT_RAMP, OPT_END, OPT_DT, OPT_INTERVAL, OPT_RTOL, OPT_ATOL, OPT_INTEGRATOR, OPT_MODE, OPT_PLOT };
+enum { OPT_TORQUE = 1, OPT_RAMP, OPT_END, OPT_DT, OPT_INTERVAL, OPT_RTOL, OPT_ATOL, OPT_INTEGRATOR, OPT_MODE, OPT_PLOT,
+       OPT_SLOPE };
 static const cli_option own_rows[] = {
     {"--torque", "T", CLI_NUMBER, -1e7, 1e7, 0, CLI_NO_TABLE, NULL, "constant applied torque [N m]", OPT_TORQUE},
     {"--ramp", "T0:RATE", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL, "torque T0 + RATE t [N m, N m/s] (capped at the limit)", OPT_RAMP},
@@ -41,6 +42,8 @@ static const cli_option own_rows[] = {
     {"--plot", "FIG", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL,
      "draw the time histories to FIG (.png/.svg/.pdf) with gnuplot (data to -o FILE or\n"
      "FIG.csv, script to FIG.gp)", OPT_PLOT},
+    {"--slope", "DEG", CLI_NUMBER, -89.9, 89.9, 0, CLI_NO_TABLE, NULL,
+     "ground slope [deg], uphill positive (the scenario's [path] slope)", OPT_SLOPE},
 };
 
 static int apply_run_param(tt_scenario *sc, const char *option, const char *key, const char *value)
@@ -59,7 +62,8 @@ static int apply_run_param(tt_scenario *sc, const char *option, const char *key,
 typedef struct run_options {
     const char *output, *plot;
     int allow_large;
-    const char *values[OPT_PLOT + 1]; /* by option id; NULL when not given */
+    const char *values[OPT_SLOPE + 1]; /* by option id; NULL when not given */
+    double slope;                     /* --slope [deg], checked by its row */
     int torque_option;                /* OPT_TORQUE or OPT_RAMP, the last given */
     double torque;                    /* --torque, checked by its row */
     int integrator, mode;             /* -1 when not given */
@@ -79,6 +83,8 @@ static int take_run_option(void *ctx, const cli_option *opt, const cli_value *v)
         ro->mode = v->choice;
     if (opt->id == OPT_PLOT)
         ro->plot = v->text;
+    if (opt->id == OPT_SLOPE)
+        ro->slope = v->number;
     return 0;
 }
 
@@ -124,6 +130,8 @@ static int apply_run_options(tt_scenario *sc, const run_options *ro)
         sc->adaptive = TT_INTEGRATOR_RK4;
     if (ro->mode >= 0)
         sc->mode = (tt_qc_mode)ro->mode;
+    if (ro->values[OPT_SLOPE])
+        sc->slope = ro->slope * M_PI / 180.0;
     return 0;
 }
 
@@ -208,6 +216,8 @@ void cli_write_scenario(FILE *f, const tt_scenario *sc)
         fprintf(f, " rtol=%g atol=%g\n", sc->rtol, sc->atol);
     else
         fprintf(f, " step=%g s\n", sc->step);
+    if (sc->slope != 0.0)
+        fprintf(f, "# path: slope=%.10g deg (uphill positive; x along the ground)\n", sc->slope * 180.0 / M_PI);
 }
 
 static void write_header(FILE *f, const tt_scenario *sc)

@@ -1,4 +1,5 @@
 /* terratyre sinkage: the hub sinkage that carries a load (load balance). */
+#include <math.h>
 #include <string.h>
 
 #include "cli.h"
@@ -12,16 +13,17 @@ static const char synopsis[] =
     "limit, and the exit status is 1.\n"
     "\n";
 
-enum { OPT_LOAD = 1, OPT_SLIP, OPT_SKID };
+enum { OPT_LOAD = 1, OPT_SLIP, OPT_SKID, OPT_SLOPE };
 static const cli_option own_rows[] = {
     {"--load", "W", CLI_NUMBER, 1e-6, 1e9, 0, CLI_NO_TABLE, NULL, "vertical load [N]", OPT_LOAD},
     {"--slip", "I", CLI_NUMBER, -1.0, 1.0, 0, CLI_NO_TABLE, NULL, CLI_SLIP_HELP, OPT_SLIP},
     {"--skid", "S", CLI_NUMBER, 0.0, 1e6, 0, CLI_NO_TABLE, NULL, CLI_SKID_HELP, OPT_SKID},
+    {"--slope", "DEG", CLI_NUMBER, -89.9, 89.9, 0, CLI_NO_TABLE, NULL, CLI_SLOPE_HELP, OPT_SLOPE},
 };
 
 typedef struct options {
-    double load, slip;
-    int has_load;
+    double load, slip, slope;
+    int has_load, has_slope;
 } options;
 
 static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
@@ -30,6 +32,9 @@ static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
     if (opt->id == OPT_LOAD) {
         o->has_load = 1;
         o->load = v->number;
+    } else if (opt->id == OPT_SLOPE) {
+        o->has_slope = 1;
+        o->slope = v->number;
     } else {
         o->slip = opt->id == OPT_SKID ? tt_slip_from_skid(v->number) : v->number;
     }
@@ -38,7 +43,7 @@ static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
 
 int cmd_sinkage(int argc, char **argv, int dry_run)
 {
-    options o = {0.0, 0.0, 0};
+    options o = {0.0, 0.0, 0.0, 0, 0};
     cli c;
     memset(&c, 0, sizeof c);
     c.command = "sinkage";
@@ -59,15 +64,20 @@ int cmd_sinkage(int argc, char **argv, int dry_run)
     }
     tt_sinkage res;
     tt_error err;
-    const tt_status st = tt_sinkage_solve(&c.terrains[0].soil, &c.tyre, &c.models[0], o.load,
+    const double normal = o.has_slope ? o.load * cos(o.slope * M_PI / 180.0) : o.load;
+    const tt_status st = tt_sinkage_solve(&c.terrains[0].soil, &c.tyre, &c.models[0], normal,
                                           o.slip, 0.0, &res, &err);
     if (st < 0) {
         cli_error("%s", err.message);
         cli_free(&c);
         return st == TT_ERR_NONFINITE ? EXIT_MODEL : EXIT_USAGE;
     }
+    double slope[CLI_SLOPE_VALUES];
+    cli_slope_values(o.load, o.slope, res.contact.DP, slope);
     const cli_row row = {c.terrains[0].name, c.model_labels[0], cli_status_word(st), o.load,
-                         o.slip, res.z0, &res.contact, res.evaluations, res.max_load, NULL, 0};
+                         o.slip, res.z0, &res.contact, res.evaluations, res.max_load,
+                         o.has_slope ? slope : NULL, o.has_slope ? CLI_SLOPE_VALUES : 0,
+                         o.has_slope ? CLI_SLOPE_COLUMNS : NULL};
     if (st != TT_OK)
         cli_error("%s", err.message);
     rc = cli_emit_result(&c, &row, "load-balanced sinkage", st);

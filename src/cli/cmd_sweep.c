@@ -23,7 +23,7 @@ static const char synopsis[] =
     "the forces at the limit and the largest load carried.\n"
     "\n";
 
-enum { OPT_LOAD = 1, OPT_SINKAGE, OPT_SLIP, OPT_THREADS, OPT_PLOT, OPT_UNCERTAINTY };
+enum { OPT_LOAD = 1, OPT_SINKAGE, OPT_SLIP, OPT_THREADS, OPT_PLOT, OPT_UNCERTAINTY, OPT_SLOPE };
 static const cli_option own_rows[] = {
     {"--load", "W,...", CLI_NUMBERS, 1e-6, 1e9, 0, CLI_NO_TABLE, NULL, "vertical loads [N]", OPT_LOAD},
     {"--sinkage", "Z,...", CLI_NUMBERS, 1e-12, 100.0, 0, CLI_NO_TABLE, NULL, "hub sinkages [m] instead of loads",
@@ -40,6 +40,7 @@ static const cli_option own_rows[] = {
      "the band of W, DP, M and z0 from a fitted terrain's covariance (terratyre fit -o):\n"
      "linearised, or from N draws; columns KEY_std and the 95 % band KEY_lo, KEY_hi",
      OPT_UNCERTAINTY},
+    {"--slope", "DEG", CLI_NUMBER, -89.9, 89.9, 0, CLI_NO_TABLE, NULL, CLI_SLOPE_HELP ", with --load", OPT_SLOPE},
 };
 
 #define BAND_COLUMNS ",W_N_std,W_N_lo,W_N_hi,DP_N_std,DP_N_lo,DP_N_hi,M_Nm_std,M_Nm_lo,M_Nm_hi," \
@@ -55,6 +56,8 @@ typedef struct options {
     const char *plot;
     int uncertainty; /* 0 off, 1 linearised, 2 sampled */
     int samples;
+    int has_slope;
+    double slope; /* [deg] */
 } options;
 
 static int parse_slips(options *o, const char *text)
@@ -107,6 +110,11 @@ static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
     }
     if (opt->id == OPT_SLIP)
         return parse_slips(o, v->text);
+    if (opt->id == OPT_SLOPE) {
+        o->has_slope = 1;
+        o->slope = v->number;
+        return 0;
+    }
     if (opt->id == OPT_UNCERTAINTY) {
         double n = 0.0;
         if (strcmp(v->text, "linear") == 0) {
@@ -206,11 +214,13 @@ static int sweep_chain(void *ctx, int job, FILE *f, char *msg, size_t size)
     const int v = job % o->value_count, m = job / o->value_count % c->model_count;
     const int t = job / o->value_count / c->model_count;
     double guess = 0.0;
+    /* on a slope the soil carries the weight's normal part */
+    const double normal_load = o->has_slope ? o->values[v] * cos(o->slope * M_PI / 180.0) : o->values[v];
     for (int k = 0; k < o->slip_count; ++k) {
         const double slip = o->slips[k];
         tt_error err;
         cli_row row = {c->terrains[t].name, c->model_labels[m], "ok", o->values[v],
-                       slip, o->values[v], NULL, 1, 0.0, NULL, 0};
+                       slip, o->values[v], NULL, 1, 0.0, NULL, 0, NULL};
         tt_status st;
         tt_contact contact;
         tt_sinkage sink;
@@ -221,7 +231,7 @@ static int sweep_chain(void *ctx, int job, FILE *f, char *msg, size_t size)
             row.load = contact.W;
             row.max_load = contact.W;
         } else {
-            st = tt_sinkage_solve(&c->terrains[t].soil, &c->tyre, &c->models[m], o->values[v], slip,
+            st = tt_sinkage_solve(&c->terrains[t].soil, &c->tyre, &c->models[m], normal_load, slip,
                                   guess, &sink, &err);
             row.contact = &sink.contact;
             row.z0 = sink.z0;
@@ -234,13 +244,17 @@ static int sweep_chain(void *ctx, int job, FILE *f, char *msg, size_t size)
             return -1;
         }
         row.status = cli_status_word(st);
-        double band[BAND_VALUES];
-        if (o->uncertainty) {
-            if (uncertainty_band(c, t, m, o, o->values[v], slip, st, band, msg, size) != 0)
-                return -1;
-            row.extra = band;
-            row.extra_count = BAND_VALUES;
+        double extra[CLI_SLOPE_VALUES + BAND_VALUES];
+        if (o->has_slope) {
+            cli_slope_values(o->values[v], o->slope, row.contact->DP, extra);
+            row.extra_count = CLI_SLOPE_VALUES;
         }
+        if (o->uncertainty) {
+            if (uncertainty_band(c, t, m, o, normal_load, slip, st, extra + row.extra_count, msg, size) != 0)
+                return -1;
+            row.extra_count += BAND_VALUES;
+        }
+        row.extra = extra;
         cli_write_row(f, &row, c->tyre.radius);
     }
     return 0;
@@ -268,6 +282,10 @@ static int check_request(options *o, cli *c, plot_request *plot)
         for (int t = 0; t < c->terrain_count; ++t)
             if (plot_check_name(c->terrains[t].name) != 0)
                 return -1;
+    }
+    if (o->has_slope && o->by_sinkage) {
+        cli_error("--slope needs --load (the weight on the wheel), not --sinkage");
+        return -1;
     }
     for (int t = 0; t < c->terrain_count && o->uncertainty; ++t) {
         const char *keys[TT_TERRAIN_FIT_MAX];
@@ -317,7 +335,10 @@ int cmd_sweep(int argc, char **argv, int dry_run)
     else if (o->uncertainty == 2)
         fprintf(out.f, "# uncertainty: %d draws from the fitted covariance; KEY_lo, KEY_hi = 2.5 and 97.5 "
                        "percentiles\n", o->samples);
-    cli_write_columns(out.f, o->uncertainty ? BAND_COLUMNS : NULL);
+    char extra_names[512];
+    snprintf(extra_names, sizeof extra_names, "%s%s", o->has_slope ? CLI_SLOPE_COLUMNS : "",
+             o->uncertainty ? BAND_COLUMNS : "");
+    cli_write_columns(out.f, extra_names);
     const sweep_job job = {c, o};
     const int chains = c->terrain_count * c->model_count * o->value_count;
     const int ok = cli_run_ordered(o->threads > 0 ? o->threads : cli_cores(), chains, sweep_chain,

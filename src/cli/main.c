@@ -20,6 +20,8 @@ static const char usage[] =
     "  distribution  normal and shear stress along the contact (CSV)\n"
     "  simulate      the quarter car over time: a scenario file or the report's set-up (CSV)\n"
     "  check         validate terrain and scenario files and print what they say\n"
+    "  fit           fit terrain values to wheel, plate or shear-box measurements\n"
+    "  gradeability  the steepest slope climbed at steady speed, per terrain (CSV)\n"
     "\n"
     "every command also takes --quiet (-q: no progress or run summary on stderr; errors and\n"
     "warnings stay there), --version and --help, and for its CSV tables --format csv|tsv|json\n"

@@ -1,4 +1,5 @@
 #include <math.h>
+#include <string.h>
 
 #include "cli.h"
 #include "escape.h"
@@ -64,6 +65,22 @@ void cli_print_result(FILE *f, const cli_row *row, double radius)
         fprintf(f, "load balance       %d contact evaluations\n", row->evaluations);
     if (row->max_load > 0.0 && row->status[0] == 'i')
         fprintf(f, "largest load       %.6g N within the sinkage limit\n", row->max_load);
+    const char *name = row->extra_names;
+    for (int k = 0; k < row->extra_count && name && *name == ','; ++k) {
+        const char *end = strchr(name + 1, ',');
+        const int len = end ? (int)(end - name - 1) : (int)strlen(name + 1);
+        fprintf(f, "%-18.*s %.6g\n", len, name + 1, row->extra[k]);
+        name = end ? end : name + 1 + len;
+    }
+}
+
+void cli_slope_values(double weight, double slope_deg, double pull, double *values)
+{
+    const double a = slope_deg / DEG;
+    values[0] = slope_deg;
+    values[1] = weight * cos(a);
+    values[2] = weight * sin(a);
+    values[3] = pull - values[2];
 }
 
 int cli_emit_result(const cli *c, const cli_row *row, const char *what, tt_status st)
@@ -74,7 +91,7 @@ int cli_emit_result(const cli *c, const cli_row *row, const char *what, tt_statu
         return EXIT_USAGE;
     if (table) {
         cli_write_header(out.f, c, what);
-        cli_write_columns(out.f, NULL);
+        cli_write_columns(out.f, row->extra_names);
         cli_write_row(out.f, row, c->tyre.radius);
     } else {
         cli_print_result(out.f, row, c->tyre.radius);

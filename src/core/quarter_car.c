@@ -30,6 +30,10 @@ tt_status tt_quarter_car_validate(const tt_quarter_car *qc, tt_error *err)
         tt_error_set(err, "unknown quarter-car mode or wheel torque setting");
         return TT_ERR_INVALID;
     }
+    if (!(fabs(qc->ground_slope) < 0.5 * M_PI)) {
+        tt_error_set(err, "ground slope = %g rad must lie within (-pi/2, pi/2)", qc->ground_slope);
+        return TT_ERR_INVALID;
+    }
     if (!(qc->horizontal_gain >= 0.0) || !isfinite(qc->horizontal_gain) ||
         !(qc->horizontal_sinkage >= 0.0 && qc->horizontal_sinkage <= qc->tyre->radius)) {
         tt_error_set(err, "horizontal gain = %g N must be >= 0 and horizontal sinkage = %g m in [0, r]",
@@ -123,10 +127,12 @@ tt_status tt_qc_derivatives(const tt_quarter_car *qc, double t, const double *y,
     f->drag = 0.5 * veh->air_density * veh->frontal_area * veh->drag_coefficient * v * fabs(v);
     f->torque = tt_torque_value(&qc->torque, t, y[TT_QC_SLIP_INTEGRAL], f->slip);
 
+    /* on a slope the along-ground and normal parts of gravity */
+    const double g_along = veh->gravity * sin(qc->ground_slope), g_normal = veh->gravity * cos(qc->ground_slope);
     memset(dy, 0, TT_QC_STATES * sizeof dy[0]);
     if (qc->mode != TT_QC_VERTICAL) {
         dy[TT_QC_X] = v;
-        dy[TT_QC_V] = (f->Fx - f->drag) / mass;
+        dy[TT_QC_V] = (f->Fx - f->drag) / mass - g_along;
         dy[TT_QC_OMEGA] = (f->torque - f->My) / veh->inertia;
     } else {
         f->torque = 0.0; /* no spin, no forward motion */
@@ -134,10 +140,10 @@ tt_status tt_qc_derivatives(const tt_quarter_car *qc, double t, const double *y,
     if (qc->mode != TT_QC_HORIZONTAL) {
         const double stretch = y[TT_QC_XW] - y[TT_QC_XQ];
         dy[TT_QC_XW] = vw;
-        dy[TT_QC_VW] = (veh->wheel_mass * veh->gravity - f->Fz - veh->spring * stretch -
+        dy[TT_QC_VW] = (veh->wheel_mass * g_normal - f->Fz - veh->spring * stretch -
                         veh->damper * (vw - vq)) / veh->wheel_mass;
         dy[TT_QC_XQ] = vq;
-        dy[TT_QC_VQ] = (veh->body_mass * veh->gravity + veh->spring * stretch -
+        dy[TT_QC_VQ] = (veh->body_mass * g_normal + veh->spring * stretch -
                         veh->damper * (vq - vw)) / veh->body_mass;
     }
     if (qc->torque.kind == TT_TORQUE_TRACTION) {
@@ -148,7 +154,8 @@ tt_status tt_qc_derivatives(const tt_quarter_car *qc, double t, const double *y,
         dy[TT_QC_SLIP_INTEGRAL] = saturated ? 0.0 : e;
     }
     dy[TT_QC_W_TORQUE] = f->torque * (qc->mode == TT_QC_VERTICAL ? 0.0 : w);
-    dy[TT_QC_W_GRAVITY] = veh->gravity * (veh->wheel_mass * dy[TT_QC_XW] + veh->body_mass * dy[TT_QC_XQ]);
+    dy[TT_QC_W_GRAVITY] = g_normal * (veh->wheel_mass * dy[TT_QC_XW] + veh->body_mass * dy[TT_QC_XQ]) -
+                          g_along * mass * dy[TT_QC_X];
     dy[TT_QC_E_DRAG] = f->drag * dy[TT_QC_X];
     dy[TT_QC_E_DAMPER] = veh->damper * (dy[TT_QC_XW] - dy[TT_QC_XQ]) * (dy[TT_QC_XW] - dy[TT_QC_XQ]);
     dy[TT_QC_E_SOIL] = qc->mode == TT_QC_VERTICAL ? f->Fz * vw

@@ -17,6 +17,18 @@ static const tt_param_info run_params[] = {
     {"horizontal_sinkage", "m", FIELD(horizontal_sinkage), 0.0, 10.0, 0, "horizontal mode: fixed hub sinkage", NULL, 0},
 };
 
+static const tt_param_info path_params[] = {
+    {"slope", "rad", FIELD(slope), -1.5690509975429023, 1.5690509975429023, 0,
+     "ground slope, uphill positive (|slope| <= 89.9 deg)", "deg", 180.0 / M_PI},
+};
+
+const tt_param_info *tt_scenario_path_params(size_t *count)
+{
+    if (count)
+        *count = sizeof path_params / sizeof path_params[0];
+    return path_params;
+}
+
 static const tt_param_info initial_params[] = {
     {"speed", "m/s", FIELD(speed0), 0.0, 1e3, 0, "initial forward speed", NULL, 0},
     {"omega", "rad/s", FIELD(omega0), 0.0, 1e4, 0, "initial wheel speed", NULL, 0},
@@ -342,10 +354,12 @@ static tt_status parse_sections(tt_config *config, tt_scenario *sc, const char *
             st = read_torque(config, t, sc, base_dir, err);
         } else if (strcmp(t->name, "run") == 0) {
             st = read_run(config, t, sc, err);
+        } else if (strcmp(t->name, "path") == 0) {
+            st = apply_params(config, t, path_params, sizeof path_params / sizeof path_params[0], sc, err);
         } else if (t->name[0]) {
             tt_config_error_at(err, config, t->line, 1,
                                "unknown section [%s] (allowed: terrain, tyre, model, vehicle, "
-                               "initial, torque, run)", t->name);
+                               "initial, torque, run, path)", t->name);
             st = TT_ERR_INVALID;
         }
         if (st == TT_OK)
@@ -566,6 +580,7 @@ void tt_scenario_quarter_car(const tt_scenario *sc, tt_quarter_car *qc)
     qc->wheel_torque = sc->wheel_torque;
     qc->horizontal_gain = sc->horizontal_gain;
     qc->horizontal_sinkage = sc->horizontal_sinkage;
+    qc->ground_slope = sc->slope;
 }
 
 tt_status tt_scenario_validate(const tt_scenario *sc, tt_error *err)

@@ -996,6 +996,39 @@ static int fit_rows_of(PyObject *table, tt_fit_row **rows, size_t *count)
     return 0;
 }
 
+/* The fit's result as the dict FitResult reads: pred holds the fit's
+ * predictions and (cross_validate) the left-out ones after them. */
+static PyObject *fit_result_dict(const tt_fit_problem *p, const tt_fit_result *r, const double *pred,
+                                 const double *boot, int bootstrap, int cross_validate, const double *cv_rmse,
+                                 int unpredicted)
+{
+    const int n = p->param_count;
+    PyObject *out = Py_BuildValue(
+        "{s:N,s:N,s:N,s:N,s:d,s:d,s:i,s:i,s:N,s:d,s:i,s:l,s:i,s:i,s:O,s:s,s:N}", "values", doubles(r->value, n, 0),
+        "std_errors", doubles(r->std_error, n, 0), "covariance", doubles(r->covariance, n, n), "correlation",
+        doubles(r->correlation, n, n), "chi2", r->chi2, "cost", r->cost, "dof", r->dof, "residual_count",
+        r->residual_count, "rmse", target_dict(r->rmse, r->target_rows), "condition", r->condition, "iterations",
+        r->iterations, "evaluations", r->evaluations, "starts_run", r->starts_run, "starts_agreeing",
+        r->starts_agreeing, "converged", r->converged ? Py_True : Py_False, "message", r->message, "predictions",
+        doubles(pred, (npy_intp)p->row_count, TT_TARGET_COUNT));
+    if (out && bootstrap > 0) {
+        PyObject *b = doubles(boot, n, 0);
+        PyDict_SetItemString(out, "bootstrap_std", b);
+        Py_XDECREF(b);
+    }
+    if (out && cross_validate) {
+        PyObject *c = doubles(pred + p->row_count * TT_TARGET_COUNT, (npy_intp)p->row_count, TT_TARGET_COUNT);
+        PyObject *cr = target_dict(cv_rmse, r->target_rows), *u = PyLong_FromLong(unpredicted);
+        PyDict_SetItemString(out, "cv_predictions", c);
+        PyDict_SetItemString(out, "cv_rmse", cr);
+        PyDict_SetItemString(out, "cv_unpredicted", u);
+        Py_XDECREF(c);
+        Py_XDECREF(cr);
+        Py_XDECREF(u);
+    }
+    return out;
+}
+
 /* fit(terrain, tyre, model, rows, params, loss, loss_scale, starts, seed,
  *     max_iterations, absolute_sigma, bootstrap, cross_validate) -> dict */
 static PyObject *fit(PyObject *self, PyObject *args)
@@ -1062,30 +1095,7 @@ static PyObject *fit(PyObject *self, PyObject *args)
         PyErr_SetString(st == TT_ERR_INVALID ? input_error_type : model_error_type, err.message);
         return NULL;
     }
-    const int n = p.param_count;
-    PyObject *out = Py_BuildValue(
-        "{s:N,s:N,s:N,s:N,s:d,s:d,s:i,s:i,s:N,s:d,s:i,s:l,s:i,s:i,s:O,s:s,s:N}", "values", doubles(r.value, n, 0),
-        "std_errors", doubles(r.std_error, n, 0), "covariance", doubles(r.covariance, n, n), "correlation",
-        doubles(r.correlation, n, n), "chi2", r.chi2, "cost", r.cost, "dof", r.dof, "residual_count",
-        r.residual_count, "rmse", target_dict(r.rmse, r.target_rows), "condition", r.condition, "iterations",
-        r.iterations, "evaluations", r.evaluations, "starts_run", r.starts_run, "starts_agreeing",
-        r.starts_agreeing, "converged", r.converged ? Py_True : Py_False, "message", r.message, "predictions",
-        doubles(pred, (npy_intp)p.row_count, TT_TARGET_COUNT));
-    if (out && bootstrap > 0) {
-        PyObject *b = doubles(boot, n, 0);
-        PyDict_SetItemString(out, "bootstrap_std", b);
-        Py_XDECREF(b);
-    }
-    if (out && cross_validate) {
-        PyObject *c = doubles(pred + p.row_count * TT_TARGET_COUNT, (npy_intp)p.row_count, TT_TARGET_COUNT);
-        PyObject *cr = target_dict(cv_rmse, r.target_rows), *u = PyLong_FromLong(unpredicted);
-        PyDict_SetItemString(out, "cv_predictions", c);
-        PyDict_SetItemString(out, "cv_rmse", cr);
-        PyDict_SetItemString(out, "cv_unpredicted", u);
-        Py_XDECREF(c);
-        Py_XDECREF(cr);
-        Py_XDECREF(u);
-    }
+    PyObject *out = fit_result_dict(&p, &r, pred, boot, bootstrap, cross_validate, cv_rmse, unpredicted);
     free(pred);
     return out;
 }

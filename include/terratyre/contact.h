@@ -48,16 +48,33 @@ typedef struct tt_stress_sample {
     double lug_shear;    /* shear stress on the lug tips [Pa] (0 without tread) */
 } tt_stress_sample;
 
+/* Soil a previous wheel has passed over (multipass): it was loaded down to
+ * loaded_depth below the original surface, where the pressure reached
+ * loaded_pressure, and sprang back along Wong's unloading line
+ * (k_u = k0 + Au z_u) to the rut's surface z_s = z_u - p_u / k_u.  The next
+ * wheel reloads along that line down to z_u and follows the loading curve
+ * of the total depth beyond it (Wong 2008, repetitive loading).  Its hub
+ * sinkage is measured from the rut's surface. */
+typedef struct tt_terrain_state {
+    double loaded_depth;    /* z_u [m] below the original surface, >= 0 */
+    double loaded_pressure; /* p_u [Pa] reached there, >= 0 */
+} tt_terrain_state;
+
+/* The rut's surface z_s [m] below the original surface for a state of
+ * this soil (needs k0 and Au): max(0, z_u - p_u / (k0 + Au z_u)). */
+TT_API double tt_terrain_state_surface(const tt_terrain *soil, const tt_terrain_state *state);
+
 /* The wheel's motion and the ground under it: every input of a contact
  * evaluation that is not a parameter.  Fields that later models read are
  * here already; today they must hold their neutral values. */
 typedef struct tt_kinematics {
-    double hub_sinkage;  /* z0 [m], 0 < z0 <= sinkage_limit * r */
+    double hub_sinkage;  /* z0 [m], 0 < z0 <= sinkage_limit * r, below the (rut's) surface */
     double slip;         /* longitudinal slip i [-] in [-1, 1] */
     double slip_angle;   /* beta [rad]: must be 0 (no lateral model yet) */
-    double ground_slope; /* alpha [rad], uphill positive: must be 0 (level ground) */
+    double ground_slope; /* alpha [rad]: must be 0; the contact works in the ground frame,
+                          * a slope enters through the normal load (gradeability.h) */
     double r_star_guess; /* warm start of the pneumatic iteration [m], 0 for none */
-    const void *terrain_state; /* a pre-loaded (rutted) soil: must be NULL (virgin soil) */
+    const tt_terrain_state *terrain_state; /* a rutted soil, or NULL for virgin soil */
 } tt_kinematics;
 
 /* Kinematics at hub sinkage z0 [m] and slip [-], everything else neutral. */

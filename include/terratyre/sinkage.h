@@ -28,6 +28,12 @@ TT_API tt_status tt_sinkage_solve(const tt_terrain *soil, const tt_tyre *tyre, c
                            double load, double slip, double guess, tt_sinkage *out,
                            tt_error *err);
 
+/* The same on a rutted soil (state NULL: virgin): z0 is then below the
+ * rut's surface (terratyre/contact.h, tt_terrain_state). */
+TT_API tt_status tt_sinkage_solve_on(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
+                                     const tt_terrain_state *state, double load, double slip, double guess,
+                                     tt_sinkage *out, tt_error *err);
+
 #ifdef __cplusplus
 }
 #endif

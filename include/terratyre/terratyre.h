@@ -6,6 +6,7 @@
 #include "terratyre/fit.h"
 #include "terratyre/gradeability.h"
 #include "terratyre/model.h"
+#include "terratyre/multipass.h"
 #include "terratyre/param.h"
 #include "terratyre/quarter_car.h"
 #include "terratyre/sinkage.h"

@@ -63,6 +63,25 @@ int cli_number_list(const char *option, const char *text, double lo, double hi, 
     return for_each_item(option, text, 1, take_number, &l) == 0 ? l.count : -1;
 }
 
+int cli_rut(const char *text, tt_terrain_state *state)
+{
+    double v[2];
+    const int count = cli_number_list("--rut", text, 0.0, 1e12, v, 2);
+    if (count < 0)
+        return -1; /* said */
+    if (count != 2) {
+        cli_error("--rut %s must be ZU,PU: the loaded depth [m] and its pressure [Pa]", text);
+        return -1;
+    }
+    if (!(v[0] < 10.0)) {
+        cli_error("--rut %s: the loaded depth %g m is beyond 10 m", text, v[0]);
+        return -1;
+    }
+    state->loaded_depth = v[0];
+    state->loaded_pressure = v[1];
+    return 0;
+}
+
 int cli_check_work(const cli *c, double work, const char *what)
 {
     if (work <= (double)CLI_MAX_WORK || c->allow_large)

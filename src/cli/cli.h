@@ -140,6 +140,7 @@ int cmd_simulate(int argc, char **argv, int dry_run);
 int cmd_check(int argc, char **argv, int dry_run);
 int cmd_fit(int argc, char **argv, int dry_run);
 int cmd_gradeability(int argc, char **argv, int dry_run);
+int cmd_multipass(int argc, char **argv, int dry_run);
 /* Runs "terratyre argv[0] ..." (argv[0] is the command name). */
 int cli_dispatch(int argc, char **argv, int dry_run);
 
@@ -164,6 +165,12 @@ typedef struct cli_row {
     "ground slope [deg], uphill positive: the load is the weight, the soil carries\n"       \
     "its normal part W cos(alpha) and the net pull is DP - W sin(alpha) (columns\n"         \
     "slope_deg, normal_load_N, grade_resistance_N, net_pull_N)"
+/* --rut ZU,PU: a soil a wheel has passed over (terratyre/contact.h). */
+#define CLI_RUT_HELP                                                                          \
+    "a rutted soil: loaded to depth ZU [m] below the original surface at pressure PU\n"    \
+    "[Pa] by a wheel before (terratyre multipass gives both), reloading along Wong's line"
+int cli_rut(const char *text, tt_terrain_state *state);
+
 /* The four slope columns of a row at weight [N], slope [deg] and drawbar pull [N]. */
 void cli_slope_values(double weight, double slope_deg, double pull, double *values);
 

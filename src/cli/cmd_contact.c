@@ -12,16 +12,18 @@ static const char synopsis[] =
     "resistance, the contact angles and, with the pneumatic stage, the substitute radius.\n"
     "\n";
 
-enum { OPT_SINKAGE = 1, OPT_SLIP, OPT_SKID };
+enum { OPT_SINKAGE = 1, OPT_SLIP, OPT_SKID, OPT_RUT };
 static const cli_option own_rows[] = {
     {"--sinkage", "Z", CLI_NUMBER, 1e-12, 100.0, 0, CLI_NO_TABLE, NULL, "hub sinkage [m]", OPT_SINKAGE},
     {"--slip", "I", CLI_NUMBER, -1.0, 1.0, 0, CLI_NO_TABLE, NULL, CLI_SLIP_HELP, OPT_SLIP},
     {"--skid", "S", CLI_NUMBER, 0.0, 1e6, 0, CLI_NO_TABLE, NULL, CLI_SKID_HELP, OPT_SKID},
+    {"--rut", "ZU,PU", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL, CLI_RUT_HELP ";\nthe sinkage is then below the rut's surface", OPT_RUT},
 };
 
 typedef struct options {
     double sinkage, slip;
-    int has_sinkage;
+    int has_sinkage, has_rut;
+    tt_terrain_state rut;
 } options;
 
 static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
@@ -30,6 +32,9 @@ static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
     if (opt->id == OPT_SINKAGE) {
         o->has_sinkage = 1;
         o->sinkage = v->number;
+    } else if (opt->id == OPT_RUT) {
+        o->has_rut = 1;
+        return cli_rut(v->text, &o->rut);
     } else {
         o->slip = opt->id == OPT_SKID ? tt_slip_from_skid(v->number) : v->number;
     }
@@ -38,7 +43,7 @@ static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
 
 int cmd_contact(int argc, char **argv, int dry_run)
 {
-    options o = {0.0, 0.0, 0};
+    options o = {0.0, 0.0, 0, 0, {0.0, 0.0}};
     cli c;
     memset(&c, 0, sizeof c);
     c.command = "contact";
@@ -59,8 +64,9 @@ int cmd_contact(int argc, char **argv, int dry_run)
     }
     tt_contact res;
     tt_error err;
-    const tt_status st =
-        tt_contact_eval(&c.terrains[0].soil, &c.tyre, &c.models[0], o.sinkage, o.slip, &res, &err);
+    tt_kinematics kin = tt_kinematics_at(o.sinkage, o.slip);
+    kin.terrain_state = o.has_rut ? &o.rut : NULL;
+    const tt_status st = tt_contact_evaluate(&c.terrains[0].soil, &c.tyre, &c.models[0], &kin, &res, &err);
     if (st < 0) {
         cli_error("%s", err.message);
         cli_free(&c);

@@ -13,17 +13,19 @@ static const char synopsis[] =
     "limit, and the exit status is 1.\n"
     "\n";
 
-enum { OPT_LOAD = 1, OPT_SLIP, OPT_SKID, OPT_SLOPE };
+enum { OPT_LOAD = 1, OPT_SLIP, OPT_SKID, OPT_SLOPE, OPT_RUT };
 static const cli_option own_rows[] = {
     {"--load", "W", CLI_NUMBER, 1e-6, 1e9, 0, CLI_NO_TABLE, NULL, "vertical load [N]", OPT_LOAD},
     {"--slip", "I", CLI_NUMBER, -1.0, 1.0, 0, CLI_NO_TABLE, NULL, CLI_SLIP_HELP, OPT_SLIP},
     {"--skid", "S", CLI_NUMBER, 0.0, 1e6, 0, CLI_NO_TABLE, NULL, CLI_SKID_HELP, OPT_SKID},
     {"--slope", "DEG", CLI_NUMBER, -89.9, 89.9, 0, CLI_NO_TABLE, NULL, CLI_SLOPE_HELP, OPT_SLOPE},
+    {"--rut", "ZU,PU", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL, CLI_RUT_HELP ";\nthe hub sinkage is then below the rut's surface", OPT_RUT},
 };
 
 typedef struct options {
     double load, slip, slope;
-    int has_load, has_slope;
+    int has_load, has_slope, has_rut;
+    tt_terrain_state rut;
 } options;
 
 static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
@@ -32,6 +34,9 @@ static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
     if (opt->id == OPT_LOAD) {
         o->has_load = 1;
         o->load = v->number;
+    } else if (opt->id == OPT_RUT) {
+        o->has_rut = 1;
+        return cli_rut(v->text, &o->rut);
     } else if (opt->id == OPT_SLOPE) {
         o->has_slope = 1;
         o->slope = v->number;
@@ -43,7 +48,7 @@ static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
 
 int cmd_sinkage(int argc, char **argv, int dry_run)
 {
-    options o = {0.0, 0.0, 0.0, 0, 0};
+    options o = {0.0, 0.0, 0.0, 0, 0, 0, {0.0, 0.0}};
     cli c;
     memset(&c, 0, sizeof c);
     c.command = "sinkage";
@@ -65,8 +70,8 @@ int cmd_sinkage(int argc, char **argv, int dry_run)
     tt_sinkage res;
     tt_error err;
     const double normal = o.has_slope ? o.load * cos(o.slope * M_PI / 180.0) : o.load;
-    const tt_status st = tt_sinkage_solve(&c.terrains[0].soil, &c.tyre, &c.models[0], normal,
-                                          o.slip, 0.0, &res, &err);
+    const tt_status st = tt_sinkage_solve_on(&c.terrains[0].soil, &c.tyre, &c.models[0],
+                                             o.has_rut ? &o.rut : NULL, normal, o.slip, 0.0, &res, &err);
     if (st < 0) {
         cli_error("%s", err.message);
         cli_free(&c);

@@ -22,6 +22,7 @@ static const char usage[] =
     "  check         validate terrain and scenario files and print what they say\n"
     "  fit           fit terrain values to wheel, plate or shear-box measurements\n"
     "  gradeability  the steepest slope climbed at steady speed, per terrain (CSV)\n"
+    "  multipass     wheels one behind another in one rut, pass by pass (CSV)\n"
     "\n"
     "every command also takes --quiet (-q: no progress or run summary on stderr; errors and\n"
     "warnings stay there), --version and --help, and for its CSV tables --format csv|tsv|json\n"

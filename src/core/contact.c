@@ -70,14 +70,47 @@ static tt_status check_inputs(const tt_terrain *soil, const tt_tyre *tyre, const
     return TT_OK;
 }
 
+double tt_terrain_state_surface(const tt_terrain *soil, const tt_terrain_state *state)
+{
+    const double ku = soil->k0 + soil->Au * state->loaded_depth;
+    return ku > 0.0 ? fmax(0.0, state->loaded_depth - state->loaded_pressure / ku) : 0.0;
+}
+
+/* A rutted soil's reload line into the shape (MODEL.md 6: Wong's line). */
+static tt_status set_rut(const tt_terrain *soil, const tt_terrain_state *state, tt_shape *s, tt_error *err)
+{
+    if (!(state->loaded_depth >= 0.0 && state->loaded_depth < 1e3) ||
+        !(state->loaded_pressure >= 0.0 && state->loaded_pressure < 1e12)) {
+        tt_error_set(err, "terrain state: loaded depth %g m and pressure %g Pa must be finite and >= 0",
+                     state->loaded_depth, state->loaded_pressure);
+        return TT_ERR_INVALID;
+    }
+    if (isnan(soil->k0) || isnan(soil->Au)) {
+        tt_error_set(err, "the terrain gives no %s (elastic unloading), which a rutted soil reloads along: "
+                          "give k0 and Au", isnan(soil->k0) ? "k0" : "Au");
+        return TT_ERR_INVALID;
+    }
+    if (state->loaded_depth == 0.0 || state->loaded_pressure == 0.0)
+        return TT_OK; /* nothing was loaded: virgin soil */
+    s->rutted = 1;
+    s->rut_surface = tt_terrain_state_surface(soil, state);
+    s->reload_depth = state->loaded_depth - s->rut_surface;
+    s->reload_k = state->loaded_pressure / s->reload_depth;
+    s->reload_pu = state->loaded_pressure;
+    return TT_OK;
+}
+
 static tt_status shape_setup(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
-                             double z0, double slip, tt_shape *s, tt_error *err)
+                             const tt_terrain_state *state, double z0, double slip, tt_shape *s,
+                             tt_error *err)
 {
     tt_status st = check_inputs(soil, tyre, model, z0, slip, err);
     if (st != TT_OK)
         return st;
     memset(s, 0, sizeof *s);
     st = tt_terrain_pressure_coefficient(soil, tyre->width, &s->k, err);
+    if (st == TT_OK && state)
+        st = set_rut(soil, state, s, err);
     if (st != TT_OK)
         return st;
     s->model = model;
@@ -113,7 +146,7 @@ static tt_status shape_setup(const tt_terrain *soil, const tt_tyre *tyre, const 
             theta_r = acos(1.0 - model->lambda * z0 / s->r);
         } else if (model->exit == TT_EXIT_RETURN) {
             const double pu = tt_shape_pressure_at_depth(s, z0);
-            const double ku = s->k0 + s->Au * z0;
+            const double ku = s->k0 + s->Au * (z0 + s->rut_surface); /* k_u of the total depth */
             const double ze = ku > 0.0 ? fmax(0.0, z0 - pu / ku) : 0.0;
             const double cr = s->cos_f + ze / s->r;
             theta_r = cr >= 1.0 ? 0.0 : acos(cr);
@@ -149,14 +182,14 @@ static tt_status shape_setup(const tt_terrain *soil, const tt_tyre *tyre, const 
 }
 
 static tt_status evaluate(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
-                          double z0, double slip, double r_star_guess, tt_shape *s,
-                          tt_contact *out, tt_error *err)
+                          const tt_terrain_state *state, double z0, double slip, double r_star_guess,
+                          tt_shape *s, tt_contact *out, tt_error *err)
 {
     if (!(r_star_guess >= 0.0) || !isfinite(r_star_guess)) {
         tt_error_set(err, "r* guess = %g m must be 0 (none) or a finite radius", r_star_guess);
         return TT_ERR_INVALID;
     }
-    tt_status st = shape_setup(soil, tyre, model, z0, slip, s, err);
+    tt_status st = shape_setup(soil, tyre, model, state, z0, slip, s, err);
     if (st != TT_OK)
         return st;
     tt_resultants res;
@@ -207,14 +240,16 @@ tt_kinematics tt_kinematics_at(double z0, double slip)
 tt_status tt_contact_evaluate(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
                               const tt_kinematics *kin, tt_contact *out, tt_error *err)
 {
-    if (kin->slip_angle != 0.0 || kin->ground_slope != 0.0 || kin->terrain_state) {
-        tt_error_set(err, "slip angle %g rad, ground slope %g rad and a pre-loaded terrain state "
-                          "are not modelled yet: they must be 0, 0 and NULL",
+    if (kin->slip_angle != 0.0 || kin->ground_slope != 0.0) {
+        tt_error_set(err, "slip angle %g rad is not modelled yet and must be 0; ground slope %g rad must be 0: "
+                          "the contact works in the ground frame, a slope enters through the normal load "
+                          "(terratyre/gradeability.h)",
                      kin->slip_angle, kin->ground_slope);
         return TT_ERR_INVALID;
     }
     tt_shape s;
-    return evaluate(soil, tyre, model, kin->hub_sinkage, kin->slip, kin->r_star_guess, &s, out, err);
+    return evaluate(soil, tyre, model, kin->terrain_state, kin->hub_sinkage, kin->slip, kin->r_star_guess, &s,
+                    out, err);
 }
 
 tt_status tt_contact_eval(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
@@ -243,7 +278,7 @@ tt_status tt_contact_distribution(const tt_terrain *soil, const tt_tyre *tyre,
     }
     tt_shape s;
     tt_contact c;
-    const tt_status st = evaluate(soil, tyre, model, z0, slip, 0.0, &s, &c, err);
+    const tt_status st = evaluate(soil, tyre, model, NULL, z0, slip, 0.0, &s, &c, err);
     if (st < 0)
         return st;
     for (size_t i = 0; i < count; ++i) {

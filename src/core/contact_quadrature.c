@@ -303,6 +303,44 @@ static int unloading_zeros(const tt_shape *s, double *roots)
     return found;
 }
 
+/* Where a rutted soil's reload line meets the loading curve (the law's
+ * depth equals the reload depth): a kink of the pressure.  The law's depth
+ * is monotone along each segment, so each holds at most one. */
+typedef struct reload_ctx {
+    const tt_shape *s;
+    int lug;
+} reload_ctx;
+
+static double reload_at(double theta, void *ctx)
+{
+    const reload_ctx *c = ctx;
+    double zb, zl;
+    tt_stress_law_depths_at(c->s, theta, &zb, &zl);
+    return (c->lug ? zl : zb) - c->s->reload_depth;
+}
+
+static int contact_segments(const tt_shape *s, segment *seg);
+
+static int reload_kinks(const tt_shape *s, double *roots)
+{
+    if (!s->rutted)
+        return 0;
+    segment seg[2];
+    const int count = contact_segments(s, seg);
+    int found = 0;
+    for (int k = 0; k < count; ++k) {
+        if (s->model->pressure == TT_PRESSURE_BEKKER_RETURN && seg[k].b <= 0.0)
+            continue; /* behind BDC the return's unloading line rules */
+        for (int lug = 0; lug <= s->tread; ++lug) {
+            reload_ctx ctx = {s, lug};
+            const double fa = reload_at(seg[k].a, &ctx), fb = reload_at(seg[k].b, &ctx);
+            if (sign_change(fa, fb))
+                roots[found++] = tt_root_brent(reload_at, &ctx, seg[k].a, seg[k].b, fa, fb, 1e-15, 0.0, 80).x;
+        }
+    }
+    return found;
+}
+
 /* The segments between the kinks known in advance: BDC (return
  * distribution) and theta_m (Wong-Reece).  p vanishes like a power at
  * theta_f and at the rear end of the Wong-Reece rear region, whose
@@ -333,12 +371,13 @@ void tt_shape_integrate(const tt_shape *s, tt_resultants *out)
 {
     segment seg[2];
     const int count = contact_segments(s, seg);
-    double kinks[4];
+    double kinks[8];
     int nkinks = shear_reversals(s, kinks);
     nkinks += unloading_zeros(s, kinks + nkinks);
+    nkinks += reload_kinks(s, kinks + nkinks);
     memset(out, 0, sizeof *out);
     for (int k = 0; k < count; ++k) {
-        double cuts[6];
+        double cuts[10];
         int n = 0;
         cuts[n++] = 0.0;
         for (int i = 0; i < nkinks; ++i)

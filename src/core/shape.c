@@ -11,10 +11,10 @@ void tt_shape_update_return(tt_shape *s)
     const double R0 = tt_shape_ray_radius(s, 0.0, 1.0);
     s->ret_zu = tt_shape_depth_base(s, R0, 1.0);
     s->ret_pu = tt_shape_pressure_at_depth(s, s->ret_zu);
-    s->ret_ku = s->k0 + s->Au * s->ret_zu;
+    s->ret_ku = s->k0 + s->Au * (s->ret_zu + s->rut_surface); /* k_u of the total depth */
     s->ret_zu_lug = tt_shape_depth_lug(s, R0, 1.0);
     s->ret_pu_lug = tt_shape_pressure_at_depth(s, s->ret_zu_lug);
-    s->ret_ku_lug = s->k0 + s->Au * s->ret_zu_lug;
+    s->ret_ku_lug = s->k0 + s->Au * (s->ret_zu_lug + s->rut_surface);
 }
 
 void tt_shape_profile_metrics(const tt_shape *s, double *soil_sinkage, double *contact_length)

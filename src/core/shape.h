@@ -37,12 +37,25 @@ typedef struct tt_shape {
     /* rear unloading line of the return distribution (Wong's, MODEL.md 6.2):
      * p = pu - ku (zu - z), from the BDC depth zu of the rim or the lug tips */
     double ret_zu, ret_pu, ret_ku, ret_zu_lug, ret_pu_lug, ret_ku_lug;
+    /* a rutted soil (tt_terrain_state, multipass): depths are below the
+     * rut's surface, rut_surface below the original one; down to
+     * reload_depth the soil reloads along reload_k z (Wong's line) to the
+     * pressure reload_pu it had, beyond it the loading curve of the total
+     * depth.  rut_surface = 0 and rutted = 0 on virgin soil. */
+    int rutted;
+    double rut_surface, reload_depth, reload_k, reload_pu;
 } tt_shape;
 
-/* p = k z^n of the pressure-sinkage law (0 above the surface). */
+/* The pressure law at depth z below the surface (0 above it): p = k z^n,
+ * or on a rutted soil the reload line, then k (z + z_s)^n. */
 static inline double tt_shape_pressure_at_depth(const tt_shape *s, double z)
 {
-    return z > 0.0 ? s->k * exp(s->n * log(z)) : 0.0;
+    if (!(z > 0.0))
+        return 0.0;
+    if (s->rutted && z <= s->reload_depth)
+        return s->reload_k * z;
+    const double p = s->k * exp(s->n * log(z + s->rut_surface));
+    return s->rutted && p < s->reload_pu ? s->reload_pu : p;
 }
 
 /* Loaded radius along the ray (sin, -cos) = (sn, -cs) to the substitute

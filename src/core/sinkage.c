@@ -18,6 +18,7 @@ typedef struct balance {
     const tt_tyre *tyre;
     const tt_model *model;
     double load, slip;
+    const tt_terrain_state *state; /* a rutted soil, or NULL */
     tt_contact last;
     double last_z;
     int evaluations;
@@ -32,8 +33,11 @@ static double excess(double z, void *ctx)
     tt_contact c;
     /* neighbouring sinkages have neighbouring substitute circles */
     const double guess = bal->evaluations > 0 && bal->last.r_star > bal->tyre->radius ? bal->last.r_star : 0.0;
-    const tt_status st = tt_contact_eval_warm(bal->soil, bal->tyre, bal->model, z, bal->slip, guess,
-                                              &c, bal->failure == TT_OK ? bal->err : NULL);
+    tt_kinematics kin = tt_kinematics_at(z, bal->slip);
+    kin.r_star_guess = guess;
+    kin.terrain_state = bal->state;
+    const tt_status st = tt_contact_evaluate(bal->soil, bal->tyre, bal->model, &kin, &c,
+                                             bal->failure == TT_OK ? bal->err : NULL);
     bal->evaluations++;
     if (st < 0) {
         if (bal->failure == TT_OK)
@@ -128,6 +132,13 @@ tt_status tt_sinkage_solve(const tt_terrain *soil, const tt_tyre *tyre, const tt
                            double load, double slip, double guess, tt_sinkage *out,
                            tt_error *err)
 {
+    return tt_sinkage_solve_on(soil, tyre, model, NULL, load, slip, guess, out, err);
+}
+
+tt_status tt_sinkage_solve_on(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
+                              const tt_terrain_state *state, double load, double slip, double guess,
+                              tt_sinkage *out, tt_error *err)
+{
     if (!(load > 0.0) || !isfinite(load)) {
         tt_error_set(err, "load = %g N must be a positive finite force", load);
         return TT_ERR_INVALID;
@@ -143,6 +154,7 @@ tt_status tt_sinkage_solve(const tt_terrain *soil, const tt_tyre *tyre, const tt
     bal.model = model;
     bal.load = load;
     bal.slip = slip;
+    bal.state = state;
     bal.failure = TT_OK;
     bal.err = err;
     /* validates every input once, at the first evaluation */

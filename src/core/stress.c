@@ -11,13 +11,14 @@ static double unloading(double z, double zu, double pu, double ku)
     return p > 0.0 ? p : 0.0;
 }
 
-/* p = k z^n, 0 above the surface: k exp(n log z) through the kernels. */
+/* p = k z^n, 0 above the surface: k exp(n log z) through the kernels (the
+ * arrays' form of tt_shape_pressure_at_depth, rutted soil included). */
 static void pressure_at_depths(const tt_shape *s, const double *z, double *p, int n)
 {
     double arg[TT_MAX_NODES];
     int i = 0;
     do /* n >= 1: a do-loop lets the compiler see arg written */
-        arg[i] = z[i] > 0.0 ? z[i] : 1.0;
+        arg[i] = z[i] > 0.0 ? z[i] + s->rut_surface : 1.0;
     while (++i < n);
     s->vm->log(arg, p, n);
     for (i = 0; i < n; ++i)
@@ -25,6 +26,19 @@ static void pressure_at_depths(const tt_shape *s, const double *z, double *p, in
     s->vm->exp(arg, p, n);
     for (i = 0; i < n; ++i)
         p[i] = z[i] > 0.0 ? s->k * p[i] : 0.0;
+    if (!s->rutted)
+        return;
+    for (i = 0; i < n; ++i) {
+        if (!(z[i] > 0.0))
+            continue;
+        p[i] = z[i] <= s->reload_depth ? s->reload_k * z[i] : p[i] < s->reload_pu ? s->reload_pu : p[i];
+    }
+}
+
+/* Wong-Reece's rear region [-theta_r, theta_m] mapped onto [theta_f, theta_m]. */
+static inline double equivalent_angle(const tt_shape *s, double theta)
+{
+    return s->theta_f - (theta + s->theta_r) / (s->theta_m + s->theta_r) * (s->theta_f - s->theta_m);
 }
 
 /* Depths the pressure law sees.  Wong-Reece maps the rear region
@@ -41,9 +55,8 @@ static void law_depths(const tt_shape *s, int n, const tt_nodes *q, double *zb, 
     if (!rear)
         return;
     double te[TT_MAX_NODES], se[TT_MAX_NODES], ce[TT_MAX_NODES];
-    const double span = s->theta_m + s->theta_r;
     for (int i = 0; i < n; ++i)
-        te[i] = s->theta_f - (q->theta[i] + s->theta_r) / span * (s->theta_f - s->theta_m);
+        te[i] = equivalent_angle(s, q->theta[i]);
     s->vm->sincos(te, se, ce, n);
     for (int i = 0; i < n; ++i) {
         if (!(q->theta[i] < s->theta_m))
@@ -54,6 +67,20 @@ static void law_depths(const tt_shape *s, int n, const tt_nodes *q, double *zb, 
     }
 }
 
+void tt_stress_law_depths_at(const tt_shape *s, double theta, double *zb, double *zl)
+{
+    tt_point pt;
+    tt_stress_at(s, theta, &pt);
+    *zb = pt.z;
+    *zl = pt.z_lug;
+    if (s->model->pressure != TT_PRESSURE_WONG_REECE || !(theta < s->theta_m))
+        return;
+    const double te = equivalent_angle(s, theta), se = sin(te), ce = cos(te);
+    const double Re = s->deformed ? tt_shape_ray_radius(s, se, ce) : s->r;
+    *zb = tt_shape_depth_base(s, Re, ce);
+    *zl = tt_shape_depth_lug(s, Re, ce);
+}
+
 static void normal_stress(const tt_shape *s, int n, tt_nodes *q)
 {
     double zb[TT_MAX_NODES], zl[TT_MAX_NODES];
@@ -61,7 +88,7 @@ static void normal_stress(const tt_shape *s, int n, tt_nodes *q)
     pressure_at_depths(s, zb, q->p, n);
     /* On the rigid wheel the lug depth is the base depth times (r+t)/r, so
      * every distribution gives p_lug = p ((r+t)/r)^n: one power, not two. */
-    const int lug_separate = s->tread && s->deformed;
+    const int lug_separate = s->tread && (s->deformed || s->rutted);
     if (lug_separate)
         pressure_at_depths(s, zl, q->p_lug, n);
     else

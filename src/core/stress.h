@@ -44,4 +44,8 @@ void tt_stress_nodes(const tt_shape *s, int n, tt_nodes *q);
 /* The stresses at angle theta [rad] (the same arithmetic as the arrays). */
 void tt_stress_at(const tt_shape *s, double theta, tt_point *pt);
 
+/* The depths the pressure law reads at theta (the Wong-Reece rear region's
+ * equivalent angle included), of the rim and of the lug tips [m]. */
+void tt_stress_law_depths_at(const tt_shape *s, double theta, double *zb, double *zl);
+
 #endif

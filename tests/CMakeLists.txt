@@ -109,6 +109,8 @@ add_test(NAME slope_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slope_cli.sh $<
 add_test(NAME scipy_multipass
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scipy_multipass.py $<TARGET_FILE:terratyre_cli>)
 add_test(NAME multipass_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/multipass_cli.sh $<TARGET_FILE:terratyre_cli>)
+# the quarter car over a path: bump vs the linearised model, a step, soil patches, profile tables
+add_test(NAME scipy_path COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scipy_path.py $<TARGET_FILE:terratyre_cli>)
 add_test(NAME scipy_quarter_car
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scipy_quarter_car.py $<TARGET_FILE:terratyre_cli>)
 add_test(NAME examples

@@ -93,6 +93,11 @@ typedef struct tt_quarter_car {
     double ground_slope;       /* alpha [rad], uphill positive, |alpha| < pi/2: x runs along the
                                 * ground, the hub and body move normal to it, gravity pulls
                                 * g sin(alpha) back and g cos(alpha) into the ground */
+    const struct tt_path *path; /* the ground's profile and soil patches (terratyre/path.h), or
+                                 * NULL for level ground of the car's own soil.  The contact is
+                                 * evaluated against the local surface: the hub's depth normal
+                                 * to it and the forces turned by its slope.  With a path the
+                                 * vertical mode rolls at its initial speed. */
 } tt_quarter_car;
 
 #define TT_QC_RK4_STABILITY 2.785 /* RK4's stability limit on the negative real axis */
@@ -157,6 +162,9 @@ typedef struct tt_qc_output {
     double efficiency;           /* DP v / (M omega) [-] */
     double kinetic, spring;      /* energies [J] */
     int in_contact;
+    double ground;               /* the ground's height under the hub [m] (path) */
+    double rut;                  /* depth of the rut the wheel leaves below it [m] */
+    int patch;                   /* the soil patch under the hub (-1: the car's own soil) */
 } tt_qc_output;
 
 TT_API tt_status tt_quarter_car_validate(const tt_quarter_car *qc, tt_error *err);

@@ -13,7 +13,10 @@
  *   [torque]   kind; value, rate, limit, file (CSV t,T), target_slip, kp, ki
  *   [run]      end_time, output_interval, integrator, step, rtol, atol,
  *              mode, horizontal_gain, horizontal_sinkage
- *   [path]     slope [deg], uphill positive
+ *   [path]     slope [deg], uphill positive; profile = "bump" | "step" | "ramp" |
+ *              "rut" | "sine" with start, length, height [m], or file =
+ *              "x,height CSV" with interpolation = "linear" | "cubic"; soils =
+ *              ["library name", ...] from soil_starts = [x, ...] [m]
  * The string settings (stage, pressure, ..., kind, integrator, mode) take
  * the names of their choice tables (terratyre/choice.h). */
 #ifndef TERRATYRE_SCENARIO_H
@@ -21,6 +24,7 @@
 
 #include "terratyre/export.h"
 
+#include "terratyre/path.h"
 #include "terratyre/quarter_car.h"
 #include "terratyre/terrain_library.h"
 
@@ -48,6 +52,9 @@ typedef struct tt_scenario {
     double step;               /* [s] */
     double rtol, atol;         /* [-], [state units] */
     double slope;              /* ground slope [rad], uphill positive ([path] slope in deg) */
+    int has_path;              /* [path] gave a profile or soil patches */
+    tt_path path;              /* its table points into the arrays below */
+    double *profile_x, *profile_h, *profile_m; /* owned by the scenario */
 } tt_scenario;
 
 TT_API tt_status tt_scenario_default(tt_scenario *sc, tt_error *err);

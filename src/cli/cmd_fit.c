@@ -369,6 +369,7 @@ int cmd_fit(int argc, char **argv, int dry_run)
     rc = fit_report_run(o, c, &problem);
 done:
     fit_data_free(&o->data);
+    fit_data_request_free(&o->request);
     free(o->fit_keys);
     cli_free(c);
     free(c);

@@ -230,19 +230,24 @@ static void write_header(FILE *f, const tt_scenario *sc)
           "energy [J], spring energy [J], drag loss [J], damper loss [J], soil loss [J]\n"
           "t_s,x_m,v_mps,omega_radps,slip,hub_sinkage_m,soil_sinkage_m,body_position_m,Fz_N,Fx_N,My_Nm,"
           "torque_Nm,theta_f_deg,theta_r_deg,efficiency,W_torque_J,W_gravity_J,kinetic_J,spring_J,"
-          "E_drag_J,E_damper_J,E_soil_J\n",
+          "E_drag_J,E_damper_J,E_soil_J",
           f);
+    /* over a path: the ground under the hub, the rut left, the soil patch */
+    fputs(sc->has_path ? ",ground_m,rut_m,patch\n" : "\n", f);
 }
 
-static void write_row(FILE *f, const tt_qc_state *s, const tt_qc_output *o)
+static void write_row(FILE *f, const tt_qc_state *s, const tt_qc_output *o, int path)
 {
     const double deg = 180.0 / M_PI;
     fprintf(f, "%.10g,%.10g,%.10g,%.10g,%.8g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.8g,%.8g,%.6g,"
-               "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n",
+               "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g",
             o->t, o->x, o->v, o->omega, o->slip, o->hub_sinkage, o->soil_sinkage, o->body_position,
             o->Fz, o->Fx, o->My, o->torque, o->theta_f * deg, o->theta_r * deg, o->efficiency,
             s->y[TT_QC_W_TORQUE], s->y[TT_QC_W_GRAVITY], o->kinetic, o->spring, s->y[TT_QC_E_DRAG],
             s->y[TT_QC_E_DAMPER], s->y[TT_QC_E_SOIL]);
+    if (path)
+        fprintf(f, ",%.10g,%.10g,%d", o->ground, o->rut, o->patch);
+    fputc('\n', f);
 }
 
 /* Rows as the run hands them on: the outputs at the state, written. */
@@ -262,7 +267,7 @@ static int write_state_row(void *ctx, const tt_qc_state *row)
     w->failed = tt_qc_output_at(w->qc, row, &o, &w->err);
     if (w->failed != TT_OK)
         return 1;
-    write_row(w->f, row, &o);
+    write_row(w->f, row, &o, w->qc->path != NULL);
     *w->last_good = *row;
     cli_progress("simulate", ++w->done, w->total);
     return 0;
@@ -389,7 +394,7 @@ int cmd_simulate(int argc, char **argv, int dry_run)
     tt_error err;
     tt_status st = tt_qc_output_at(&qc, &state, &o, &err);
     if (st == TT_OK)
-        write_row(out.f, &state, &o);
+        write_row(out.f, &state, &o, qc.path != NULL);
     double h = sc.step;
     const tt_qc_integrator integrator = {sc.adaptive, sc.step, sc.rtol, sc.atol};
     row_writer rows = {&qc, out.f, &last_good, 0, (long)ceil(sc.end_time / sc.output_interval - 1e-9),
@@ -403,7 +408,7 @@ int cmd_simulate(int argc, char **argv, int dry_run)
         err = rows.err;
     } else if (st == TT_IMMOBILISED || st == TT_NOT_CONVERGED) { /* the state where it stopped */
         if (tt_qc_output_at(&qc, &state, &o, NULL) == TT_OK)
-            write_row(out.f, &state, &o);
+            write_row(out.f, &state, &o, qc.path != NULL);
     }
     const double wall = (double)(clock() - c0) / CLOCKS_PER_SEC;
     const char *status = ending(st);

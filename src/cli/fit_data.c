@@ -35,6 +35,14 @@ fit_data_request fit_data_request_default(void)
     return req;
 }
 
+void fit_data_request_free(fit_data_request *req)
+{
+    for (int k = 0; k < FIT_COLUMN_COUNT; ++k) {
+        free(req->columns[k]);
+        req->columns[k] = NULL;
+    }
+}
+
 int fit_data_columns(fit_data_request *req, const char *text)
 {
     const char *p = text;
@@ -56,7 +64,8 @@ int fit_data_columns(fit_data_request *req, const char *text)
         char *header = strndup(eq + 1, (size_t)(p + len - eq - 1));
         if (!header)
             return -1;
-        req->columns[found] = header; /* freed with the process: a handful of bytes */
+        free(req->columns[found]); /* a later --columns for the same key wins */
+        req->columns[found] = header;
         p += len + (end != NULL);
     }
     return 0;

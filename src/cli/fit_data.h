@@ -31,7 +31,7 @@
 typedef enum fit_column { FIT_COLUMN_LIST(FIT_COLUMN_ENUM) FIT_COLUMN_COUNT } fit_column;
 
 typedef struct fit_data_request {
-    const char *columns[FIT_COLUMN_COUNT]; /* --columns: header names (NULL: the aliases) */
+    char *columns[FIT_COLUMN_COUNT]; /* --columns: header names, owned (NULL: the aliases) */
     int kind;                  /* tt_fit_kind, -1: from the columns */
     int input_sinkage;         /* wheel rows: -1 from the columns, 0 load, 1 hub sinkage */
     int targets[TT_TARGET_COUNT]; /* --targets: 1 to fit; all 0: every target column there is */
@@ -61,6 +61,7 @@ int fit_data_parse(fit_data *data, char *text, const char *path, const fit_data_
 
 /* A request with nothing asked: every column by its default names. */
 fit_data_request fit_data_request_default(void);
+void fit_data_request_free(fit_data_request *req);
 
 /* After every file: the sigma of targets without a _std column (--sigma,
  * else the pooled scatter of repeated conditions, else 1 for a single

@@ -6,6 +6,7 @@
 
 #include "terratyre/fit.h"
 #include "terratyre/model.h"
+#include "terratyre/path.h"
 #include "terratyre/quarter_car.h"
 #include "terratyre/terrain.h"
 
@@ -30,6 +31,7 @@ NAMES(TT_BRAKING_LIST, braking)
 NAMES(TT_FIT_KIND_LIST, fit_kind)
 NAMES(TT_FIT_LOSS_LIST, fit_loss)
 NAMES(TT_FIT_TARGET_LIST, fit_target)
+NAMES(TT_PROFILE_LIST, profile)
 
 #define ROW(key, what, stem, count) {key, what, count, stem##_names, stem##_descriptions}
 static const tt_choice_info table[TT_CHOICE_COUNT] = {
@@ -48,6 +50,7 @@ static const tt_choice_info table[TT_CHOICE_COUNT] = {
     ROW("data_kind", "kind of measured data a fit reads", fit_kind, TT_FIT_KIND_COUNT),
     ROW("loss", "loss of a fit on the standardised residuals", fit_loss, TT_FIT_LOSS_COUNT),
     ROW("target", "measured quantity a fit matches", fit_target, TT_TARGET_COUNT),
+    ROW("profile", "ground profile along the path", profile, TT_PROFILE_COUNT),
 };
 
 const tt_choice_info *tt_choices(size_t *count)

@@ -100,6 +100,28 @@ static tt_status set_rut(const tt_terrain *soil, const tt_terrain_state *state, 
     return TT_OK;
 }
 
+/* theta_r by the model's exit rule (MODEL.md 6), capped at theta_f. */
+static double exit_angle(const tt_model *model, double z0, tt_shape *s)
+{
+    double theta_r = 0.0;
+    if (model->pressure == TT_PRESSURE_BEKKER_FRONT)
+        return 0.0;
+    if (model->exit == TT_EXIT_LAMBDA) {
+        theta_r = acos(1.0 - model->lambda * z0 / s->r);
+    } else if (model->exit == TT_EXIT_RETURN) {
+        const double pu = tt_shape_pressure_at_depth(s, z0);
+        const double ku = s->k0 + s->Au * (z0 + s->rut_surface); /* k_u of the total depth */
+        const double ze = ku > 0.0 ? fmax(0.0, z0 - pu / ku) : 0.0;
+        const double cr = s->cos_f + ze / s->r;
+        theta_r = cr >= 1.0 ? 0.0 : acos(cr);
+        s->exit_capped = ze <= 0.0;
+    } else if (model->exit == TT_EXIT_ANGLE) {
+        theta_r = model->exit_angle;
+        s->exit_capped = theta_r > s->theta_f;
+    }
+    return fmin(theta_r, s->theta_f);
+}
+
 static tt_status shape_setup(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
                              const tt_terrain_state *state, double z0, double slip, tt_shape *s,
                              tt_error *err)
@@ -140,23 +162,7 @@ static tt_status shape_setup(const tt_terrain *soil, const tt_tyre *tyre, const 
     s->theta_f = acos(s->cos_f);
     s->r_star = s->r;
 
-    double theta_r = 0.0;
-    if (model->pressure != TT_PRESSURE_BEKKER_FRONT) {
-        if (model->exit == TT_EXIT_LAMBDA) {
-            theta_r = acos(1.0 - model->lambda * z0 / s->r);
-        } else if (model->exit == TT_EXIT_RETURN) {
-            const double pu = tt_shape_pressure_at_depth(s, z0);
-            const double ku = s->k0 + s->Au * (z0 + s->rut_surface); /* k_u of the total depth */
-            const double ze = ku > 0.0 ? fmax(0.0, z0 - pu / ku) : 0.0;
-            const double cr = s->cos_f + ze / s->r;
-            theta_r = cr >= 1.0 ? 0.0 : acos(cr);
-            s->exit_capped = ze <= 0.0;
-        } else if (model->exit == TT_EXIT_ANGLE) {
-            theta_r = model->exit_angle;
-            s->exit_capped = theta_r > s->theta_f;
-        }
-        theta_r = fmin(theta_r, s->theta_f);
-    }
+    const double theta_r = exit_angle(model, z0, s);
     s->theta_r = theta_r;
     s->lo = -theta_r;
     if (model->pressure == TT_PRESSURE_WONG_REECE) {

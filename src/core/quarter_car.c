@@ -8,6 +8,8 @@
 #include <math.h>
 #include <string.h>
 
+#include "terratyre/path.h"
+
 #include "error.h"
 #include "quarter_car_model.h"
 #include "torque_input.h"
@@ -24,6 +26,8 @@ tt_status tt_quarter_car_validate(const tt_quarter_car *qc, tt_error *err)
         st = tt_vehicle_validate(&qc->vehicle, err);
     if (st == TT_OK)
         st = tt_torque_validate(&qc->torque, err);
+    if (st == TT_OK && qc->path)
+        st = tt_path_validate(qc->path, 1.0, err);
     if (st != TT_OK)
         return st;
     if ((unsigned)qc->mode > TT_QC_HORIZONTAL || (unsigned)qc->wheel_torque > TT_WHEEL_TORQUE_FX_R) {
@@ -72,12 +76,68 @@ double tt_qc_torque(const tt_quarter_car *qc, double t, const double *y)
 }
 
 
-/* F_z, F_x and M_y from the soil at the state (none in the air). */
+/* The contact on one soil at hub depth z (below the local surface). */
+static tt_status contact_on(const tt_quarter_car *qc, const tt_terrain *soil, double z, double slip, double r_star,
+                            tt_contact *c, tt_error *err)
+{
+    return tt_contact_eval_warm(soil, qc->tyre, qc->model, z, slip, r_star, c, err);
+}
+
+/* a (1 - w) + b w, field by field over the resultants the car reads */
+static void blend(tt_contact *a, const tt_contact *b, double w)
+{
+    double *fa[] = {&a->W, &a->DP, &a->M, &a->thrust, &a->compaction, &a->theta_f, &a->theta_r,
+                    &a->theta_m, &a->soil_sinkage, &a->contact_length, &a->contact_area};
+    const double fb[] = {b->W, b->DP, b->M, b->thrust, b->compaction, b->theta_f, b->theta_r,
+                         b->theta_m, b->soil_sinkage, b->contact_length, b->contact_area};
+    for (size_t i = 0; i < sizeof fb / sizeof fb[0]; ++i)
+        *fa[i] += w * (fb[i] - *fa[i]);
+}
+
+/* The contact under the hub at x: the patch's soil, blended with the
+ * neighbouring patch over the contact length around a boundary, so the
+ * forces change continuously (at the boundary itself half of each). */
+static tt_status path_contact(const tt_quarter_car *qc, double x, double z, double slip, double r_star, tt_contact *c,
+                              tt_error *err)
+{
+    const tt_path *p = qc->path;
+    const int k = p ? tt_path_patch(p, x) : -1;
+    const tt_terrain *here = k >= 0 ? &p->soils[k] : qc->soil;
+    tt_status st = contact_on(qc, here, z, slip, r_star, c, err);
+    if (st < 0 || !p || p->soil_count == 0)
+        return st;
+    const double half = 0.5 * c->contact_length;
+    int other = -2;
+    double w = 0.0;
+    if (k >= 0 && x - p->soil_start[k] < half) { /* just past the boundary into patch k */
+        other = k - 1;
+        w = 0.5 - (x - p->soil_start[k]) / (2.0 * half);
+    } else if (k + 1 < p->soil_count && p->soil_start[k + 1] - x < half) { /* nearing the next one */
+        other = k + 1;
+        w = 0.5 - (p->soil_start[k + 1] - x) / (2.0 * half);
+    }
+    if (other == -2 || !(w > 0.0))
+        return st;
+    tt_contact c2;
+    const tt_status st2 = contact_on(qc, other >= 0 ? &p->soils[other] : qc->soil, z, slip, r_star, &c2, err);
+    if (st2 < 0)
+        return st2;
+    blend(c, &c2, w);
+    return st > st2 ? st : st2;
+}
+
+/* F_z, F_x and M_y from the soil at the state (none in the air).  On a
+ * path the hub's depth is taken normal to the local surface and the soil's
+ * normal and tangential forces are turned by its slope. */
 static tt_status soil_forces(const tt_quarter_car *qc, double t, const double *y, double *r_star, tt_qc_forces *f,
                              tt_qc_counters *count, tt_error *err)
 {
     const double r = qc->tyre->radius;
-    const double xw = y[TT_QC_XW];
+    double h = 0.0, dh = 0.0;
+    if (qc->path)
+        tt_path_height(qc->path, y[TT_QC_X], &h, &dh);
+    const double cos_a = 1.0 / sqrt(1.0 + dh * dh), sin_a = dh * cos_a;
+    const double xw = qc->path ? (y[TT_QC_XW] + h) * cos_a : y[TT_QC_XW];
     if (qc->mode == TT_QC_HORIZONTAL) {
         f->Fx = qc->horizontal_gain * f->slip;
         f->My = f->Fx * r;
@@ -86,8 +146,7 @@ static tt_status soil_forces(const tt_quarter_car *qc, double t, const double *y
             tt_error_set(err, "hub sinkage %g m passed the tyre radius at t = %g s", xw, t);
             return TT_IMMOBILISED;
         }
-        const tt_status st = tt_contact_eval_warm(qc->soil, qc->tyre, qc->model, xw, f->slip,
-                                                  *r_star, &f->contact, err);
+        const tt_status st = path_contact(qc, y[TT_QC_X], xw, f->slip, *r_star, &f->contact, err);
         if (st < 0)
             return st;
         if (count) {
@@ -104,6 +163,11 @@ static tt_status soil_forces(const tt_quarter_car *qc, double t, const double *y
         const double moving = fmin(1.0, fmax(-1.0, v_now / qc->vehicle.slip_speed));
         f->Fx = f->contact.thrust - f->contact.compaction * moving;
         f->My = qc->wheel_torque == TT_WHEEL_TORQUE_SHEAR ? f->contact.M : f->contact.DP * r;
+        if (qc->path && dh != 0.0) { /* normal and tangential forces into the car's axes */
+            const double N = f->Fz, T = f->Fx;
+            f->Fx = T * cos_a - N * sin_a;
+            f->Fz = T * sin_a + N * cos_a;
+        }
         if (f->contact.r_star > r)
             *r_star = f->contact.r_star;
     }
@@ -135,7 +199,8 @@ tt_status tt_qc_derivatives(const tt_quarter_car *qc, double t, const double *y,
         dy[TT_QC_V] = (f->Fx - f->drag) / mass - g_along;
         dy[TT_QC_OMEGA] = (f->torque - f->My) / veh->inertia;
     } else {
-        f->torque = 0.0; /* no spin, no forward motion */
+        f->torque = 0.0; /* no spin; over a path it rolls at its speed */
+        dy[TT_QC_X] = qc->path ? v : 0.0;
     }
     if (qc->mode != TT_QC_HORIZONTAL) {
         const double stretch = y[TT_QC_XW] - y[TT_QC_XQ];
@@ -219,6 +284,14 @@ tt_status tt_qc_output_at(const tt_quarter_car *qc, const tt_qc_state *state, tt
     out->theta_r = f.contact.theta_r;
     out->efficiency = f.in_contact ? tt_tractive_efficiency(&f.contact, f.slip, qc->tyre->radius) : 0.0;
     out->in_contact = f.in_contact;
+    out->patch = qc->path ? tt_path_patch(qc->path, y[TT_QC_X]) : -1;
+    if (qc->path) {
+        double dh;
+        tt_path_height(qc->path, y[TT_QC_X], &out->ground, &dh);
+        out->hub_sinkage = y[TT_QC_XW] + out->ground; /* below the local ground */
+    }
+    /* the rut left behind: the rim's depth at the exit angle (rigid) */
+    out->rut = f.in_contact ? fmax(0.0, f.contact.soil_sinkage - qc->tyre->radius * (1.0 - cos(f.contact.theta_r))) : 0.0;
     const double mass = veh->body_mass + veh->wheel_mass;
     out->kinetic = 0.5 * (mass * y[TT_QC_V] * y[TT_QC_V] + veh->inertia * y[TT_QC_OMEGA] * y[TT_QC_OMEGA] +
                           veh->wheel_mass * y[TT_QC_VW] * y[TT_QC_VW] + veh->body_mass * y[TT_QC_VQ] * y[TT_QC_VQ]);

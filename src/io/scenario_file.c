@@ -1,5 +1,7 @@
 #include "terratyre/scenario.h"
 
+#include "scenario_path.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -16,18 +18,6 @@ static const tt_param_info run_params[] = {
     {"horizontal_gain", "N", FIELD(horizontal_gain), 0.0, 1e9, 0, "horizontal mode: F_x per unit slip", NULL, 0},
     {"horizontal_sinkage", "m", FIELD(horizontal_sinkage), 0.0, 10.0, 0, "horizontal mode: fixed hub sinkage", NULL, 0},
 };
-
-static const tt_param_info path_params[] = {
-    {"slope", "rad", FIELD(slope), -1.5690509975429023, 1.5690509975429023, 0,
-     "ground slope, uphill positive (|slope| <= 89.9 deg)", "deg", 180.0 / M_PI},
-};
-
-const tt_param_info *tt_scenario_path_params(size_t *count)
-{
-    if (count)
-        *count = sizeof path_params / sizeof path_params[0];
-    return path_params;
-}
 
 static const tt_param_info initial_params[] = {
     {"speed", "m/s", FIELD(speed0), 0.0, 1e3, 0, "initial forward speed", NULL, 0},
@@ -88,6 +78,10 @@ tt_status tt_scenario_default(tt_scenario *sc, tt_error *err)
 
 void tt_scenario_free(tt_scenario *sc)
 {
+    free(sc->profile_x);
+    free(sc->profile_h);
+    free(sc->profile_m);
+    sc->profile_x = sc->profile_h = sc->profile_m = NULL;
     free((void *)sc->torque.times);
     free((void *)sc->torque.torques);
     sc->torque.times = sc->torque.torques = NULL;
@@ -355,7 +349,7 @@ static tt_status parse_sections(tt_config *config, tt_scenario *sc, const char *
         } else if (strcmp(t->name, "run") == 0) {
             st = read_run(config, t, sc, err);
         } else if (strcmp(t->name, "path") == 0) {
-            st = apply_params(config, t, path_params, sizeof path_params / sizeof path_params[0], sc, err);
+            st = tt_scenario_read_path(config, t, sc, base_dir, err);
         } else if (t->name[0]) {
             tt_config_error_at(err, config, t->line, 1,
                                "unknown section [%s] (allowed: terrain, tyre, model, vehicle, "
@@ -386,6 +380,12 @@ tt_status tt_scenario_parse_over(const tt_scenario *base, const char *text, cons
     sc->torque.count = 0;
     if (sc->torque.kind == TT_TORQUE_SERIES)
         sc->torque.kind = TT_TORQUE_CONSTANT;
+    sc->profile_x = sc->profile_h = sc->profile_m = NULL; /* so is a profile table */
+    if (sc->path.kind == TT_PROFILE_TABLE) {
+        sc->path.kind = TT_PROFILE_FLAT;
+        sc->path.x = sc->path.h = sc->path.m = NULL;
+        sc->path.count = 0;
+    }
     if (strlen(name) >= sizeof sc->source) {
         if (err)
             snprintf(err->message, sizeof err->message,
@@ -581,6 +581,7 @@ void tt_scenario_quarter_car(const tt_scenario *sc, tt_quarter_car *qc)
     qc->horizontal_gain = sc->horizontal_gain;
     qc->horizontal_sinkage = sc->horizontal_sinkage;
     qc->ground_slope = sc->slope;
+    qc->path = sc->has_path ? &sc->path : NULL;
 }
 
 tt_status tt_scenario_validate(const tt_scenario *sc, tt_error *err)

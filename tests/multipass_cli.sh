@@ -45,6 +45,20 @@ if grep -q '^"LETE sand",wong-reece,single,1,65923.2,' "$dir/m.csv" && [ -s "$di
 else
     bad "--compare row or figure"
 fi
+# a quarter car in the rut a wheel left: it settles at the second pass's depth
+line=$("$tt" multipass --terrain "LETE sand" --stage wong-reece --exit none --passes 2 --slip 0 | grep -v '^#' | tail -2)
+zu=$(echo "$line" | head -1 | cut -d, -f10)
+pu=$(echo "$line" | head -1 | cut -d, -f11)
+second=$(echo "$line" | tail -1 | cut -d, -f7)
+printf '[model]\nstage = "wong-reece"\nexit = "none"\n[run]\nmode = "vertical"\nend_time = 40\n[path]\nrut = [%s, %s]\n' \
+    "$zu" "$pu" >"$dir/rut.toml"
+"$tt" simulate "$dir/rut.toml" -o "$dir/rut.csv" 2>/dev/null
+settled=$(grep -v '^#' "$dir/rut.csv" | tail -1 | cut -d, -f6)
+if py "import sys; a, b = float(sys.argv[1]), float(sys.argv[2]); sys.exit(not abs(a - b) < 1e-8 * b)" "$settled" "$second"; then
+    ok "a quarter car on [path] rut = [$zu, $pu] settles at the second pass's depth ($settled m, multipass $second m)"
+else
+    bad "the quarter car in a rut settles at $settled m, the second pass at $second m"
+fi
 for args in "multipass --passes 0" "multipass --passes 2.5" "contact --sinkage 0.02 --rut 0.03" \
     "contact --sinkage 0.02 --rut -1,5" "sinkage --load 5000 --rut 0.03,nan"; do
     if "$tt" $args >/dev/null 2>"$dir/err"; then

@@ -10,6 +10,7 @@
 
 #include <stddef.h>
 
+#include "terratyre/contact.h"
 #include "terratyre/status.h"
 #include "terratyre/terrain.h"
 
@@ -41,6 +42,10 @@ typedef struct tt_path {
     size_t count;
     int cubic;          /* 1: natural cubic spline, 0: linear */
     const double *m;    /* the spline's second derivatives (tt_path_spline), count of them */
+    /* a rut along the whole path, left by wheels before (tt_multipass's
+     * loaded depth and pressure): the wheel rides in it and reloads it */
+    int has_rut;
+    tt_terrain_state rut;
     /* soil patches: soils[k] from soil_start[k] on (increasing); none: the car's own soil */
     int soil_count;
     tt_terrain soils[TT_PATH_MAX_SOILS];

@@ -16,7 +16,8 @@
  *   [path]     slope [deg], uphill positive; profile = "bump" | "step" | "ramp" |
  *              "rut" | "sine" with start, length, height [m], or file =
  *              "x,height CSV" with interpolation = "linear" | "cubic"; soils =
- *              ["library name", ...] from soil_starts = [x, ...] [m]
+ *              ["library name", ...] from soil_starts = [x, ...] [m]; rut = [z_u [m],
+ *              p_u [Pa]]: a rut left by wheels before (terratyre multipass)
  * The string settings (stage, pressure, ..., kind, integrator, mode) take
  * the names of their choice tables (terratyre/choice.h). */
 #ifndef TERRATYRE_SCENARIO_H

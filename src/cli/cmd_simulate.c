@@ -41,7 +41,7 @@ static const cli_option own_rows[] = {
      "coupled, the vertical loop alone, or the horizontal (F_x = gain x slip)", OPT_MODE},
     {"--plot", "FIG", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL,
      "draw the time histories to FIG (.png/.svg/.pdf) with gnuplot (data to -o FILE or\n"
-     "FIG.csv, script to FIG.gp)", OPT_PLOT},
+     "FIG.csv, script to FIG.gp); over a [path] also FIG_path.EXT against distance", OPT_PLOT},
     {"--slope", "DEG", CLI_NUMBER, -89.9, 89.9, 0, CLI_NO_TABLE, NULL,
      "ground slope [deg], uphill positive (the scenario's [path] slope)", OPT_SLOPE},
 };
@@ -324,7 +324,21 @@ static int draw(const tt_scenario *sc, plot_request *plot, const char *status)
     FILE *script = plot_begin(plot, "terratyre simulate");
     if (script)
         plot_simulate_script(script, title, sc->tyre.radius);
-    return script && plot_finish(plot, script) == 0 ? 0 : -1;
+    if (!script || plot_finish(plot, script) != 0)
+        return -1;
+    if (!sc->has_path)
+        return 0;
+    /* over a path also FIG_path.EXT: the ground and the wheel against distance */
+    char path_fig[4096];
+    const char *dot = strrchr(plot->plot_path, '.');
+    snprintf(path_fig, sizeof path_fig, "%.*s_path%s", (int)(dot - plot->plot_path), plot->plot_path, dot);
+    plot_request second;
+    if (plot_prepare(&second, path_fig, plot->csv_path, 2) != 0)
+        return -1;
+    script = plot_begin(&second, "terratyre simulate");
+    if (script)
+        plot_path_script(script, title, sc->tyre.radius);
+    return script && plot_finish(&second, script) == 0 ? 0 : -1;
 }
 
 /* The status word of a run's end. */

@@ -257,3 +257,25 @@ void plot_simulate_script(FILE *f, const char *title, double radius)
                "plot data using (column('t_s')):(column('torque_Nm')) with lines lw 2 lc 7 title 'applied T', "
                "data using (column('t_s')):(column('My_Nm')) with lines lw 2 dt 2 lc 8 title 'M_y (soil)'\n");
 }
+
+void plot_path_script(FILE *f, const char *title, double radius)
+{
+    const double sx = plot_text_scale_x(), sy = plot_text_scale_y();
+    fprintf(f, "set multiplot layout 2,1 margins %.3f,%.3f,%.3f,%.3f spacing 0,%.3f title \"The path under the "
+               "wheel\\n{/*0.8 \" . ", 0.09 * sx, 1.0 - 0.17 * sx, 0.08 * sy, 1.0 - 0.1 * sy, 0.03 * sy);
+    escape_gnuplot(f, title);
+    fprintf(f, " . \"}\" font F14\nset key outside right top font F10\nset lmargin 12\nr = %.10g\n"
+               "set autoscale xfix\nset format x ''\n", radius);
+    /* ground, the rim's lowest point (the hub sinkage below it) and the rut left */
+    fprintf(f, "set ylabel 'height [m]'\n"
+               "plot data using (column('x_m')):(column('ground_m')) with lines lw 2 lc 7 title 'ground', "
+               "data using (column('x_m')):(column('ground_m') - column('hub_sinkage_m')) with lines lw 2 lc 1 "
+               "title 'rim bottom', data using (column('x_m')):(column('ground_m') - column('rut_m')) with lines "
+               "lw 2 dt 2 lc 2 title 'rut left'\n");
+    fprintf(f, "set format x '%%g'\nset xlabel 'x [m]'\nset ylabel 'force [N]'\nset y2label 'soil patch'\n"
+               "set y2tics 1 nomirror\nset ytics nomirror\nset y2range [-0.5:*]\n"
+               "plot data using (column('x_m')):(column('Fz_N')) with lines lw 2 lc 4 title 'F_z', "
+               "data using (column('x_m')):(column('Fx_N')) with lines lw 2 lc 6 title 'F_x', "
+               "data using (column('x_m')):(column('patch') + 1) axes x1y2 with steps lw 1 dt 3 lc 8 title "
+               "'soil patch (1: the first)'\n");
+}

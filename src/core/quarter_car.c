@@ -76,11 +76,22 @@ double tt_qc_torque(const tt_quarter_car *qc, double t, const double *y)
 }
 
 
-/* The contact on one soil at hub depth z (below the local surface). */
+/* The contact on one soil at hub depth z below the local surface (in a
+ * rut: below the rut's surface on that soil). */
 static tt_status contact_on(const tt_quarter_car *qc, const tt_terrain *soil, double z, double slip, double r_star,
                             tt_contact *c, tt_error *err)
 {
-    return tt_contact_eval_warm(soil, qc->tyre, qc->model, z, slip, r_star, c, err);
+    tt_kinematics kin = tt_kinematics_at(z, slip);
+    kin.r_star_guess = r_star;
+    if (qc->path && qc->path->has_rut) {
+        kin.terrain_state = &qc->path->rut;
+        kin.hub_sinkage = z - tt_terrain_state_surface(soil, &qc->path->rut);
+        if (!(kin.hub_sinkage > 0.0)) { /* above the rut's floor: no contact */
+            memset(c, 0, sizeof *c);
+            return TT_OK;
+        }
+    }
+    return tt_contact_evaluate(soil, qc->tyre, qc->model, &kin, c, err);
 }
 
 /* a (1 - w) + b w, field by field over the resultants the car reads */

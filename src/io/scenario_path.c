@@ -262,6 +262,23 @@ tt_status tt_scenario_read_path(const tt_config *config, tt_config_table *t, tt_
         }
         sc->path.cubic = strcmp(interp->text, "cubic") == 0;
     }
+    tt_config_entry *rut = tt_config_take(t, "rut");
+    if (st == TT_OK && rut) {
+        double v[2] = {NAN, NAN};
+        const char *why, *item = rut->type == TT_VALUE_LIST && rut->list_count == 2 ? rut->text : NULL;
+        for (int k = 0; item && k < 2; ++k, item += strlen(item) + 1)
+            if (tt_parse_number(item, &v[k], &why) != 0)
+                v[k] = NAN;
+        if (!(v[0] >= 0.0 && v[0] < 10.0) || !(v[1] >= 0.0 && v[1] < 1e12)) {
+            tt_config_error_at(err, config, rut->line, rut->column,
+                               "rut = [loaded depth [m], its pressure [Pa]] (as terratyre multipass gives them), "
+                               "each >= 0");
+            return TT_ERR_INVALID;
+        }
+        sc->path.has_rut = 1;
+        sc->path.rut = (tt_terrain_state){v[0], v[1]};
+        sc->has_path = 1;
+    }
     if (st == TT_OK)
         st = take_soils(config, t, sc, err);
     sc->has_path |= sc->path.soil_count > 0;

@@ -38,4 +38,8 @@ run fit --data data/measured/single_wheel_smooth_sand.csv --terrain-file data/me
 run sweep --terrain-file "$out/fitted_smooth_sand.toml" --terrain "Smooth sand fitted" "${wheel[@]}" --load 30 \
     --slip -1:0.9:0.02 --uncertainty linear --plot "$out/prediction_band_smooth_sand.png"
 rm -f "$out/fitted_smooth_sand.toml"
+# terrain along the path: gradeability, wheels in one rut, a bump and soil patches
+run gradeability --terrain all --stage wong-reece --plot "$out/gradeability.png"
+run multipass --terrain "LETE sand" --stage wong-reece --exit none --passes 12 --set Au=5e10 --plot "$out/multipass.png"
+run simulate examples/path_bump_and_soils.toml --plot "$out/path_bump_and_soils.png"
 echo "figures in $out/"

@@ -101,14 +101,13 @@ static int one_row(void *ctx, int job, FILE *f, char *msg, size_t size)
 
 static void plot_script(FILE *f, const cli *c, const options *o)
 {
-    const double sy = plot_text_scale_y();
     const int rows = c->terrain_count * c->model_count * o->value_count;
-    fprintf(f, "set title \"Gradeability: the steepest slope climbed at steady speed\\n{/*0.75 the wheel's "
-               "largest drawbar pull over slip 0 to %g equals W sin(alpha) at the normal load W cos(alpha)}\" "
+    fprintf(f, "set title \"Gradeability: the steepest slope climbed at steady speed\\n{/*0.75 the largest drawbar "
+               "pull over slip 0 to %g at the normal load W cos(alpha)}\\n{/*0.75 equals the grade resistance W sin(alpha)}\" "
                "font F13\n", o->slip_max);
     fprintf(f, "set style fill solid 0.6 noborder\nset boxwidth 0.7\nset yrange [0:*]\nset ylabel 'slope [deg]'\n"
-               "set xtics rotate by -35 left font F9 nomirror\nset bmargin %.1f\nunset key\nset grid ytics\n",
-            8.0 * sy);
+               "set xtics rotate by -40 left font F9 nomirror\nset bmargin 10\nset rmargin 6\nunset key\n"
+               "set grid ytics\n");
     fprintf(f, "plot data using 0:(column('slope_deg')):xticlabels(strcol('terrain') . "
                "(%d > 1 ? ', ' . strcol('stage') : '')) with boxes lc 1, \\\n     data using 0:(column('slope_deg')):"
                "(sprintf('%%.1f', column('slope_deg'))) with labels offset 0,0.7 font F9 notitle\n",

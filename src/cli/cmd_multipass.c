@@ -83,21 +83,21 @@ static void plot_script(FILE *f, const cli *c, const options *o)
     for (const char *s = c->terrains[0].name; *s; ++s)
         fputc(strchr("\"\\`@${}_^", *s) || (unsigned char)*s < 0x20 ? ' ' : *s, f);
     fprintf(f, ", stage %s; Wong's reloading line k_u = k0 + Au z_u}\" font F13\n", c->model_labels[0]);
-    fprintf(f, "set xlabel 'pass'\nset xtics 1\nset key top left font F10\n");
+    fprintf(f, "set xlabel 'pass'\nset xtics 1\nset key center right font F9 samplen 2 spacing 1.1\n");
     const char *sel = "(strcol('wheel') eq 'train' ? %s : NaN)";
     fprintf(f, "set ylabel 'depth [mm]'\nplot ");
     fprintf(f, "data using (column('pass')):");
     fprintf(f, sel, "1e3*column('hub_sinkage_m')");
-    fprintf(f, " with linespoints lw 2 pt 7 lc 1 title 'hub below the original surface', \\\n     "
+    fprintf(f, " with linespoints lw 2 pt 7 lc 1 title 'hub depth', \\\n     "
                "data using (column('pass')):");
     fprintf(f, sel, "1e3*column('rut_depth_m')");
-    fprintf(f, " with linespoints lw 2 pt 5 lc 2 dt 2 title 'rut after spring-back', \\\n     "
+    fprintf(f, " with linespoints lw 2 pt 5 lc 2 dt 2 title 'rut (sprung back)', \\\n     "
                "data using (column('pass')):");
     fprintf(f, sel, "1e3*column('extra_sinkage_m')");
-    fprintf(f, " with linespoints lw 2 pt 9 lc 3 dt 3 title 'extra sinkage of the pass'\n");
+    fprintf(f, " with linespoints lw 2 pt 9 lc 3 dt 3 title 'extra sinkage'\n");
     fprintf(f, "set ylabel 'force [N]'\nplot data using (column('pass')):");
     fprintf(f, sel, "column('compaction_N')");
-    fprintf(f, " with linespoints lw 2 pt 7 lc 1 title 'motion resistance (compaction)', \\\n     "
+    fprintf(f, " with linespoints lw 2 pt 7 lc 1 title 'motion resistance', \\\n     "
                "data using (column('pass')):");
     fprintf(f, sel, "column('DP_N')");
     fprintf(f, " with linespoints lw 2 pt 5 lc 2 dt 2 title 'drawbar pull'\n");

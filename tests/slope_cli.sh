@@ -25,6 +25,14 @@ fi
 cmp -s "$dir/s0.csv" "$dir/s1.csv" && ok "simulate --slope 0 is the level run byte for byte" ||
     bad "simulate --slope 0 differs from the level run"
 
+printf '[run]\nend_time = 2\n[path]\nprofile = "flat"\n' >"$dir/flat.toml"
+"$tt" simulate "$dir/flat.toml" -o "$dir/s2.csv" 2>/dev/null
+if cmp -s <(grep -v '^#' "$dir/s0.csv" | cut -d, -f1-22) <(grep -v '^#' "$dir/s2.csv" | cut -d, -f1-22); then
+    ok "a flat [path] profile is the level run byte for byte (its extra columns aside)"
+else
+    bad "a flat [path] profile differs from the level run"
+fi
+
 # on a slope: the soil carries W cos(alpha), the net pull is DP - W sin(alpha)
 row=$("$tt" sinkage --load 5000 --slip 0.4 --slope 20 --csv | grep -v '^#' | tail -1)
 if /usr/bin/python3 -c "

@@ -88,6 +88,30 @@ void tt_scenario_free(tt_scenario *sc)
     sc->torque.count = 0;
 }
 
+char *tt_scenario_file_path(const tt_config *config, const tt_config_entry *file, const char *base_dir,
+                            tt_error *err)
+{
+    if (file->type != TT_VALUE_STRING || !file->text[0]) {
+        tt_config_error_at(err, config, file->line, file->column, "file must be a \"path\"");
+        return NULL;
+    }
+    if (!base_dir) {
+        tt_config_error_at(err, config, file->line, file->column,
+                           "file = \"%s\": a scenario given as text cannot name files", file->text);
+        return NULL;
+    }
+    /* relative to the scenario file's folder */
+    const int relative = file->text[0] != '/';
+    const size_t need = (relative ? strlen(base_dir) : 0) + strlen(file->text) + 1;
+    char *path = malloc(need);
+    if (!path) {
+        tt_config_error_at(err, config, file->line, file->column, "out of memory");
+        return NULL;
+    }
+    snprintf(path, need, "%s%s", relative ? base_dir : "", file->text);
+    return path;
+}
+
 /* every numeric key of table that a description names */
 static tt_status apply_params(const tt_config *config, tt_config_table *table,
                               const tt_param_info *params, size_t count, void *object,
@@ -261,25 +285,9 @@ static tt_status read_torque(const tt_config *config, tt_config_table *t, tt_sce
         return st;
     tt_config_entry *file = tt_config_take(t, "file");
     if (file) {
-        if (file->type != TT_VALUE_STRING || !file->text[0]) {
-            tt_config_error_at(err, config, file->line, file->column, "file must be a \"path\"");
+        char *path = tt_scenario_file_path(config, file, base_dir, err);
+        if (!path)
             return TT_ERR_INVALID;
-        }
-        if (!base_dir) {
-            tt_config_error_at(err, config, file->line, file->column,
-                               "file = \"%s\": a scenario given as text cannot name files",
-                               file->text);
-            return TT_ERR_INVALID;
-        }
-        /* relative to the scenario file's folder */
-        const int relative = file->text[0] != '/';
-        const size_t need = (relative ? strlen(base_dir) : 0) + strlen(file->text) + 1;
-        char *path = malloc(need);
-        if (!path) {
-            tt_config_error_at(err, config, file->line, file->column, "out of memory");
-            return TT_ERR_INVALID;
-        }
-        snprintf(path, need, "%s%s", relative ? base_dir : "", file->text);
         st = tt_scenario_load_series(sc, path, err);
         free(path);
         if (st != TT_OK)

@@ -151,23 +151,9 @@ static tt_status read_profile(tt_scenario *sc, const char *path, tt_error *err)
 static tt_status take_file(const tt_config *config, tt_config_entry *file, tt_scenario *sc, const char *base_dir,
                            tt_error *err)
 {
-    if (file->type != TT_VALUE_STRING || !file->text[0]) {
-        tt_config_error_at(err, config, file->line, file->column, "file must be a \"path\" of x, height lines");
+    char *path = tt_scenario_file_path(config, file, base_dir, err);
+    if (!path)
         return TT_ERR_INVALID;
-    }
-    if (!base_dir) {
-        tt_config_error_at(err, config, file->line, file->column,
-                           "file = \"%s\": a scenario given as text cannot name files", file->text);
-        return TT_ERR_INVALID;
-    }
-    const int relative = file->text[0] != '/';
-    const size_t need = (relative ? strlen(base_dir) : 0) + strlen(file->text) + 1;
-    char *path = malloc(need);
-    if (!path) {
-        tt_config_error_at(err, config, file->line, file->column, "out of memory");
-        return TT_ERR_INVALID;
-    }
-    snprintf(path, need, "%s%s", relative ? base_dir : "", file->text);
     const tt_status st = read_profile(sc, path, err);
     free(path);
     sc->path.kind = TT_PROFILE_TABLE;

@@ -330,6 +330,15 @@ def simulate(scenario=None, text=None):
     return Simulation(*_native.simulate(*_scenario_args(scenario, text)))
 
 
+def gradeability(terrain, tyre=None, model=None, *, weight, slip_max=0.9):
+    """The steepest slope the wheel climbs at steady speed (``terratyre
+    gradeability``): a dict of status, slope_deg, grade_pct, slip, normal_load_N,
+    DP_N, z0_m, level_DP_N, level_slip.  weight [N] is the load on the wheel;
+    a wheel that cannot pull on level ground has status "immobilised", slope 0."""
+    t, y, m = _resolve(terrain, tyre, model)
+    return _native.gradeability(t._packed, y._packed, m._packed, float(weight), float(slip_max))
+
+
 _FIT_INPUTS = ("slip", "load", "sinkage", "width", "unload_from", "normal", "displacement")
 _FIT_TARGETS = ("DP", "torque", "sinkage", "load", "pressure", "shear")
 _FIT_KINDS = ("wheel", "plate", "shear")
@@ -432,5 +441,6 @@ def fit(data, fit, terrain, tyre=None, model=None, *, kind=None, loss="linear", 
 
 
 __all__ = ["Error", "InputError", "ModelError", "Terrain", "Tyre", "Model", "terrains", "contact", "sinkage",
-           "distribution", "simulate", "Simulation", "QuarterCar", "slip_from_skid", "fit", "FitResult", "CHOICES",
+           "distribution", "simulate", "Simulation", "QuarterCar", "slip_from_skid", "fit", "FitResult", "gradeability",
+           "CHOICES",
            "__version__"]

@@ -1100,7 +1100,33 @@ static PyObject *fit(PyObject *self, PyObject *args)
     return out;
 }
 
+/* gradeability(terrain, tyre, model, weight, slip_max) -> dict */
+static PyObject *gradeability(PyObject *self, PyObject *args)
+{
+    (void)self;
+    PyObject *t, *y, *m;
+    double weight, slip_max;
+    if (!PyArg_ParseTuple(args, "OOOdd", &t, &y, &m, &weight, &slip_max))
+        return NULL;
+    inputs in;
+    if (unpack_inputs(t, y, m, &in) != 0)
+        return NULL;
+    tt_gradeability g;
+    tt_error err;
+    tt_status st;
+    Py_BEGIN_ALLOW_THREADS
+    st = tt_gradeability_solve(&in.soil, &in.tyre, &in.model, weight, slip_max, &g, &err);
+    Py_END_ALLOW_THREADS
+    if (st < 0)
+        return raise_input("gradeability: %s", err.message);
+    return Py_BuildValue("{s:s,s:d,s:d,s:d,s:d,s:d,s:d,s:d,s:d,s:i}", "status", st == TT_OK ? "ok" : "immobilised",
+                         "slope_deg", g.slope * DEG, "grade_pct", 100.0 * tan(g.slope), "slip", g.slip,
+                         "normal_load_N", g.normal_load, "DP_N", g.pull, "z0_m", g.sinkage.z0, "level_DP_N",
+                         g.level_pull, "level_slip", g.level_slip, "evaluations", g.evaluations);
+}
+
 static PyMethodDef methods[] = {
+    {"gradeability", gradeability, METH_VARARGS, "gradeability(terrain, tyre, model, weight, slip_max) -> dict"},
     {"fit", fit, METH_VARARGS, "fit(terrain, tyre, model, rows, params, loss, ...) -> dict"},
     {"pack_terrain", pack_terrain, METH_VARARGS, "pack_terrain(law, values) -> bytes"},
     {"pack_tyre", pack_tyre, METH_VARARGS, "pack_tyre(values) -> bytes"},

@@ -286,3 +286,13 @@ def test_fit_recovers_a_shear_box_and_refuses_bad_data():
     bad = dict(data, shear=np.where(np.arange(36) == 4, np.nan, data["shear"]))
     with pytest.raises(tt.InputError, match="line 5: the row has no measured value"):
         tt.fit(bad, ["c", "phi", "K"], truth)
+
+
+def test_gradeability_is_the_cli_gradeability():
+    g = tt.gradeability("LETE sand", None, tt.Model("wong-reece"), weight=5493.6)
+    row = cli_rows("gradeability", "--terrain", "LETE sand", "--stage", "wong-reece")[0]
+    assert g["status"] == "ok" and printed("slope_deg", g["slope_deg"]) == row["slope_deg"]
+    assert g["DP_N"] == pytest.approx(5493.6 * math.sin(math.radians(g["slope_deg"])), rel=1e-6)
+    assert tt.gradeability("Snow 2", None, tt.Model("wong-reece"), weight=5493.6)["status"] == "immobilised"
+    with pytest.raises(tt.InputError, match="slip_max = 1"):
+        tt.gradeability("LETE sand", weight=5000, slip_max=1.0)

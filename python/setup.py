@@ -30,7 +30,7 @@ setup(
     version="0.1.0",
     description="Off-road tyre on soft terrain: sinkage, drawbar pull, torque and a quarter car, in C",
     license="MIT",
-    packages=["terratyre"],
+    packages=["terratyre", "terratyre.map"],
     ext_modules=[native],
     python_requires=">=3.9",
     install_requires=["numpy"],

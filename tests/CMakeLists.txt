@@ -111,6 +111,8 @@ add_test(NAME scipy_multipass
 add_test(NAME multipass_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/multipass_cli.sh $<TARGET_FILE:terratyre_cli>)
 # the quarter car over a path: bump vs the linearised model, a step, soil patches, profile tables
 add_test(NAME scipy_path COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scipy_path.py $<TARGET_FILE:terratyre_cli>)
+# mobility maps: every cell against the library, 2 workers and a killed worker byte for byte
+add_test(NAME maps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/maps.sh ${PROJECT_BINARY_DIR})
 add_test(NAME scipy_quarter_car
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scipy_quarter_car.py $<TARGET_FILE:terratyre_cli>)
 add_test(NAME examples

@@ -1,0 +1,58 @@
+"""python3 -m terratyre.map synth | run: see --help."""
+import argparse
+import sys
+import time
+
+import terratyre as tt
+
+from . import run_map, synthesize
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(prog="python3 -m terratyre.map",
+                                description="Mobility maps: go / no-go, sinkage, drawbar pull and gradeability "
+                                            "over a soil-class raster and an elevation raster (docs/maps.md).")
+    sub = p.add_subparsers(dest="command", required=True)
+    s = sub.add_parser("synth", help="write a synthetic region: soil.tif, dem.tif, classes.toml")
+    s.add_argument("--size", type=int, default=256, help="cells a side (default 256)")
+    s.add_argument("--seed", type=int, default=1, help="seed of the region (default 1)")
+    s.add_argument("-o", "--output", required=True, help="folder to write into")
+    r = sub.add_parser("run", help="compute a map")
+    r.add_argument("--soil", required=True, help="GeoTIFF of soil class codes (band 1)")
+    r.add_argument("--classes", required=True, help="TOML: [[class]] code = N, terrain = \"library name\"")
+    r.add_argument("--dem", help="GeoTIFF of elevation [m], aligned with the soil raster")
+    r.add_argument("--vehicle", help="scenario TOML: [tyre], [model], [vehicle], [map] slip, slip_max")
+    r.add_argument("-o", "--output", required=True, help="the map GeoTIFF (also OUT.png and OUT.json)")
+    r.add_argument("--heading", type=float, help="direction of travel, compass degrees (default: the steepest)")
+    r.add_argument("--slope-bin", type=float, help="round slopes to bins of DEG (default: every slope exactly)")
+    r.add_argument("--tile", type=int, default=256, help="tile size in cells (default 256)")
+    g = r.add_mutually_exclusive_group()
+    g.add_argument("--serial", action="store_true", help="no Dask: one process")
+    g.add_argument("--workers", type=int, help="a LocalCluster of N worker processes (default: every core)")
+    g.add_argument("--scheduler", help="a running Dask scheduler, tcp://HOST:PORT")
+    r.add_argument("-q", "--quiet", action="store_true", help="no progress on stderr")
+    a = p.parse_args(argv)
+    try:
+        if a.command == "synth":
+            for path in synthesize(a.size, a.seed, a.output):
+                print(path)
+            return 0
+        if a.tile < 16 or a.tile > 8192:
+            raise tt.InputError(f"--tile {a.tile}: 16 to 8192 cells")
+        if a.slope_bin is not None and not (a.slope_bin > 0):
+            raise tt.InputError(f"--slope-bin {a.slope_bin}: a positive number of degrees")
+        mode = "serial" if a.serial else "dask"
+        t0 = time.perf_counter()
+        summary = run_map(a.soil, a.classes, a.output, a.dem, a.vehicle, mode, a.workers, a.scheduler, a.tile,
+                          a.heading, a.slope_bin, a.quiet)
+        if not a.quiet:
+            print(f"terratyre map: {summary['valid_cells']} cells, {100 * summary['passable_fraction']:.2f} % "
+                  f"passable, {time.perf_counter() - t0:.3g} s; {a.output} (+ .png, .json)", file=sys.stderr)
+        return 0
+    except (tt.Error, ValueError, OSError) as e:
+        print(f"terratyre map: {e}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,44 @@
+"""The map's quick-look PNG: go / no-go by reason, with a legend and a
+scale bar, read decimated so a large map stays small in memory."""
+import numpy as np
+
+from .cells import NODATA
+
+
+def quicklook(map_path, png_path, summary, max_pixels=1024):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import rasterio
+    from matplotlib.colors import ListedColormap
+    from matplotlib.patches import Patch
+
+    with rasterio.open(map_path) as src:
+        step = max(1, int(np.ceil(max(src.width, src.height) / max_pixels)))
+        shape = (int(np.ceil(src.height / step)), int(np.ceil(src.width / step)))
+        reason = src.read(2, out_shape=shape, resampling=rasterio.enums.Resampling.nearest)
+        pixel = abs(src.transform.a) * src.width / shape[1]
+    # 0 go, 1 immobilised, 2 too steep, 3 no pull, 4 nodata
+    category = np.where(reason == NODATA, 4, reason).astype(int)
+    colours = ["#009E73", "#D55E00", "#E69F00", "#CC79A7", "#DDDDDD"]
+    labels = ["go", "no-go: immobilised", "no-go: too steep", "no-go: no pull on level ground", "no data"]
+    fig, ax = plt.subplots(figsize=(9, 6), dpi=150)
+    ax.imshow(category, cmap=ListedColormap(colours), vmin=-0.5, vmax=4.5, interpolation="nearest")
+    ax.set_title(f"Mobility map: {100 * summary['passable_fraction']:.1f} % of the area passable\n"
+                 f"{summary['vehicle']['weight_N']:.0f} N per wheel at slip {summary['vehicle']['slip']:g}",
+                 fontsize=10)
+    ax.set_xticks([])
+    ax.set_yticks([])
+    # a scale bar of a round length near a fifth of the width
+    width_m = pixel * shape[1]
+    bar = 10 ** np.floor(np.log10(width_m / 5))
+    bar *= 5 if width_m / 5 / bar >= 5 else 2 if width_m / 5 / bar >= 2 else 1
+    x0, y0 = shape[1] * 0.05, shape[0] * 0.95
+    ax.plot([x0, x0 + bar / pixel], [y0, y0], color="black", lw=3)
+    ax.text(x0, y0 - shape[0] * 0.02, f"{bar:g} m", fontsize=9)
+    ax.legend(handles=[Patch(color=c, label=l) for c, l in zip(colours, labels)], loc="upper left",
+              bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
+    fig.tight_layout()
+    fig.savefig(png_path)
+    plt.close(fig)

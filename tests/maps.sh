@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Builds the Python package against this build into a temporary folder and
+# runs the mobility-map checks (tests/maps_check.py) with it.
+# Usage: maps.sh BUILD_DIR
+set -eu
+build=$(cd "$1" && pwd)
+src=$(cd "$(dirname "$0")/../python" && pwd)
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+(cd "$src" && PYTHONDONTWRITEBYTECODE=1 TERRATYRE_BUILD_DIR=$build /usr/bin/python3 setup.py -q build --build-base "$tmp/b" \
+    --build-lib "$tmp/lib" 2>&1 | grep -v "byte-compiling is disabled" || true)
+cd "$tmp"
+PYTHONDONTWRITEBYTECODE=1 PYTHONPATH=$tmp/lib /usr/bin/python3 "$(dirname "$src")/tests/maps_check.py"

@@ -30,8 +30,8 @@ def synthesize(size, seed, out_dir):
     import rasterio
     from rasterio.transform import from_origin
 
-    if not (8 <= size <= 65536):
-        raise ValueError(f"--size {size}: a region of 8 to 65536 cells a side")
+    if not (8 <= size <= 8192):  # the generator holds a few float64 fields of the whole region
+        raise ValueError(f"--size {size}: a region of 8 to 8192 cells a side")
     rng = np.random.default_rng(seed)
     n = size
     y, x = np.mgrid[0:n, 0:n] / n

@@ -112,7 +112,10 @@ add_test(NAME multipass_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/multipass_c
 # the quarter car over a path: bump vs the linearised model, a step, soil patches, profile tables
 add_test(NAME scipy_path COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scipy_path.py $<TARGET_FILE:terratyre_cli>)
 # mobility maps: every cell against the library, 2 workers and a killed worker byte for byte
-add_test(NAME maps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/maps.sh ${PROJECT_BINARY_DIR})
+# (the plain build: Dask's worker processes would need the ASan runtime preloaded)
+if(NOT TT_SANITIZE)
+  add_test(NAME maps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/maps.sh ${PROJECT_BINARY_DIR})
+endif()
 add_test(NAME scipy_quarter_car
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scipy_quarter_car.py $<TARGET_FILE:terratyre_cli>)
 add_test(NAME examples

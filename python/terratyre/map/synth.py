@@ -44,9 +44,11 @@ def synthesize(size, seed, out_dir):
     codes[valley < 0.04] = 5
     # a lake at one corner: nodata
     codes[((x - 0.9) ** 2 + (y - 0.1) ** 2) < 0.004] = 0
-    # elevation: a hill, the valley cut in, gentle noise [m]
-    hill = 60.0 * np.exp(-((x - 0.3) ** 2 + (y - 0.25) ** 2) / 0.02)
-    dem = 100.0 + hill - 15.0 * np.exp(-valley ** 2 / 0.003) + 2.0 * _smooth_field(rng, n, 0.2, 8)
+    # elevation [m]: a hill, the valley cut in, gentle noise, in proportion
+    # to the region's width so that every size has the same slopes
+    width = n * PIXEL
+    hill = 0.1 * width * np.exp(-((x - 0.3) ** 2 + (y - 0.25) ** 2) / 0.02)
+    dem = 100.0 + hill - 0.025 * width * np.exp(-valley ** 2 / 0.003) + 0.003 * width * _smooth_field(rng, n, 0.2, 8)
     os.makedirs(out_dir, exist_ok=True)
     transform = from_origin(500000.0, 5200000.0, PIXEL, PIXEL)
     common = dict(driver="GTiff", height=n, width=n, count=1, crs=CRS, transform=transform, tiled=True,

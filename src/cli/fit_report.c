@@ -268,15 +268,11 @@ static int draw(const fit_options *o, const cli *c, const tt_fit_problem *p, con
                 const double *cv)
 {
     plot_request req;
-    int targets = 0;
-    for (int t = 0; t < TT_TARGET_COUNT; ++t)
-        targets += o->data.target_used[t];
     if (plot_prepare(&req, o->plot, o->residuals, 2) != 0)
         return -1;
     fit_plot fp = {c, o, p->rows[0].kind, {0}, (long)p->row_count, 0, 0, {""}};
     for (int t = 0; t < TT_TARGET_COUNT; ++t)
         fp.targets[t] = o->data.target_used[t];
-    (void)targets;
     if (write_table(req.csv_path, o, c, p, r, cv, &fp) != 0)
         return -1;
     FILE *script = plot_begin(&req, "terratyre fit");

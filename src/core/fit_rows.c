@@ -56,50 +56,46 @@ int tt_fit_row_has_target(const tt_fit_row *row, tt_fit_target t)
     return 0;
 }
 
-static tt_status row_error(tt_error *err, const tt_fit_row *row, size_t index, const char *what)
+static tt_status row_error(tt_error *err, const char *what)
 {
-    (void)row;
-    (void)index;
     tt_error_set(err, "%s", what);
     return TT_ERR_INVALID;
 }
 
 tt_status tt_fit_row_check(const tt_fit_row *row, tt_error *err)
 {
-    const size_t index = 0;
     char what[256];
     if ((unsigned)row->kind >= TT_FIT_KIND_COUNT)
-        return row_error(err, row, index, "unknown kind of row");
+        return row_error(err, "unknown kind of row");
     if (row->group < 0)
-        return row_error(err, row, index, "the group must be >= 0");
+        return row_error(err, "the group must be >= 0");
     switch (row->kind) {
     case TT_FIT_WHEEL:
         if (!(row->slip >= -1.0 && row->slip <= 1.0)) {
             snprintf(what, sizeof what, "slip = %g is outside [-1, 1]", row->slip);
-            return row_error(err, row, index, what);
+            return row_error(err, what);
         }
         if (isfinite(row->load) == isfinite(row->sinkage))
-            return row_error(err, row, index,
-                             "a wheel row needs either a load or a hub sinkage as its input, not both");
+            return row_error(err, "a wheel row needs either a load or a hub sinkage as its input, not both");
         if (isfinite(row->load) ? !(row->load > 0.0) : !(row->sinkage > 0.0)) {
             snprintf(what, sizeof what, "%s = %g must be positive", isfinite(row->load) ? "load" : "sinkage",
                      isfinite(row->load) ? row->load : row->sinkage);
-            return row_error(err, row, index, what);
+            return row_error(err, what);
         }
         break;
     case TT_FIT_PLATE:
         if (!(row->width > 0.0 && isfinite(row->width))) {
             snprintf(what, sizeof what, "plate width = %g m must be positive", row->width);
-            return row_error(err, row, index, what);
+            return row_error(err, what);
         }
         if (!(row->sinkage >= 0.0 && isfinite(row->sinkage))) {
             snprintf(what, sizeof what, "sinkage = %g m must be >= 0", row->sinkage);
-            return row_error(err, row, index, what);
+            return row_error(err, what);
         }
         if (!isnan(row->unload_from) && !(row->unload_from >= row->sinkage && isfinite(row->unload_from))) {
             snprintf(what, sizeof what, "unloading from z_u = %g m, below the sinkage %g m", row->unload_from,
                      row->sinkage);
-            return row_error(err, row, index, what);
+            return row_error(err, what);
         }
         break;
     case TT_FIT_SHEAR:
@@ -107,27 +103,24 @@ tt_status tt_fit_row_check(const tt_fit_row *row, tt_error *err)
             !(row->displacement >= 0.0 && isfinite(row->displacement))) {
             snprintf(what, sizeof what, "normal stress %g Pa and displacement %g m must be finite and >= 0",
                      row->normal, row->displacement);
-            return row_error(err, row, index, what);
+            return row_error(err, what);
         }
         break;
     }
-    int targets = 0;
     for (int t = 0; t < TT_TARGET_COUNT; ++t) {
         if (isnan(row->measured[t]))
             continue;
         if (!tt_fit_row_has_target(row, (tt_fit_target)t)) {
             snprintf(what, sizeof what, "a %s row cannot be fitted to %s", tt_fit_kind_name(row->kind),
                      tt_fit_target_name((tt_fit_target)t));
-            return row_error(err, row, index, what);
+            return row_error(err, what);
         }
         if (!isfinite(row->measured[t]) || !(row->sigma[t] > 0.0 && isfinite(row->sigma[t]))) {
             snprintf(what, sizeof what, "%s = %g with sigma %g: the value must be finite and sigma positive",
                      tt_fit_target_name((tt_fit_target)t), row->measured[t], row->sigma[t]);
-            return row_error(err, row, index, what);
+            return row_error(err, what);
         }
-        ++targets;
     }
-    (void)targets;
     return TT_OK;
 }
 

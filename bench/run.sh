@@ -32,3 +32,5 @@ trap 'rm -rf "$tmp"' EXIT
 (cd python && PYTHONDONTWRITEBYTECODE=1 TERRATYRE_BUILD_DIR=$(cd "$build" && pwd) /usr/bin/python3 setup.py -q \
     build --build-base "$tmp/b" --build-lib "$tmp/lib" 2>&1 | grep -v "byte-compiling is disabled" || true)
 PYTHONDONTWRITEBYTECODE=1 PYTHONPATH=$tmp/lib /usr/bin/python3 bench/python_overhead.py
+# the mobility maps' throughput, with the same package
+PYTHONDONTWRITEBYTECODE=1 PYTHONPATH=$tmp/lib /usr/bin/python3 bench/maps.py 128

@@ -1,0 +1,55 @@
+"""Mobility-map throughput: cells per second of a class map with exact
+slopes (every cell's load balance once) serially and on 2 workers, against
+the C library's own loop over the same load balances (terratyre.sinkage
+over an array: one C call).  Writes only into a temporary folder.
+Usage: PYTHONPATH=<built package> python3 bench/maps.py [SIZE]"""
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+import rasterio
+
+import terratyre as tt
+from terratyre import map as tmap
+
+
+def main():
+    size = int(sys.argv[1]) if len(sys.argv) > 1 else 128
+    with tempfile.TemporaryDirectory() as tmp:
+        region = os.path.join(tmp, "region")
+        tmap.synthesize(size, 1, region)
+        soil, dem, classes = (os.path.join(region, f) for f in ("soil.tif", "dem.tif", "classes.toml"))
+        runs = {}
+        for label, args in (("serial", ["--serial"]), ("2 workers", ["--workers", "2"])):
+            out = os.path.join(tmp, label.replace(" ", "_") + ".tif")
+            t0 = time.perf_counter()
+            subprocess.run([sys.executable, "-m", "terratyre.map", "run", "--soil", soil, "--classes", classes,
+                            "--dem", dem, "-o", out, "--tile", "64", "-q", *args], check=True)
+            runs[label] = (time.perf_counter() - t0, out)
+        # the same load balances straight through the C library, class by class
+        table = tmap.read_classes(classes)
+        vehicle = tmap.read_vehicle(None)
+        with rasterio.open(runs["serial"][1]) as m, rasterio.open(soil) as s:
+            slope, codes = m.read(7), s.read(1)
+        valid = slope != tmap.NODATA
+        t0 = time.perf_counter()
+        for code, terrain in table.items():
+            deg = np.unique(slope[valid & (codes == code)])
+            loads = np.array([vehicle["weight"] * math.cos(math.radians(d)) for d in deg.tolist()])
+            if len(loads):
+                tt.sinkage(terrain, vehicle["tyre"], vehicle["model"], load=loads, slip=vehicle["slip"])
+        c_time = time.perf_counter() - t0
+        cells = int(valid.sum())
+        print(f"  mobility map {size} x {size}, exact slopes ({cells} cells, full model):")
+        print(f"    {'the C library alone (the same load balances, one thread)':<58} {cells / c_time:10.0f} cells/s")
+        for label, (seconds, _) in runs.items():
+            print(f"    {'terratyre.map run, ' + label + ' (with start-up)':<58} {cells / seconds:10.0f} cells/s"
+                  f"   ({seconds:.2f} s)")
+
+
+if __name__ == "__main__":  # Dask's worker processes import this file again
+    main()

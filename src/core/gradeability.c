@@ -10,7 +10,7 @@
 #include "roots.h"
 
 #define GRID_STEP 0.05
-#define SLIP_TOL 1e-7
+#define SLIP_TOL 1e-7 /* [-] */
 #define SLOPE_MAX (89.9 * M_PI / 180.0)
 
 typedef struct pull_at {
@@ -21,96 +21,115 @@ typedef struct pull_at {
     int evaluations;
     tt_status failure;
     tt_error *err;
+    double best, best_slip; /* the largest drawbar pull met so far, and its slip */
+    tt_sinkage best_state;  /* its load balance */
+    double enough;          /* the search stops once the pull reaches this [N] */
+    double last_z0;         /* the last load balance's sinkage [m] (0: none yet) */
+    double max_load;        /* the most a slip that sank in carried [N] */
 } pull_at;
 
-/* DP at slip (the load balance at the normal load); NaN on failure. */
-static double drawbar_pull(pull_at *p, double slip, tt_sinkage *out)
+/* DP at slip (the load balance at the normal load), kept when it is the
+ * largest so far; NaN for a slip that sinks in (not an operating point: it
+ * is skipped) or on failure. */
+static double drawbar_pull(pull_at *p, double slip)
 {
     tt_sinkage s;
-    const tt_status st = tt_sinkage_solve(p->soil, p->tyre, p->model, p->load, slip, 0.0, &s,
+    /* warm from the last slip's sinkage: the next slip sinks about as deep */
+    const tt_status st = tt_sinkage_solve(p->soil, p->tyre, p->model, p->load, slip, p->last_z0, &s,
                                           p->failure == TT_OK ? p->err : NULL);
     p->evaluations += s.evaluations;
-    if (st == TT_IMMOBILISED || st < 0) {
-        if (p->failure == TT_OK) {
-            p->failure = st;
-            if (st == TT_IMMOBILISED)
-                tt_error_set(p->err, "immobilised at slip %g: %.6g N is more than the %.6g N the soil carries "
-                                     "within the sinkage limit", slip, p->load, s.max_load);
-        }
+    if (st == TT_IMMOBILISED) {
+        p->max_load = fmax(p->max_load, s.max_load);
         return NAN;
     }
-    if (out)
-        *out = s;
+    if (st < 0) {
+        if (p->failure == TT_OK)
+            p->failure = st;
+        return NAN;
+    }
+    p->last_z0 = s.z0;
+    if (s.contact.DP > p->best) {
+        p->best = s.contact.DP;
+        p->best_slip = slip;
+        p->best_state = s;
+    }
     return s.contact.DP;
 }
 
-tt_status tt_max_drawbar_pull(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
-                              double normal_load, double slip_max, double *pull, double *slip, tt_sinkage *out,
-                              int *evaluations, tt_error *err)
+/* -DP for the minimiser; NaN (which stops it) once the pull is enough or
+ * where the slip sinks in */
+static double negative_pull(double slip, void *ctx)
+{
+    pull_at *p = ctx;
+    const double dp = drawbar_pull(p, slip);
+    return p->best >= p->enough ? NAN : -dp;
+}
+
+/* The largest pull over slip, or the first that reaches enough. */
+static tt_status search(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model, double normal_load,
+                        double slip_max, double enough, double *pull, double *slip, tt_sinkage *out,
+                        int *evaluations, tt_error *err)
 {
     if (!(slip_max > 0.0 && slip_max < 1.0) || !(normal_load > 0.0) || !isfinite(normal_load)) {
         tt_error_set(err, "slip_max = %g must be in (0, 1) and the normal load %g N positive", slip_max,
                      normal_load);
         return TT_ERR_INVALID;
     }
-    pull_at p = {soil, tyre, model, normal_load, 0, TT_OK, err};
+    pull_at p = {.soil = soil, .tyre = tyre, .model = model, .load = normal_load, .failure = TT_OK, .err = err,
+                 .best = -INFINITY, .enough = enough};
     const int steps = (int)ceil(slip_max / GRID_STEP - 1e-9);
-    double best = -INFINITY, best_slip = 0.0;
     int best_k = 0;
-    for (int k = 0; k <= steps; ++k) {
-        const double i = fmin(slip_max, k * GRID_STEP);
-        const double dp = drawbar_pull(&p, i, NULL);
-        if (p.failure != TT_OK) {
-            *evaluations = p.evaluations;
-            return p.failure;
-        }
-        if (dp > best) {
-            best = dp;
-            best_slip = i;
+    for (int k = 0; k <= steps && p.failure == TT_OK && p.best < enough; ++k) {
+        const double before = p.best;
+        drawbar_pull(&p, fmin(slip_max, k * GRID_STEP));
+        if (p.best > before)
             best_k = k;
-        }
     }
-    /* golden section on the grid cells either side of the best point */
-    double a = fmax(0.0, (best_k - 1) * GRID_STEP), b = fmin(slip_max, (best_k + 1) * GRID_STEP);
-    const double g = 0.5 * (sqrt(5.0) - 1.0);
-    double x1 = b - g * (b - a), x2 = a + g * (b - a);
-    double f1 = drawbar_pull(&p, x1, NULL), f2 = drawbar_pull(&p, x2, NULL);
-    while (b - a > SLIP_TOL && p.failure == TT_OK) {
-        if (f1 > f2) {
-            b = x2;
-            x2 = x1;
-            f2 = f1;
-            x1 = b - g * (b - a);
-            f1 = drawbar_pull(&p, x1, NULL);
-        } else {
-            a = x1;
-            x1 = x2;
-            f1 = f2;
-            x2 = a + g * (b - a);
-            f2 = drawbar_pull(&p, x2, NULL);
-        }
+    /* Brent's search on the grid cells either side of the best point (which
+     * it takes to be unimodal).  At an end of the range, a probe SLIP_TOL
+     * inside that pulls less already places the maximum at the end to
+     * SLIP_TOL, where Brent would creep there in ~30 steps. */
+    const double a = fmax(0.0, (best_k - 1) * GRID_STEP), b = fmin(slip_max, (best_k + 1) * GRID_STEP);
+    const int refine = p.failure == TT_OK && p.best < enough && p.best > -INFINITY;
+    int at_end = 0;
+    if (refine && (best_k == 0 || best_k == steps)) {
+        const double end = p.best_slip, inside = best_k == 0 ? end + SLIP_TOL : end - SLIP_TOL;
+        const double at = p.best;
+        at_end = drawbar_pull(&p, inside) < at;
     }
-    if (p.failure != TT_OK) {
-        *evaluations = p.evaluations;
-        return p.failure;
-    }
-    const double mid = 0.5 * (a + b);
-    tt_sinkage s;
-    const double fm = drawbar_pull(&p, mid, &s);
-    if (p.failure == TT_OK && fm > best) {
-        best = fm;
-        best_slip = mid;
-    } else {
-        drawbar_pull(&p, best_slip, &s); /* the grid point (an end of the range) stays the best */
-    }
+    if (refine && !at_end)
+        tt_min_brent(negative_pull, &p, a, b, SLIP_TOL, 200);
     *evaluations = p.evaluations;
     if (p.failure != TT_OK)
         return p.failure;
-    *pull = best;
-    *slip = best_slip;
+    if (p.best == -INFINITY) {
+        tt_error_set(err, "immobilised at every slip: %.6g N is more than the %.6g N the soil carries within the "
+                          "sinkage limit", normal_load, p.max_load);
+        return TT_IMMOBILISED;
+    }
+    *pull = p.best;
+    *slip = p.best_slip;
     if (out)
-        *out = s;
+        *out = p.best_state;
     return TT_OK;
+}
+
+tt_status tt_max_drawbar_pull(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
+                              double normal_load, double slip_max, double *pull, double *slip, tt_sinkage *out,
+                              int *evaluations, tt_error *err)
+{
+    return search(soil, tyre, model, normal_load, slip_max, INFINITY, pull, slip, out, evaluations, err);
+}
+
+tt_status tt_drawbar_pull_reaches(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
+                                  double normal_load, double slip_max, double enough, int *reaches, double *pull,
+                                  int *evaluations, tt_error *err)
+{
+    double slip;
+    const tt_status st = search(soil, tyre, model, normal_load, slip_max, enough, pull, &slip, NULL, evaluations,
+                                err);
+    *reaches = st == TT_OK && *pull >= enough;
+    return st;
 }
 
 typedef struct climb {

@@ -77,3 +77,73 @@ tt_root_result tt_root_brent(tt_root_fn f, void *ctx, double a, double b, double
     res.fx = fb;
     return res;
 }
+
+/* Brent's minimiser: a parabola through the three best points when it
+ * falls inside the bracket and shrinks the step, otherwise a golden
+ * section step. */
+tt_min_result tt_min_brent(tt_root_fn f, void *ctx, double a, double b, double xtol, int max_evals)
+{
+    const double golden = 0.5 * (3.0 - sqrt(5.0));
+    double x = a + golden * (b - a), w = x, v = x;
+    double fx = f(x, ctx), fw = fx, fv = fx;
+    double d = 0.0, e = 0.0;
+    tt_min_result res = {x, fx, 1, 0};
+    while (isfinite(fx) && res.evaluations < max_evals) {
+        const double mid = 0.5 * (a + b), tol1 = 0.5 * xtol + 4.0 * DBL_EPSILON * fabs(x), tol2 = 2.0 * tol1;
+        if (fabs(x - mid) <= tol2 - 0.5 * (b - a)) {
+            res.converged = 1;
+            break;
+        }
+        int parabolic = 0;
+        if (fabs(e) > tol1) {
+            double r = (x - w) * (fx - fv), q = (x - v) * (fx - fw), p = (x - v) * q - (x - w) * r;
+            q = 2.0 * (q - r);
+            if (q > 0.0)
+                p = -p;
+            q = fabs(q);
+            const double e_old = e;
+            e = d;
+            if (fabs(p) < fabs(0.5 * q * e_old) && p > q * (a - x) && p < q * (b - x)) {
+                d = p / q;
+                const double u = x + d;
+                if (u - a < tol2 || b - u < tol2)
+                    d = mid >= x ? tol1 : -tol1;
+                parabolic = 1;
+            }
+        }
+        if (!parabolic) {
+            e = (x >= mid ? a : b) - x;
+            d = golden * e;
+        }
+        const double u = fabs(d) >= tol1 ? x + d : x + (d > 0.0 ? tol1 : -tol1);
+        const double fu = f(u, ctx);
+        res.evaluations++;
+        if (!isfinite(fu)) {
+            fx = fu;
+            break;
+        }
+        if (fu <= fx) {
+            if (u >= x)
+                a = x;
+            else
+                b = x;
+            v = w, fv = fw;
+            w = x, fw = fx;
+            x = u, fx = fu;
+        } else {
+            if (u < x)
+                a = u;
+            else
+                b = u;
+            if (fu <= fw || w == x) {
+                v = w, fv = fw;
+                w = u, fw = fu;
+            } else if (fu <= fv || v == x || v == w) {
+                v = u, fv = fu;
+            }
+        }
+    }
+    res.x = x;
+    res.fx = fx;
+    return res;
+}

@@ -1,4 +1,4 @@
-/* Internal: a bracketed, safeguarded scalar root finder (Brent 1973). */
+/* Internal: a bracketed, safeguarded scalar root finder and minimiser (Brent 1973). */
 #ifndef TT_CORE_ROOTS_H
 #define TT_CORE_ROOTS_H
 
@@ -16,5 +16,16 @@ typedef struct tt_root_result {
  * or after max_evals evaluations. */
 tt_root_result tt_root_brent(tt_root_fn f, void *ctx, double a, double b, double fa, double fb,
                              double xtol, double ftol, int max_evals);
+
+typedef struct tt_min_result {
+    double x;        /* the smallest f found */
+    double fx;       /* f at x (not finite when f failed: the search stopped there) */
+    int evaluations; /* calls of f */
+    int converged;   /* 1 when x is known to within xtol */
+} tt_min_result;
+
+/* Minimum of f in [a, b] (Brent 1973: parabolic steps, golden section when
+ * they do not shrink), to xtol in x.  Stops at the first non-finite f. */
+tt_min_result tt_min_brent(tt_root_fn f, void *ctx, double a, double b, double xtol, int max_evals);
 
 #endif

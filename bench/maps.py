@@ -1,7 +1,9 @@
 """Mobility-map throughput: cells per second of a class map with exact
-slopes (every cell's load balance once) serially and on 2 workers, against
-the C library's own loop over the same load balances (terratyre.sinkage
-over an array: one C call).  Writes only into a temporary folder.
+slopes (every cell's load balance once) and of a continuous-parameter map
+(every cell its own soil: parameter bands, no gradeability), serially and
+on 2 workers, against the C library's own loop over the same cells (one C
+call: terratyre.sinkage over an array, and the map's cell loop).  Writes
+only into a temporary folder.
 Usage: PYTHONPATH=<built package> python3 bench/maps.py [SIZE]"""
 import math
 import os
@@ -17,11 +19,40 @@ import terratyre as tt
 from terratyre import map as tmap
 
 
+def continuous(tmp, region, size):
+    """The parameter-band map against map_cells over the same cells in one C call."""
+    params, dem = os.path.join(region, "params.tif"), os.path.join(region, "dem.tif")
+    runs = {}
+    for label, args in (("serial", ["--serial"]), ("2 workers", ["--workers", "2"])):
+        out = os.path.join(tmp, "bands_" + label.replace(" ", "_") + ".tif")
+        t0 = time.perf_counter()
+        subprocess.run([sys.executable, "-m", "terratyre.map", "run", "--soil", params, "--base", "LETE sand",
+                        "--dem", dem, "-o", out, "--tile", "32", "--no-gradeability", "-q", *args], check=True)
+        runs[label] = (time.perf_counter() - t0, out)
+    with rasterio.open(runs["serial"][1]) as m, rasterio.open(params) as p:
+        slope, values, names = m.read(7), p.read(), p.descriptions
+    valid = slope != tmap.NODATA
+    base, vehicle = tt.Terrain.library("LETE sand"), tmap.read_vehicle(None)
+    cells = np.stack([values[i][valid] for i in range(len(names))], axis=1)
+    t0 = time.perf_counter()
+    tt._native.map_cells(base._packed, vehicle["tyre"]._packed, vehicle["model"]._packed, list(names), cells,
+                         np.radians(slope[valid]), vehicle["weight"], vehicle["slip"], vehicle["slip_max"], False)
+    c_rate = valid.sum() / (time.perf_counter() - t0)
+    print(f"  mobility map {size} x {size}, parameter bands ({int(valid.sum())} cells, each its own soil, full model, "
+          f"go rule at the cell's slope):")
+    print(f"    {'the C library alone (the same cells, one thread)':<58} {c_rate:10.0f} cells/s")
+    for label, (seconds, _) in runs.items():
+        rate = valid.sum() / seconds
+        workers = 2 if "2" in label else 1
+        print(f"    {'terratyre.map run, ' + label + ' (with start-up)':<58} {rate:10.0f} cells/s"
+              f"   ({seconds:.2f} s; {100 * rate / workers / c_rate:.0f} % of the C rate per worker)")
+
+
 def main():
     size = int(sys.argv[1]) if len(sys.argv) > 1 else 128
     with tempfile.TemporaryDirectory() as tmp:
         region = os.path.join(tmp, "region")
-        tmap.synthesize(size, 1, region)
+        tmap.synthesize(size, 1, region, bands=True)
         soil, dem, classes = (os.path.join(region, f) for f in ("soil.tif", "dem.tif", "classes.toml"))
         runs = {}
         for label, args in (("serial", ["--serial"]), ("2 workers", ["--workers", "2"])):
@@ -31,7 +62,7 @@ def main():
                             "--dem", dem, "-o", out, "--tile", "64", "-q", *args], check=True)
             runs[label] = (time.perf_counter() - t0, out)
         # the same load balances straight through the C library, class by class
-        table = tmap.read_classes(classes)
+        table = {code: terrain for code, (terrain, _) in tmap.read_classes(classes).items()}
         vehicle = tmap.read_vehicle(None)
         with rasterio.open(runs["serial"][1]) as m, rasterio.open(soil) as s:
             slope, codes = m.read(7), s.read(1)
@@ -49,6 +80,7 @@ def main():
         for label, (seconds, _) in runs.items():
             print(f"    {'terratyre.map run, ' + label + ' (with start-up)':<58} {cells / seconds:10.0f} cells/s"
                   f"   ({seconds:.2f} s)")
+        continuous(tmp, region, size)
 
 
 if __name__ == "__main__":  # Dask's worker processes import this file again

@@ -18,7 +18,8 @@ if not os.path.exists(library):
 
 native = Extension(
     "terratyre._native",
-    sources=[os.path.join("terratyre", "_native.c")],
+    sources=[os.path.join("terratyre", "_native.c"), os.path.join("terratyre", "_native_map.c")],
+    depends=[os.path.join("terratyre", "_native.h")],
     include_dirs=[os.path.join(here, "..", "include"), os.path.join(build, "include"), numpy.get_include()],
     extra_compile_args=["-std=c11", "-Wall", "-Wextra", "-Werror", "-Wno-missing-field-initializers"],
     # the library's symbols stay inside the module

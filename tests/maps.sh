@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the Python package against this build into a temporary folder and
-# runs the mobility-map checks (tests/maps_check.py) with it.
+# runs the mobility-map checks with it: class maps (tests/maps_check.py),
+# parameter bands and sampled soils (tests/maps_samples_check.py).
 # Usage: maps.sh BUILD_DIR
 set -eu
 build=$(cd "$1" && pwd)
@@ -11,3 +12,4 @@ trap 'rm -rf "$tmp"' EXIT
     --build-lib "$tmp/lib" 2>&1 | grep -v "byte-compiling is disabled" || true)
 cd "$tmp"
 PYTHONDONTWRITEBYTECODE=1 PYTHONPATH=$tmp/lib /usr/bin/python3 "$(dirname "$src")/tests/maps_check.py"
+PYTHONDONTWRITEBYTECODE=1 PYTHONPATH=$tmp/lib /usr/bin/python3 "$(dirname "$src")/tests/maps_samples_check.py"

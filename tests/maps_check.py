@@ -45,7 +45,7 @@ def main():
               f"the serial run writes the map, its quick-look and its summary ({t_serial:.2f} s) {done.stderr.strip()}")
 
         # every cell against the library's direct answer
-        table = tmap.read_classes(classes)
+        table = {code: terrain for code, (terrain, _) in tmap.read_classes(classes).items()}
         vehicle = tmap.read_vehicle(None)
         with rasterio.open(serial) as m, rasterio.open(soil) as s:
             bands, codes = m.read(), s.read(1)

@@ -5,6 +5,7 @@
 #include "terratyre/contact.h"
 #include "terratyre/fit.h"
 #include "terratyre/gradeability.h"
+#include "terratyre/map_cell.h"
 #include "terratyre/model.h"
 #include "terratyre/multipass.h"
 #include "terratyre/param.h"

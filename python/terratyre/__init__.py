@@ -339,6 +339,15 @@ def gradeability(terrain, tyre=None, model=None, *, weight, slip_max=0.9):
     return _native.gradeability(t._packed, y._packed, m._packed, float(weight), float(slip_max))
 
 
+def max_drawbar_pull(terrain, tyre=None, model=None, *, load, slip_max=0.9):
+    """The largest drawbar pull over slip in [0, slip_max] at normal load
+    [N] (a 0.05 grid refined by Brent's search to 1e-7 in slip): a dict of
+    status ("ok", or "immobilised" when a slip of the grid cannot carry the
+    load), DP_N, slip, z0_m, evaluations."""
+    t, y, m = _resolve(terrain, tyre, model)
+    return _native.max_drawbar_pull(t._packed, y._packed, m._packed, float(load), float(slip_max))
+
+
 _FIT_INPUTS = ("slip", "load", "sinkage", "width", "unload_from", "normal", "displacement")
 _FIT_TARGETS = ("DP", "torque", "sinkage", "load", "pressure", "shear")
 _FIT_KINDS = ("wheel", "plate", "shear")
@@ -442,5 +451,5 @@ def fit(data, fit, terrain, tyre=None, model=None, *, kind=None, loss="linear", 
 
 __all__ = ["Error", "InputError", "ModelError", "Terrain", "Tyre", "Model", "terrains", "contact", "sinkage",
            "distribution", "simulate", "Simulation", "QuarterCar", "slip_from_skid", "fit", "FitResult", "gradeability",
-           "CHOICES",
+           "max_drawbar_pull", "CHOICES",
            "__version__"]

@@ -10,6 +10,7 @@
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
 #define NPY_NO_DEPRECATED_API NPY_1_7_API_VERSION
+#define PY_ARRAY_UNIQUE_SYMBOL terratyre_ARRAY_API
 #include <numpy/arrayobject.h>
 
 #include <math.h>
@@ -21,13 +22,15 @@
 #include "terratyre/terratyre.h"
 #include "terratyre/terrain_library.h"
 
+#include "_native.h"
+
 #define DEG (180.0 / M_PI)
 
 static PyObject *error_type;        /* terratyre.Error, set by the package */
 static PyObject *input_error_type;  /* terratyre.InputError (also a ValueError) */
 static PyObject *model_error_type;  /* terratyre.ModelError: the model could not answer */
 
-static PyObject *raise_input(const char *fmt, ...)
+PyObject *raise_input(const char *fmt, ...)
 {
     char msg[1024];
     va_list ap;
@@ -227,13 +230,7 @@ static int unpack(PyObject *b, void *out, size_t size, const char *what)
     return 0;
 }
 
-typedef struct inputs {
-    tt_terrain soil;
-    tt_tyre tyre;
-    tt_model model;
-} inputs;
-
-static int unpack_inputs(PyObject *t, PyObject *y, PyObject *m, inputs *in)
+int unpack_inputs(PyObject *t, PyObject *y, PyObject *m, inputs *in)
 {
     return unpack(t, &in->soil, sizeof in->soil, "terrain") || unpack(y, &in->tyre, sizeof in->tyre, "tyre") ||
            unpack(m, &in->model, sizeof in->model, "model");
@@ -1125,7 +1122,37 @@ static PyObject *gradeability(PyObject *self, PyObject *args)
                          g.level_pull, "level_slip", g.level_slip, "evaluations", g.evaluations);
 }
 
+/* max_drawbar_pull(terrain, tyre, model, load, slip_max) -> dict */
+static PyObject *max_drawbar_pull(PyObject *self, PyObject *args)
+{
+    (void)self;
+    PyObject *t, *y, *m;
+    double load, slip_max;
+    if (!PyArg_ParseTuple(args, "OOOdd", &t, &y, &m, &load, &slip_max))
+        return NULL;
+    inputs in;
+    if (unpack_inputs(t, y, m, &in) != 0)
+        return NULL;
+    double pull = 0.0, slip = 0.0;
+    tt_sinkage s = {0};
+    int evaluations = 0;
+    tt_error err;
+    tt_status st;
+    Py_BEGIN_ALLOW_THREADS
+    st = tt_max_drawbar_pull(&in.soil, &in.tyre, &in.model, load, slip_max, &pull, &slip, &s, &evaluations, &err);
+    Py_END_ALLOW_THREADS
+    if (st < 0)
+        return raise_input("max_drawbar_pull: %s", err.message);
+    return Py_BuildValue("{s:s,s:d,s:d,s:d,s:i}", "status", st == TT_OK ? "ok" : "immobilised", "DP_N", pull, "slip",
+                         slip, "z0_m", s.z0, "evaluations", evaluations);
+}
+
 static PyMethodDef methods[] = {
+    {"max_drawbar_pull", max_drawbar_pull, METH_VARARGS, "max_drawbar_pull(terrain, tyre, model, load, slip_max)"},
+    {"map_cells", map_cells, METH_VARARGS, "map_cells(terrain, tyre, model, keys, values, slope, weight, slip, "
+                                           "slip_max, gradeability) -> dict of arrays"},
+    {"map_samples", map_samples, METH_VARARGS, "map_samples(terrain, tyre, model, keys, values, cv, slope, cell, "
+                                               "weight, slip, slip_max, samples, seed, lognormal) -> dict"},
     {"gradeability", gradeability, METH_VARARGS, "gradeability(terrain, tyre, model, weight, slip_max) -> dict"},
     {"fit", fit, METH_VARARGS, "fit(terrain, tyre, model, rows, params, loss, ...) -> dict"},
     {"pack_terrain", pack_terrain, METH_VARARGS, "pack_terrain(law, values) -> bytes"},

@@ -16,10 +16,23 @@ def main(argv=None):
     s = sub.add_parser("synth", help="write a synthetic region: soil.tif, dem.tif, classes.toml")
     s.add_argument("--size", type=int, default=256, help="cells a side (default 256)")
     s.add_argument("--seed", type=int, default=1, help="seed of the region (default 1)")
+    s.add_argument("--bands", action="store_true",
+                   help="also params.tif: the soils as Bekker parameter bands that vary within each patch")
+    s.add_argument("--cv", action="append", default=[], metavar="KEY=CV",
+                   help="with --bands: a cv_KEY band of this coefficient of variation on the river valley")
     s.add_argument("-o", "--output", required=True, help="folder to write into")
     r = sub.add_parser("run", help="compute a map")
-    r.add_argument("--soil", required=True, help="GeoTIFF of soil class codes (band 1)")
-    r.add_argument("--classes", required=True, help="TOML: [[class]] code = N, terrain = \"library name\"")
+    r.add_argument("--soil", required=True,
+                   help="GeoTIFF of soil class codes (band 1), or of parameter bands described by terrain value "
+                        "keys (n, kc, kphi, c, phi, K, ...; SI) and cv_KEY")
+    r.add_argument("--classes", help="for class codes, TOML: [[class]] code = N, terrain = \"library name\", "
+                                     "cv = {KEY = CV}")
+    r.add_argument("--base", help="for parameter bands: the library terrain giving the law and the other values")
+    r.add_argument("--samples", type=int, help="soil samples per cell where values scatter (cv)")
+    r.add_argument("--seed", type=int, default=1, help="seed of the soil samples (default 1)")
+    r.add_argument("--distribution", default="lognormal", help="of the scattered values: lognormal (default), normal")
+    r.add_argument("--no-gradeability", action="store_true",
+                   help="for parameter bands: skip each cell's gradeability (bands 5 and 6 nodata), ~15x faster")
     r.add_argument("--dem", help="GeoTIFF of elevation [m], aligned with the soil raster")
     r.add_argument("--vehicle", help="scenario TOML: [tyre], [model], [vehicle], [map] slip, slip_max")
     r.add_argument("-o", "--output", required=True, help="the map GeoTIFF (also OUT.png and OUT.json)")
@@ -34,17 +47,33 @@ def main(argv=None):
     a = p.parse_args(argv)
     try:
         if a.command == "synth":
-            for path in synthesize(a.size, a.seed, a.output):
+            cv = {}
+            for item in a.cv:
+                key, _, value = item.partition("=")
+                try:
+                    cv[key] = float(value)
+                except ValueError:
+                    raise tt.InputError(f"--cv {item}: KEY=CV, a number") from None
+            if cv and not a.bands:
+                raise tt.InputError("--cv needs --bands")
+            for path in synthesize(a.size, a.seed, a.output, bands=a.bands, cv=cv):
                 print(path)
             return 0
         if a.tile < 16 or a.tile > 8192:
             raise tt.InputError(f"--tile {a.tile}: 16 to 8192 cells")
         if a.slope_bin is not None and not (a.slope_bin > 0):
             raise tt.InputError(f"--slope-bin {a.slope_bin}: a positive number of degrees")
+        if a.samples is not None and not (1 <= a.samples <= 100000):
+            raise tt.InputError(f"--samples {a.samples}: 1 to 100000 per cell")
+        if a.seed < 0 or a.seed >= 2 ** 64:
+            raise tt.InputError(f"--seed {a.seed}: 0 to 2^64 - 1")
+        if a.workers is not None and a.workers < 1:
+            raise tt.InputError(f"--workers {a.workers}: at least 1")
         mode = "serial" if a.serial else "dask"
         t0 = time.perf_counter()
         summary = run_map(a.soil, a.classes, a.output, a.dem, a.vehicle, mode, a.workers, a.scheduler, a.tile,
-                          a.heading, a.slope_bin, a.quiet)
+                          a.heading, a.slope_bin, a.quiet, a.base, a.samples, a.seed, a.distribution,
+                          not a.no_gradeability)
         if not a.quiet:
             print(f"terratyre map: {summary['valid_cells']} cells, {100 * summary['passable_fraction']:.2f} % "
                   f"passable, {time.perf_counter() - t0:.3g} s; {a.output} (+ .png, .json)", file=sys.stderr)

@@ -1,25 +1,41 @@
-"""One tile of a mobility map: read its window of the soil classes and the
-elevation, solve each distinct (soil, slope) condition once through the C
-library and map the answers back to the cells.  A pure function of its
-inputs, so a tile gives the same bytes on any worker."""
+"""One tile of a mobility map: read its window of the soil (class codes or
+parameter bands) and the elevation, evaluate the cells through the C
+library (a class's distinct slopes once each; parameter bands and soil
+samples cell by cell through terratyre/map_cell.h) and return the bands.  A pure
+function of its inputs, so a tile gives the same bytes on any worker."""
 import math
+import warnings
 
 import numpy as np
 
 import terratyre as tt
 
+from .. import _native
+
 NODATA = -9999.0
 # band: (name, description), in the output's order (band 1 is always go)
 BANDS = (
     ("go", "go = 1 / no-go = 0"),
-    ("reason", "0 go, 1 immobilised at the stated slip, 2 steeper than its gradeability, 3 no pull on level ground"),
+    ("reason", "0 go, 1 immobilised at the stated slip, 2 too steep (no slip pulls the grade resistance), "
+               "3 no pull at this load, 4 soil values out of range"),
     ("sinkage_m", "hub sinkage at the stated slip on the cell's slope [m]"),
     ("dp_over_w", "drawbar pull / weight at the stated slip on the cell's slope [-]"),
     ("max_dp_over_w", "largest drawbar pull / weight over slip on level ground [-]"),
     ("gradeability_deg", "steepest slope climbed at steady speed [deg]"),
     ("slope_deg", "the cell's slope along the heading (uphill positive), or the steepest [deg]"),
 )
-REASON_GO, REASON_IMMOBILISED, REASON_STEEP, REASON_NO_PULL = 0, 1, 2, 3
+PERCENTILES = (5, 50, 95)
+# appended when soil values scatter (--samples): over the samples of a cell
+STOCHASTIC_BANDS = (("p_go", "probability of go over the soil samples (a cell without scatter: its go) [-]"),) + \
+    tuple((f"sinkage_p{q}", f"{q}th percentile of the sinkage over the samples the soil carries [m]")
+          for q in PERCENTILES) + \
+    tuple((f"dp_over_w_p{q}", f"{q}th percentile of drawbar pull / weight over the samples the soil carries [-]")
+          for q in PERCENTILES)
+REASON_GO, REASON_IMMOBILISED, REASON_STEEP, REASON_NO_PULL, REASON_BAD_SOIL = 0, 1, 2, 3, 4
+
+
+def band_list(stochastic):
+    return BANDS + (STOCHASTIC_BANDS if stochastic else ())
 
 
 def slope_degrees(dem, pixel_x, pixel_y, heading, nodata):
@@ -38,65 +54,177 @@ def slope_degrees(dem, pixel_x, pixel_y, heading, nodata):
     return np.degrees(np.arctan(s))
 
 
-def evaluate_cells(codes, slope_deg, classes, vehicle, slope_bin=None):
-    """The bands (len(BANDS), rows, cols) for class codes and slopes [deg].
+def _call_cells(terrain, keys, values, deg, vehicle, gradeability):
+    return _native.map_cells(terrain._packed, vehicle["tyre"]._packed, vehicle["model"]._packed, list(keys),
+                             np.ascontiguousarray(values, dtype=float), np.radians(deg), vehicle["weight"],
+                             vehicle["slip"], vehicle["slip_max"], gradeability)
 
-    classes: code -> (Terrain, gradeability dict of tt.gradeability);
-    vehicle: dict of tyre, model, weight [N], slip.  Cells whose code is 0
-    (nodata) or whose slope is NaN are NODATA in every band; a code not in
+
+def _put(out, cells, r, deg, grade=None):
+    """A deterministic answer r (of map_cells) into the bands at cells;
+    grade = (max_dp_over_w, gradeability_deg) of a soil class, else r's own."""
+    carried = r["carried"] == 1
+    good = r["reason"] != REASON_BAD_SOIL
+    if grade is None:
+        grade = (np.where(good, r["max_dp_over_w"], NODATA), np.where(good, np.degrees(r["gradeability_rad"]), NODATA))
+    values = (r["reason"] == REASON_GO, r["reason"], np.where(carried, r["sinkage_m"], NODATA),
+              np.where(carried, r["dp_over_w"], NODATA), grade[0], grade[1], deg)
+    for band, v in enumerate(values):
+        out[band][cells] = v
+    if out.shape[0] > len(BANDS):  # a cell without scatter: its own answer in the sample bands
+        k = len(BANDS)
+        out[k][cells] = r["reason"] == REASON_GO
+        for j in range(len(PERCENTILES)):
+            out[k + 1 + j][cells] = np.where(carried, r["sinkage_m"], NODATA)
+            out[k + 1 + len(PERCENTILES) + j][cells] = np.where(carried, r["dp_over_w"], NODATA)
+
+
+def _put_samples(out, cells, s):
+    """Samples s (of map_samples, [cells, samples]) into the sample bands."""
+    k = len(BANDS)
+    reason = s["reason"]
+    carried = (reason != REASON_IMMOBILISED) & (reason != REASON_BAD_SOIL)
+    out[k][cells] = np.mean(reason == REASON_GO, axis=1)
+    with warnings.catch_warnings():  # a cell where no sample is carried: nodata
+        warnings.simplefilter("ignore", RuntimeWarning)
+        for j, name in enumerate(("sinkage_m", "dp_over_w")):
+            q = np.nanpercentile(np.where(carried, s[name], np.nan), PERCENTILES, axis=1)
+            for m in range(len(PERCENTILES)):
+                out[k + 1 + j * len(PERCENTILES) + m][cells] = np.where(np.isfinite(q[m]), q[m], NODATA)
+
+
+def _sample(out, cells, terrain, keys, values, cv, deg, cell_index, vehicle, spread):
+    """The cells with scatter (cv > 0 in some key) through map_samples."""
+    scattered = np.any(cv > 0, axis=1)
+    if not scattered.any():
+        return
+    where = np.flatnonzero(cells.ravel())[scattered]
+    s = _native.map_samples(terrain._packed, vehicle["tyre"]._packed, vehicle["model"]._packed, list(keys),
+                            np.ascontiguousarray(values[scattered], dtype=float),
+                            np.ascontiguousarray(cv[scattered], dtype=float), np.radians(deg[scattered]),
+                            cell_index[scattered].astype(float), vehicle["weight"], vehicle["slip"],
+                            vehicle["slip_max"], spread["samples"], spread["seed"], spread["lognormal"])
+    mask = np.zeros(cells.size, dtype=bool)
+    mask[where] = True
+    _put_samples(out, mask.reshape(cells.shape), s)
+
+
+def evaluate_cells(codes, slope_deg, classes, vehicle, slope_bin=None, spread=None, cell_index=None):
+    """The bands (bands, rows, cols) for class codes and slopes [deg].
+
+    classes: code -> (Terrain, gradeability dict of tt.gradeability, cv dict);
+    vehicle: dict of tyre, model, weight [N], slip, slip_max; spread: None or
+    dict of samples, seed, lognormal (then the sample bands follow, and
+    cell_index gives each cell's index in the raster).  Cells whose code is
+    0 (nodata) or whose slope is NaN are NODATA in every band; a code not in
     classes raises ValueError."""
-    out = np.full((len(BANDS),) + codes.shape, NODATA)
+    out = np.full((len(band_list(spread)),) + codes.shape, NODATA)
     valid = (codes != 0) & np.isfinite(slope_deg)
     present = np.unique(codes[valid])
     unknown = [int(c) for c in present if int(c) not in classes]
     if unknown:
         raise ValueError(f"soil class codes {unknown} are not in the classes table (known: {sorted(classes)})")
-    weight, slip = vehicle["weight"], vehicle["slip"]
+    weight = vehicle["weight"]
     for code in present:
-        terrain, grade = classes[int(code)]
+        terrain, grade, cv = classes[int(code)]
         cells = valid & (codes == code)
         deg = slope_deg[cells]
         if slope_bin:
             deg = np.round(deg / slope_bin) * slope_bin
-        # each distinct slope once: the load balance at the weight's normal part
+        # each distinct slope once, mapped back exactly: the load balance at
+        # the weight's normal part, with libm's cos as a direct call in
+        # Python would use (numpy's own can differ by an ulp)
         distinct, back = np.unique(deg, return_inverse=True)
-        # libm's cos, as a direct call in Python would use (numpy's own can differ by an ulp)
         loads = np.array([weight * math.cos(math.radians(d)) for d in distinct.tolist()])
-        r = tt.sinkage(terrain, vehicle["tyre"], vehicle["model"], load=loads, slip=slip)
-        status = np.asarray(r["status"])[back]
-        z0, dp = np.asarray(r["z0_m"])[back], np.asarray(r["DP_N"])[back]
-        carried = status == "ok"
-        steep = deg > grade["slope_deg"]
+        r = tt.sinkage(terrain, vehicle["tyre"], vehicle["model"], load=loads, slip=vehicle["slip"])
+        carried = (np.asarray(r["status"]) == "ok")[back]
         reason = np.where(grade["status"] != "ok", REASON_NO_PULL,
-                          np.where(~carried, REASON_IMMOBILISED, np.where(steep, REASON_STEEP, REASON_GO)))
-        values = (reason == REASON_GO, reason, np.where(carried, z0, NODATA), np.where(carried, dp / weight, NODATA),
-                  grade["level_DP_N"] / weight, grade["slope_deg"], deg)
-        for band, v in enumerate(values):
-            out[band][cells] = v
+                          np.where(~carried, REASON_IMMOBILISED,
+                                   np.where(deg > grade["slope_deg"], REASON_STEEP, REASON_GO)))
+        r = {"reason": reason, "carried": carried.astype(int), "sinkage_m": np.asarray(r["z0_m"])[back],
+             "dp_over_w": np.asarray(r["DP_N"])[back] / weight}
+        _put(out, cells, r, deg, (grade["level_DP_N"] / weight, grade["slope_deg"]))
+        if spread and cv:
+            keys = sorted(cv)
+            n = int(cells.sum())
+            values = np.tile([terrain.values[k] for k in keys], (n, 1))
+            _sample(out, cells, terrain, keys, values, np.tile([cv[k] for k in keys], (n, 1)), deg,
+                    cell_index[cells], vehicle, spread)
     return out
 
 
-def evaluate_tile(task):
-    """A tile task: (soil path, dem path or None, window, classes, vehicle,
-    options) -> (window, bands).  Reads only its window (and a one-cell halo
-    of the elevation)."""
-    import rasterio
+def evaluate_band_cells(params, nodata, slope_deg, base, vehicle, gradeability=True, spread=None, cell_index=None):
+    """The bands for parameter bands: params maps terrain value keys (and
+    cv_KEY, the coefficient of variation of KEY) to arrays of the tile's
+    cells [SI]; nodata marks cells with a missing value; base gives the law
+    and every value the bands lack (and has every value a cv_KEY names).
+    Every cell is evaluated on its own."""
+    out = np.full((len(band_list(spread)),) + slope_deg.shape, NODATA)
+    valid = ~nodata & np.isfinite(slope_deg)
+    if not valid.any():
+        return out
+    keys = [k for k in params if not k.startswith("cv_")]
+    values = np.stack([params[k][valid] for k in keys], axis=1) if keys else np.zeros((int(valid.sum()), 0))
+    deg = slope_deg[valid]
+    r = _call_cells(base, keys, values, deg, vehicle, gradeability)
+    _put(out, valid, r, deg)
+    if not gradeability:
+        out[4][valid] = out[5][valid] = NODATA
+    if spread:
+        cv_keys = [k[3:] for k in params if k.startswith("cv_")]
+        if cv_keys:  # the sampled soil: the cell's values, the scattered ones drawn
+            extra = [k for k in cv_keys if k not in keys]
+            all_keys = keys + extra
+            v = np.concatenate([values, np.tile([base.values[k] for k in extra], (deg.size, 1))], axis=1)
+            cv = np.stack([params["cv_" + k][valid] if "cv_" + k in params else np.zeros(deg.size)
+                           for k in all_keys], axis=1)
+            _sample(out, valid, base, all_keys, v, cv, deg, cell_index[valid], vehicle, spread)
+    return out
+
+
+def _read_window(src, band, row, col, height, width):
     from rasterio.windows import Window
 
-    soil_path, dem_path, (row, col, height, width), classes, vehicle, options = task
-    with rasterio.open(soil_path) as src:
-        codes = src.read(1, window=Window(col, row, width, height))
-        soil_nodata = src.nodata
-    if soil_nodata is not None:
-        codes = np.where(codes == soil_nodata, 0, codes)
+    return src.read(band, window=Window(col, row, width, height))
+
+
+def _slope_window(dem_path, row, col, height, width, heading):
+    """The tile's slopes [deg] from the elevation with a one-cell halo."""
+    import rasterio
+
     if dem_path is None:
-        slope = np.zeros(codes.shape)
-    else:
-        with rasterio.open(dem_path) as dem:
-            r0, c0 = max(row - 1, 0), max(col - 1, 0)
-            r1, c1 = min(row + height + 1, dem.height), min(col + width + 1, dem.width)
-            z = dem.read(1, window=Window(c0, r0, c1 - c0, r1 - r0))
-            full = slope_degrees(z, abs(dem.transform.a), abs(dem.transform.e), options.get("heading"),
-                                 dem.nodata if dem.nodata is not None else np.nan)
-            slope = full[row - r0:row - r0 + height, col - c0:col - c0 + width]
-    return (row, col, height, width), evaluate_cells(codes, slope, classes, vehicle, options.get("slope_bin"))
+        return np.zeros((height, width))
+    with rasterio.open(dem_path) as dem:
+        r0, c0 = max(row - 1, 0), max(col - 1, 0)
+        r1, c1 = min(row + height + 1, dem.height), min(col + width + 1, dem.width)
+        z = _read_window(dem, 1, r0, c0, r1 - r0, c1 - c0)
+        full = slope_degrees(z, abs(dem.transform.a), abs(dem.transform.e), heading,
+                             dem.nodata if dem.nodata is not None else np.nan)
+    return full[row - r0:row - r0 + height, col - c0:col - c0 + width]
+
+
+def evaluate_tile(task):
+    """A tile task: (soil, dem path or None, window, vehicle, options) ->
+    (window, bands).  soil is {"kind": "classes", "path", "table"} or
+    {"kind": "bands", "path", "bands": key -> band number, "base"}.  Reads
+    only its window (and a one-cell halo of the elevation)."""
+    import rasterio
+
+    soil, dem_path, (row, col, height, width), vehicle, options = task
+    slope = _slope_window(dem_path, row, col, height, width, options.get("heading"))
+    spread = options.get("spread")
+    index = (np.arange(row, row + height)[:, None] * options["width"] + np.arange(col, col + width)[None, :])
+    with rasterio.open(soil["path"]) as src:
+        if soil["kind"] == "classes":
+            codes = _read_window(src, 1, row, col, height, width)
+            if src.nodata is not None:
+                codes = np.where(codes == src.nodata, 0, codes)
+            bands = evaluate_cells(codes, slope, soil["table"], vehicle, options.get("slope_bin"), spread, index)
+        else:
+            params = {k: _read_window(src, b, row, col, height, width).astype(float) for k, b in soil["bands"].items()}
+            missing = np.zeros((height, width), dtype=bool)
+            for v in params.values():
+                missing |= ~np.isfinite(v) | ((v == src.nodata) if src.nodata is not None else False)
+            bands = evaluate_band_cells(params, missing, slope, soil["base"], vehicle, options.get("gradeability", True),
+                                        spread, index)
+    return (row, col, height, width), bands

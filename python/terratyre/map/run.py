@@ -1,8 +1,10 @@
-"""A mobility map over a soil-class raster (and an elevation raster): tiles
+"""A mobility map over a soil raster, class codes or parameter bands (and an
+elevation raster): tiles
 as tasks on a dask.distributed client (a LocalCluster, or a scheduler's
 address), or serially; written tile by tile in a fixed order, so the file
 is the same bytes whatever ran it."""
 import json
+import math
 import os
 import sys
 import tomllib
@@ -11,7 +13,7 @@ import numpy as np
 
 import terratyre as tt
 
-from .cells import BANDS, NODATA, REASON_GO, evaluate_tile
+from .cells import NODATA, REASON_GO, band_list, evaluate_tile
 
 QUARTER_CAR_WEIGHT = (500.0 + 60.0) * 9.81
 
@@ -21,7 +23,9 @@ class MapError(tt.InputError):
 
 
 def read_classes(path):
-    """classes.toml: [[class]] code = N, terrain = "library name" (or file = a terrain file)."""
+    """classes.toml: [[class]] code = N, terrain = "library name" (or file =
+    a terrain file), and optionally cv = {KEY = coefficient of variation}
+    for the soil values that scatter.  Returns code -> (Terrain, cv dict)."""
     try:
         with open(path, "rb") as f:
             doc = tomllib.load(f)
@@ -38,12 +42,25 @@ def read_classes(path):
         if file is not None and not os.path.isabs(file):
             file = os.path.join(os.path.dirname(os.path.abspath(path)), file)
         try:
-            table[code] = tt.Terrain.library(name, file)
+            terrain = tt.Terrain.library(name, file)
         except tt.InputError as e:
             raise MapError(f"{path}: class {code}: {e}") from None
+        table[code] = (terrain, _read_cv(entry.get("cv", {}), terrain, f"{path}: class {code}"))
     if not table:
         raise MapError(f"{path}: no [[class]] entries")
     return table
+
+
+def _read_cv(cv, terrain, where):
+    if not isinstance(cv, dict):
+        raise MapError(f"{where}: cv must be a table, cv = {{kphi = 0.2}}")
+    for key, value in cv.items():
+        if key not in terrain.values:
+            raise MapError(f"{where}: cv names {key!r}, which {terrain.name} does not give "
+                           f"(it gives {', '.join(terrain.values)})")
+        if not isinstance(value, (int, float)) or not (0 <= value <= 10):
+            raise MapError(f"{where}: cv {key} = {value!r}: a coefficient of variation from 0 to 10")
+    return {k: float(v) for k, v in cv.items() if v > 0}
 
 
 def read_vehicle(path):
@@ -63,8 +80,42 @@ def read_vehicle(path):
     model = dict(doc.get("model", {}))
     stage = model.pop("stage", "full")
     settings = doc.get("map", {})
+    slip, slip_max = float(settings.get("slip", 0.2)), float(settings.get("slip_max", 0.9))
+    if not (0 < slip_max < 1 and 0 <= slip <= slip_max):
+        raise MapError(f"{path}: [map] slip = {slip} and slip_max = {slip_max}: need 0 <= slip <= slip_max < 1")
+    if not (weight > 0 and math.isfinite(weight)):
+        raise MapError(f"{path}: the weight on one wheel is {weight} N: [vehicle] masses and gravity must be positive")
     return {"tyre": tt.Tyre(**doc.get("tyre", {})), "model": tt.Model(stage, **model), "weight": float(weight),
-            "slip": float(settings.get("slip", 0.2)), "slip_max": float(settings.get("slip_max", 0.9))}
+            "slip": slip, "slip_max": slip_max}
+
+
+def read_soil(path, classes_path, base_name):
+    """The soil raster's kind: band 1 of class codes (with --classes), or
+    parameter bands, each described by a terrain value's key or cv_KEY
+    (with --base, the terrain that gives the law and the other values)."""
+    import rasterio
+
+    keys = {p["key"] for p in tt._native.tables()["terrain"]}
+    with rasterio.open(path) as src:
+        names = [d or "" for d in src.descriptions]
+    named = [n for n in names if n in keys or (n.startswith("cv_") and n[3:] in keys)]
+    if not named:
+        if classes_path is None:
+            raise MapError(f"{path}: the bands name no terrain values ({', '.join(names) or 'none'}), so it is "
+                           f"a class raster, and that needs --classes")
+        return {"kind": "classes", "path": path, "classes": read_classes(classes_path)}
+    if len(named) != len(names):
+        raise MapError(f"{path}: bands {[n for n in names if n not in named]} are not terrain values "
+                       f"(known: {', '.join(sorted(keys))}, or cv_KEY)")
+    if base_name is None:
+        raise MapError(f"{path} has parameter bands ({', '.join(names)}): --base TERRAIN gives the law and the "
+                       f"other values")
+    base = tt.Terrain.library(base_name)
+    for n in names:
+        k = n[3:] if n.startswith("cv_") else n
+        if n.startswith("cv_") and k not in base.values and k not in names:
+            raise MapError(f"{path}: band {n}: {k} is neither a band nor a value of {base.name}")
+    return {"kind": "bands", "path": path, "bands": {n: i + 1 for i, n in enumerate(names)}, "base": base}
 
 
 def _check_aligned(soil, dem):
@@ -120,68 +171,96 @@ def _results(tasks, mode, workers, scheduler, quiet):
             cluster.close()
 
 
-def _write(tmp, profile, tasks, soil_path, counts, mode, workers, scheduler, quiet):
-    """The tiles into the map file in task order, counting passable cells per class."""
+def _write(tmp, profile, tasks, bands, counts, codes_path, mode, workers, scheduler, quiet):
+    """The tiles into the map file in task order, counting passable cells
+    (per class when codes_path is the class raster; key 0 otherwise)."""
     import rasterio
     from rasterio.windows import Window
 
-    with rasterio.open(tmp, "w", **profile) as dst, rasterio.open(soil_path) as soil:
-        for k, (name, description) in enumerate(BANDS):
-            dst.set_band_description(k + 1, f"{name}: {description}")
-        for (row, col, h, w), bands in _results(tasks, mode, workers, scheduler, quiet):
-            dst.write(bands, window=Window(col, row, w, h))
-            codes = soil.read(1, window=Window(col, row, w, h))
-            valid = bands[0] != NODATA
-            for code in np.unique(codes[valid]):
-                cells = valid & (codes == code)
-                counts[int(code)][0] += int((bands[0][cells] == 1).sum())
-                counts[int(code)][1] += int(cells.sum())
+    with rasterio.open(tmp, "w", **profile) as dst:
+        soil = rasterio.open(codes_path) if codes_path else None
+        try:
+            for k, (name, description) in enumerate(bands):
+                dst.set_band_description(k + 1, f"{name}: {description}")
+            for (row, col, h, w), values in _results(tasks, mode, workers, scheduler, quiet):
+                dst.write(values, window=Window(col, row, w, h))
+                valid = values[0] != NODATA
+                codes = soil.read(1, window=Window(col, row, w, h)) if soil else np.zeros((h, w), dtype=int)
+                for code in np.unique(codes[valid]):
+                    cells = valid & (codes == code)
+                    counts[int(code)][0] += int((values[0][cells] == 1).sum())
+                    counts[int(code)][1] += int(cells.sum())
+        finally:
+            if soil:
+                soil.close()
+
+
+def _summary(out_path, shape, soil, table, counts, vehicle, bands, spread):
+    passable = sum(c[0] for c in counts.values())
+    valid = sum(c[1] for c in counts.values())
+    summary = {"map": os.path.basename(out_path), "cells": shape[0] * shape[1], "valid_cells": valid,
+               "passable_fraction": passable / valid if valid else 0.0, "soil": soil["kind"],
+               "vehicle": {"weight_N": vehicle["weight"], "slip": vehicle["slip"], "model": repr(vehicle["model"])},
+               "bands": [f"{n}: {d}" for n, d in bands]}
+    if soil["kind"] == "classes":
+        summary["by_class"] = {str(code): {"terrain": table[code][0].name, "cells": c[1],
+                                           "passable_fraction": c[0] / c[1] if c[1] else 0.0,
+                                           "gradeability_deg": table[code][1]["slope_deg"],
+                                           "cv": table[code][2]}
+                               for code, c in counts.items()}
+    else:
+        summary["base_terrain"] = soil["base"].name
+    if spread:
+        summary["samples"] = dict(spread)
+    return summary
 
 
 def run_map(soil_path, classes_path, out_path, dem_path=None, vehicle_path=None, mode="serial", workers=None,
-            scheduler=None, tile=256, heading=None, slope_bin=None, quiet=False):
-    """Writes the map (GeoTIFF, len(BANDS) float64 bands, nodata -9999),
-    OUT.png (a quick-look) and OUT.json (a summary); returns the summary."""
+            scheduler=None, tile=256, heading=None, slope_bin=None, quiet=False, base=None, samples=None, seed=1,
+            distribution="lognormal", gradeability=True):
+    """Writes the map (GeoTIFF of float64 bands, nodata -9999), OUT.png (a
+    quick-look) and OUT.json (a summary); returns the summary.  samples:
+    the soil samples per cell where values scatter (cv in the classes table,
+    or cv_KEY bands), drawn from (seed, cell, sample)."""
     import rasterio
 
-    classes = read_classes(classes_path)
+    soil = read_soil(soil_path, classes_path, base)
     vehicle = read_vehicle(vehicle_path)
-    with rasterio.open(soil_path) as soil:
-        profile = soil.profile
+    if distribution not in ("lognormal", "normal"):
+        raise MapError(f"--distribution {distribution}: lognormal or normal")
+    spread = {"samples": int(samples), "seed": int(seed), "lognormal": distribution == "lognormal"} if samples else None
+    with rasterio.open(soil_path) as src:
+        profile = src.profile
         if dem_path:
             with rasterio.open(dem_path) as dem:
-                _check_aligned(soil, dem)
-        height, width = soil.height, soil.width
-    # each soil's own answers once: its gradeability and level-ground pull
+                _check_aligned(src, dem)
+        height, width = src.height, src.width
     table = {}
-    for code, terrain in classes.items():
-        g = tt.gradeability(terrain, vehicle["tyre"], vehicle["model"], weight=vehicle["weight"],
-                            slip_max=vehicle["slip_max"])
-        table[code] = (terrain, g)
-    options = {"heading": heading, "slope_bin": slope_bin}
-    tasks = [(soil_path, dem_path, w, table, vehicle, options) for w in _windows(height, width, tile)]
-    profile.update(driver="GTiff", dtype="float64", count=len(BANDS), nodata=NODATA, tiled=True,
-                   blockxsize=min(256, max(16, tile - tile % 16)), blockysize=min(256, max(16, tile - tile % 16)),
-                   compress="deflate")
-    counts = {code: [0, 0] for code in classes}  # passable, valid
+    if soil["kind"] == "classes":  # each soil's own answers once: its gradeability and level-ground pull
+        for code, (terrain, cv) in soil["classes"].items():
+            g = tt.gradeability(terrain, vehicle["tyre"], vehicle["model"], weight=vehicle["weight"],
+                                slip_max=vehicle["slip_max"])
+            table[code] = (terrain, g, cv)
+        spec = {"kind": "classes", "path": soil_path, "table": table}
+    else:
+        spec = dict(soil)
+    bands = band_list(spread)
+    options = {"heading": heading, "slope_bin": slope_bin, "spread": spread, "width": width,
+               "gradeability": gradeability}
+    tasks = [(spec, dem_path, w, vehicle, options) for w in _windows(height, width, tile)]
+    block = min(256, max(16, tile - tile % 16))
+    profile.update(driver="GTiff", dtype="float64", count=len(bands), nodata=NODATA, tiled=True, blockxsize=block,
+                   blockysize=block, compress="deflate")
+    counts = {code: [0, 0] for code in table} if table else {0: [0, 0]}  # passable, valid
     tmp = out_path + ".part"
     try:
-        _write(tmp, profile, tasks, soil_path, counts, mode, workers, scheduler, quiet)
+        _write(tmp, profile, tasks, bands, counts, soil_path if table else None, mode, workers, scheduler, quiet)
     except BaseException:
         if os.path.exists(tmp):
             os.remove(tmp)  # no partial map left behind
         raise
     os.replace(tmp, out_path)  # complete or absent
-    passable = sum(c[0] for c in counts.values())
-    valid = sum(c[1] for c in counts.values())
-    summary = {"map": os.path.basename(out_path), "cells": height * width, "valid_cells": valid,
-               "passable_fraction": passable / valid if valid else 0.0,
-               "by_class": {str(code): {"terrain": classes[code].name, "cells": c[1],
-                                        "passable_fraction": c[0] / c[1] if c[1] else 0.0,
-                                        "gradeability_deg": table[code][1]["slope_deg"]}
-                            for code, c in counts.items()},
-               "vehicle": {"weight_N": vehicle["weight"], "slip": vehicle["slip"], "model": repr(vehicle["model"])},
-               "bands": [f"{n}: {d}" for n, d in BANDS]}
+    summary = _summary(out_path, (height, width), soil, table, counts, vehicle, bands, spread)
     with open(out_path + ".json", "w") as f:
         json.dump(summary, f, indent=1)
     from .quicklook import quicklook
@@ -190,4 +269,4 @@ def run_map(soil_path, classes_path, out_path, dem_path=None, vehicle_path=None,
     return summary
 
 
-__all__ = ["run_map", "read_classes", "read_vehicle", "MapError", "REASON_GO"]
+__all__ = ["run_map", "read_classes", "read_soil", "read_vehicle", "MapError", "REASON_GO"]

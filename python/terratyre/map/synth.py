@@ -4,6 +4,10 @@ hill and a river valley of wet clay, at any size, from a seed; no downloads.
     soil.tif      class codes (uint8, 0 = nodata along the border of the lake)
     dem.tif       elevation [m] (float64)
     classes.toml  code -> library terrain
+    params.tif    (with bands=True) the same soils as Bekker parameter
+                  bands n, kc, kphi, c, phi, K [SI] that vary smoothly within
+                  each patch, and cv_KEY bands (cv) on the river valley; run
+                  it with --base "LETE sand"
 """
 import os
 
@@ -25,8 +29,37 @@ def _smooth_field(rng, n, scale, count):
     return f
 
 
-def synthesize(size, seed, out_dir):
-    """Writes soil.tif, dem.tif and classes.toml into out_dir; returns their paths."""
+BAND_KEYS = ("n", "kc", "kphi", "c", "phi", "K")
+BAND_SPREAD = 0.15  # the parameters' smooth variation within a patch: exp(0.15 f), f of unit scatter
+
+
+def _parameter_bands(rng, codes, cv, path, common):
+    """params.tif: each cell's class values (Compact sand, a Wong-Reece soil,
+    takes LETE sand's Bekker values) times a smooth field per value."""
+    import rasterio
+
+    import terratyre as tt
+
+    n = codes.shape[0]
+    bekker = {code: tt.Terrain.library(name if code != 4 else "LETE sand") for code, name in CLASSES.items()}
+    names = list(BAND_KEYS) + [f"cv_{k}" for k in cv]
+    with rasterio.open(path, "w", dtype="float64", nodata=-9999.0, **dict(common, count=len(names))) as dst:
+        for b, key in enumerate(BAND_KEYS):
+            f = _smooth_field(rng, n, 0.1, 10)
+            f /= max(f.std(), 1e-12)
+            base = np.zeros(codes.shape)
+            for code, t in bekker.items():
+                base[codes == code] = t.values[key]
+            dst.write(np.where(codes == 0, -9999.0, base * np.exp(BAND_SPREAD * f)), b + 1)
+            dst.set_band_description(b + 1, key)
+        for b, (key, value) in enumerate(cv.items(), start=len(BAND_KEYS) + 1):
+            dst.write(np.where(codes == 0, -9999.0, np.where(codes == 5, value, 0.0)), b)
+            dst.set_band_description(b, f"cv_{key}")
+
+
+def synthesize(size, seed, out_dir, bands=False, cv=None):
+    """Writes soil.tif, dem.tif and classes.toml (and with bands
+    params.tif) into out_dir; returns their paths."""
     import rasterio
     from rasterio.transform import from_origin
 
@@ -65,4 +98,11 @@ def synthesize(size, seed, out_dir):
         f.write("# soil class codes of soil.tif -> terratyre library terrains\n")
         for code, name in CLASSES.items():
             f.write(f'[[class]]\ncode = {code}\nterrain = "{name}"\n')
-    return soil_path, dem_path, classes_path
+    if not bands:
+        return soil_path, dem_path, classes_path
+    unknown = [k for k in (cv or {}) if k not in BAND_KEYS or not (0 <= cv[k] <= 10)]
+    if unknown:
+        raise ValueError(f"--cv {unknown}: keys of {', '.join(BAND_KEYS)} with a coefficient of variation 0 to 10")
+    params_path = os.path.join(out_dir, "params.tif")
+    _parameter_bands(rng, codes, cv or {}, params_path, common)
+    return soil_path, dem_path, classes_path, params_path

@@ -32,7 +32,8 @@ def main(argv=None):
     r.add_argument("--seed", type=int, default=1, help="seed of the soil samples (default 1)")
     r.add_argument("--distribution", default="lognormal", help="of the scattered values: lognormal (default), normal")
     r.add_argument("--no-gradeability", action="store_true",
-                   help="for parameter bands: skip each cell's gradeability (bands 5 and 6 nodata), ~15x faster")
+                   help="for parameter bands: skip each cell's gradeability (bands 5 and 6 nodata; go by the rule at "
+                        "the cell's slope), 10-100x faster")
     r.add_argument("--dem", help="GeoTIFF of elevation [m], aligned with the soil raster")
     r.add_argument("--vehicle", help="scenario TOML: [tyre], [model], [vehicle], [map] slip, slip_max")
     r.add_argument("-o", "--output", required=True, help="the map GeoTIFF (also OUT.png and OUT.json)")

@@ -6,29 +6,18 @@ codes and bad tables are refused; nodata passes through.
 Usage: maps_check.py (with the built package on PYTHONPATH)"""
 import math
 import os
-import subprocess
 import sys
 import tempfile
 import threading
 import time
 
-import numpy as np
 import rasterio
 
 import terratyre as tt
 from terratyre import map as tmap
 
-failures = []
+from maps_common import check, cli, failures
 
-
-def check(ok, what):
-    print(("ok: " if ok else "FAIL: ") + what, flush=True)
-    if not ok:
-        failures.append(what)
-
-
-def cli(*args):
-    return subprocess.run([sys.executable, "-m", "terratyre.map", *args], capture_output=True, text=True)
 
 
 def main():

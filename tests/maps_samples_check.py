@@ -9,7 +9,6 @@ status, never NaN.
 Usage: maps_samples_check.py (with the built package on PYTHONPATH)"""
 import math
 import os
-import subprocess
 import sys
 import tempfile
 
@@ -19,20 +18,11 @@ import rasterio
 import terratyre as tt
 from terratyre import map as tmap
 
-failures = []
+from maps_common import check, cli, failures
+
 MASK = (1 << 64) - 1
 GAMMA = 0x9E3779B97F4A7C15
 SAMPLES, SEED = 6, 11
-
-
-def check(ok, what):
-    print(("ok: " if ok else "FAIL: ") + what, flush=True)
-    if not ok:
-        failures.append(what)
-
-
-def cli(*args):
-    return subprocess.run([sys.executable, "-m", "terratyre.map", *args], capture_output=True, text=True)
 
 
 # ---- the documented sampling, written again ----------------------------------
@@ -148,7 +138,7 @@ def band_map(tmp, region, vehicle_path, vehicle):
             g = tt.gradeability(soil, vehicle["tyre"], vehicle["model"], weight=vehicle["weight"],
                                 slip_max=vehicle["slip_max"])
             carried = res["status"] == "ok"
-            reason = 3 if g["status"] != "ok" else 1 if not carried else 2 if slope > g["slope_deg"] else 0
+            reason = 1 if not carried else 3 if g["status"] != "ok" else 2 if slope > g["slope_deg"] else 0
             z = res["z0_m"] if carried else tmap.NODATA
             dp = res["DP_N"] / vehicle["weight"] if carried else tmap.NODATA
             want = [float(reason == 0), reason, z, dp, g["level_DP_N"] / vehicle["weight"], g["slope_deg"], None]

@@ -47,9 +47,10 @@ typedef struct tt_cell {
  *
  * With gradeability set, the soil's gradeability is solved
  * (tt_gradeability_solve, about 100 load balances; out->gradeability and
- * max_dp_over_w) and the rule is that of a class map: no pull on level
- * ground is TT_CELL_NO_PULL, then not carried at the stated slip
- * TT_CELL_IMMOBILISED, then slope > gradeability TT_CELL_TOO_STEEP.
+ * max_dp_over_w) and the rule is that of a class map: not carried at the
+ * stated slip is TT_CELL_IMMOBILISED, then no pull on level ground (or no
+ * gradeability) TT_CELL_NO_PULL, then slope > gradeability
+ * TT_CELL_TOO_STEEP.
  *
  * Without it (a sampled soil), the gradeability's own condition is tested
  * at the cell's slope instead, which is the same wherever the surplus

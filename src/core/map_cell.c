@@ -89,7 +89,7 @@ tt_status tt_cell_eval(const tt_terrain *soil, const tt_tyre *tyre, const tt_mod
     out->evaluations += g.evaluations;
     out->gradeability = g.slope;
     out->max_dp_over_w = g.level_pull / vehicle->weight;
-    out->reason = st != TT_OK ? TT_CELL_NO_PULL : !out->carried ? TT_CELL_IMMOBILISED
+    out->reason = !out->carried ? TT_CELL_IMMOBILISED : st != TT_OK ? TT_CELL_NO_PULL
                   : slope > g.slope ? TT_CELL_TOO_STEEP : TT_CELL_GO;
     return TT_OK;
 }

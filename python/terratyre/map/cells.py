@@ -138,8 +138,8 @@ def evaluate_cells(codes, slope_deg, classes, vehicle, slope_bin=None, spread=No
         loads = np.array([weight * math.cos(math.radians(d)) for d in distinct.tolist()])
         r = tt.sinkage(terrain, vehicle["tyre"], vehicle["model"], load=loads, slip=vehicle["slip"])
         carried = (np.asarray(r["status"]) == "ok")[back]
-        reason = np.where(grade["status"] != "ok", REASON_NO_PULL,
-                          np.where(~carried, REASON_IMMOBILISED,
+        reason = np.where(~carried, REASON_IMMOBILISED,
+                          np.where(grade["status"] != "ok", REASON_NO_PULL,
                                    np.where(deg > grade["slope_deg"], REASON_STEEP, REASON_GO)))
         r = {"reason": reason, "carried": carried.astype(int), "sinkage_m": np.asarray(r["z0_m"])[back],
              "dp_over_w": np.asarray(r["DP_N"])[back] / weight}

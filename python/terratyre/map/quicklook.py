@@ -48,8 +48,9 @@ def quicklook(map_path, png_path, summary, max_pixels=1024):
         right = axes[0][1]
         shown = np.ma.masked_equal(p_go, NODATA)
         image = right.imshow(shown, cmap="RdYlGn", vmin=0.0, vmax=1.0, interpolation="nearest")
-        right.set_title(f"Probability of go over {summary['samples']['samples']} soil samples\n"
-                        f"(0 or 1 where the soil does not scatter)", fontsize=10)
+        right.set_title(f"Probability of go over {summary['samples']['samples']} soil samples "
+                        f"(0 or 1 where the soil does not scatter)\n"
+                        f"expected passable area {100 * summary['expected_passable_fraction']:.1f} %", fontsize=10)
         right.set_xticks([])
         right.set_yticks([])
         fig.colorbar(image, ax=right, fraction=0.046, pad=0.04, label="probability of go")

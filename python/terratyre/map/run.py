@@ -190,6 +190,8 @@ def _write(tmp, profile, tasks, bands, counts, codes_path, mode, workers, schedu
                     cells = valid & (codes == code)
                     counts[int(code)][0] += int((values[0][cells] == 1).sum())
                     counts[int(code)][1] += int(cells.sum())
+                    if len(bands) > 7:  # the expected passable cells: the sum of p_go
+                        counts[int(code)][2] += float(values[7][cells].sum())
         finally:
             if soil:
                 soil.close()
@@ -206,12 +208,15 @@ def _summary(out_path, shape, soil, table, counts, vehicle, bands, spread):
         summary["by_class"] = {str(code): {"terrain": table[code][0].name, "cells": c[1],
                                            "passable_fraction": c[0] / c[1] if c[1] else 0.0,
                                            "gradeability_deg": table[code][1]["slope_deg"],
-                                           "cv": table[code][2]}
+                                           "cv": table[code][2],
+                                           **({"expected_passable_fraction": c[2] / c[1] if c[1] else 0.0}
+                                              if spread else {})}
                                for code, c in counts.items()}
     else:
         summary["base_terrain"] = soil["base"].name
     if spread:
         summary["samples"] = dict(spread)
+        summary["expected_passable_fraction"] = sum(c[2] for c in counts.values()) / valid if valid else 0.0
     return summary
 
 
@@ -251,7 +256,7 @@ def run_map(soil_path, classes_path, out_path, dem_path=None, vehicle_path=None,
     block = min(256, max(16, tile - tile % 16))
     profile.update(driver="GTiff", dtype="float64", count=len(bands), nodata=NODATA, tiled=True, blockxsize=block,
                    blockysize=block, compress="deflate")
-    counts = {code: [0, 0] for code in table} if table else {0: [0, 0]}  # passable, valid
+    counts = {code: [0, 0, 0.0] for code in table} if table else {0: [0, 0, 0.0]}  # passable, valid, sum of p_go
     tmp = out_path + ".part"
     try:
         _write(tmp, profile, tasks, bands, counts, soil_path if table else None, mode, workers, scheduler, quiet)

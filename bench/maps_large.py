@@ -6,14 +6,14 @@ not part of bench/run.sh):
               cell there, deterministic elsewhere, on a rigid-wheel rover
               (exact slopes); time, samples per second, and the
               extrapolation to a cluster;
-  memory      an 8192 x 8192 class map (--slope-bin 0.5), serial: the peak
-              memory of the run's process against the raster's size.
+  memory      an 8192 x 8192 class map (--slope-bin 0.5), serial and on 2
+              workers: the time and the peak memory of the largest process
+              (the driver, or a worker) against the raster's size.
 
 Writes only into a temporary folder.
 Usage: PYTHONPATH=<built package> python3 bench/maps_large.py [stochastic] [memory]"""
 import json
 import os
-import resource
 import subprocess
 import sys
 import tempfile
@@ -76,19 +76,34 @@ def stochastic(tmp):
           f"worker-seconds): ~{seconds * 2 / 2048:.1f} s + start-up")
 
 
+def peak_of_run(*args):
+    """Wall time and peak resident memory [KiB] of a map run, measured by a
+    small wrapper process (a child forked from this process would count the
+    pages it shares with it)."""
+    wrapper = ("import resource, subprocess, sys; subprocess.run(sys.argv[1:], check=True); "
+               "print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)")
+    t0 = time.perf_counter()
+    done = subprocess.run([sys.executable, "-c", wrapper, sys.executable, "-m", "terratyre.map", "run", *args, "-q"],
+                          check=True, capture_output=True, text=True)
+    return time.perf_counter() - t0, int(done.stdout.split()[-1])
+
+
 def memory(tmp):
     region = os.path.join(tmp, "r8192")
     t0 = time.perf_counter()
-    tmap.synthesize(8192, 1, region)
+    subprocess.run([sys.executable, "-m", "terratyre.map", "synth", "--size", "8192", "--seed", "1", "-o", region],
+                   check=True, capture_output=True)
     t_synth = time.perf_counter() - t0
     out = os.path.join(tmp, "big.tif")
-    before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-    seconds = run("--soil", os.path.join(region, "soil.tif"), "--classes", os.path.join(region, "classes.toml"),
-                  "--dem", os.path.join(region, "dem.tif"), "-o", out, "--serial", "--slope-bin", "0.5")
-    peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-    print(f"  class map 8192 x 8192 (--slope-bin 0.5, serial): {seconds:.0f} s, {8192 ** 2 / seconds:.0f} cells/s; "
-          f"peak memory of the run {peak / 1024:.0f} MiB (before: {before / 1024:.0f} MiB); "
-          f"the map file {os.path.getsize(out) / 2 ** 20:.0f} MiB; synth {t_synth:.0f} s")
+    common = ["--soil", os.path.join(region, "soil.tif"), "--classes", os.path.join(region, "classes.toml"),
+              "--dem", os.path.join(region, "dem.tif"), "--slope-bin", "0.5"]
+    for label, extra in (("serial", ["--serial"]), ("2 workers", ["--workers", "2"])):
+        seconds, peak = peak_of_run(*common, "-o", out, *extra)
+        with open(out + ".json") as f:
+            valid = json.load(f)["valid_cells"]
+        print(f"  class map 8192 x 8192 (--slope-bin 0.5, {label}): {seconds:.0f} s, {valid / seconds:.0f} cells/s "
+              f"({valid} valid); peak memory of one process {peak / 1024:.0f} MiB; the map file "
+              f"{os.path.getsize(out) / 2 ** 20:.0f} MiB; synth {t_synth:.0f} s")
 
 
 def main():

@@ -13,6 +13,9 @@ import terratyre as tt
 from .. import _native
 
 NODATA = -9999.0
+# GDAL's block cache [MB]: its default, 5 % of the machine's memory, would
+# hold the written blocks of a large map far beyond the tiles in flight
+GDAL_CACHE_MB = 64
 # band: (name, description), in the output's order (band 1 is always go)
 BANDS = (
     ("go", "go = 1 / no-go = 0"),
@@ -208,6 +211,13 @@ def evaluate_tile(task):
     (window, bands).  soil is {"kind": "classes", "path", "table"} or
     {"kind": "bands", "path", "bands": key -> band number, "base"}.  Reads
     only its window (and a one-cell halo of the elevation)."""
+    import rasterio
+
+    with rasterio.Env(GDAL_CACHEMAX=GDAL_CACHE_MB):
+        return _evaluate_tile(task)
+
+
+def _evaluate_tile(task):
     import rasterio
 
     soil, dem_path, (row, col, height, width), vehicle, options = task

@@ -13,9 +13,8 @@ import numpy as np
 
 import terratyre as tt
 
-from .cells import NODATA, REASON_GO, band_list, evaluate_tile
+from .cells import GDAL_CACHE_MB, NODATA, REASON_GO, band_list, evaluate_tile
 
-QUARTER_CAR_WEIGHT = (500.0 + 60.0) * 9.81
 
 
 class MapError(tt.InputError):
@@ -227,6 +226,15 @@ def run_map(soil_path, classes_path, out_path, dem_path=None, vehicle_path=None,
     quick-look) and OUT.json (a summary); returns the summary.  samples:
     the soil samples per cell where values scatter (cv in the classes table,
     or cv_KEY bands), drawn from (seed, cell, sample)."""
+    import rasterio
+
+    with rasterio.Env(GDAL_CACHEMAX=GDAL_CACHE_MB):
+        return _run_map(soil_path, classes_path, out_path, dem_path, vehicle_path, mode, workers, scheduler, tile,
+                        heading, slope_bin, quiet, base, samples, seed, distribution, gradeability)
+
+
+def _run_map(soil_path, classes_path, out_path, dem_path, vehicle_path, mode, workers, scheduler, tile, heading,
+             slope_bin, quiet, base, samples, seed, distribution, gradeability):
     import rasterio
 
     soil = read_soil(soil_path, classes_path, base)

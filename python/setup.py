@@ -35,4 +35,5 @@ setup(
     ext_modules=[native],
     python_requires=">=3.9",
     install_requires=["numpy"],
+    entry_points={"console_scripts": ["terratyre-map = terratyre.map.__main__:main"]},
 )

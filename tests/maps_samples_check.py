@@ -232,6 +232,23 @@ def bad_values(tmp, region):
     check(done.returncode == 2 and "--base" in done.stderr, f"parameter bands without --base: {done.stderr.strip()}")
 
 
+def vehicles(tmp):
+    """The weight on a wheel from a whole vehicle, a stated load, or bad values."""
+    path = os.path.join(tmp, "vehicle.toml")
+    results = []
+    for text in ("[map]\nmass = 2000\nwheels = 4\n", "[map]\nload = 3000\n", "[map]\nmass = 2000\nwheels = 0\n",
+                 "[map]\nload = -1\n", "[map]\nslip = 0.95\n"):
+        with open(path, "w") as f:
+            f.write(text)
+        try:
+            results.append(tmap.read_vehicle(path)["weight"])
+        except tmap.MapError as e:
+            results.append(str(e))
+    check(results[0] == 2000 * 9.81 / 4 and results[1] == 3000.0, f"[map] mass on wheels and [map] load: {results[:2]}")
+    check("wheels = 0" in results[2] and "-1.0 N: it must be positive" in results[3] and "slip = 0.95" in results[4],
+          f"bad wheels, load and slip are refused by name: {results[2:]}")
+
+
 def main():
     with tempfile.TemporaryDirectory() as tmp:
         region = os.path.join(tmp, "region")
@@ -242,6 +259,7 @@ def main():
         with open(vehicle_path, "w") as f:
             f.write('[model]\nstage = "full"\npneumatic = false\n[map]\nslip = 0.2\n')
         vehicle = tmap.read_vehicle(vehicle_path)
+        vehicles(tmp)
         band_map(tmp, region, vehicle_path, vehicle)
         class_samples(tmp, region, vehicle_path, vehicle)
         bad_values(tmp, region)

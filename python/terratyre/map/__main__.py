@@ -35,7 +35,8 @@ def main(argv=None):
                    help="for parameter bands: skip each cell's gradeability (bands 5 and 6 nodata; go by the rule at "
                         "the cell's slope), 10-100x faster")
     r.add_argument("--dem", help="GeoTIFF of elevation [m], aligned with the soil raster")
-    r.add_argument("--vehicle", help="scenario TOML: [tyre], [model], [vehicle], [map] slip, slip_max")
+    r.add_argument("--vehicle", help="scenario TOML: [tyre], [model], [vehicle], [map] slip, slip_max, and the "
+                                     "weight on a wheel: [map] load [N], or mass [kg] and wheels")
     r.add_argument("-o", "--output", required=True, help="the map GeoTIFF (also OUT.png and OUT.json)")
     r.add_argument("--heading", type=float, help="direction of travel, compass degrees (default: the steepest)")
     r.add_argument("--slope-bin", type=float, help="round slopes to bins of DEG (default: every slope exactly)")

@@ -62,11 +62,40 @@ def _read_cv(cv, terrain, where):
     return {k: float(v) for k, v in cv.items() if v > 0}
 
 
+def _number(table, key, default, where):
+    value = table.get(key, default)
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise MapError(f"{where}: {key} = {value!r} must be a number")
+    return float(value)
+
+
+def _wheel_weight(doc, where):
+    """The weight on one wheel [N]: [map] load; or [map] mass [kg] of the
+    whole vehicle on [map] wheels (default 4); or the quarter car's
+    (body_mass + wheel_mass) g of [vehicle]."""
+    veh, settings = doc.get("vehicle", {}), doc.get("map", {})
+    gravity = _number(veh, "gravity", 9.81, f"{where} [vehicle]")
+    if "load" in settings:
+        weight, what = _number(settings, "load", 0, f"{where} [map]"), "[map] load"
+    elif "mass" in settings:
+        wheels = settings.get("wheels", 4)
+        if isinstance(wheels, bool) or not isinstance(wheels, int) or not (1 <= wheels <= 64):
+            raise MapError(f"{where}: [map] wheels = {wheels!r}: a whole number of wheels from 1 to 64")
+        weight, what = _number(settings, "mass", 0, f"{where} [map]") * gravity / wheels, "[map] mass g / wheels"
+    else:
+        weight = (_number(veh, "body_mass", 500.0, f"{where} [vehicle]") +
+                  _number(veh, "wheel_mass", 60.0, f"{where} [vehicle]")) * gravity
+        what = "(body_mass + wheel_mass) gravity of [vehicle]"
+    if not (weight > 0 and math.isfinite(weight)):
+        raise MapError(f"{where}: the weight on one wheel, {what}, is {weight} N: it must be positive")
+    return weight
+
+
 def read_vehicle(path):
-    """The vehicle: a scenario file's [tyre], [model] and [vehicle] (the
-    weight on one wheel is (body_mass + wheel_mass) g), and [map] slip (the
-    stated slip, default 0.2) and slip_max (default 0.9).  None: the
-    report's quarter car on the default tyre, stage full."""
+    """The vehicle: a scenario file's [tyre], [model], the weight on one
+    wheel (_wheel_weight), and [map] slip (the stated slip, default 0.2) and
+    slip_max (default 0.9).  None: the report's quarter car on the default
+    tyre, stage full."""
     doc = {}
     if path:
         try:
@@ -74,17 +103,16 @@ def read_vehicle(path):
                 doc = tomllib.load(f)
         except (OSError, tomllib.TOMLDecodeError) as e:
             raise MapError(f"{path}: {e}") from None
-    veh = doc.get("vehicle", {})
-    weight = (veh.get("body_mass", 500.0) + veh.get("wheel_mass", 60.0)) * veh.get("gravity", 9.81)
+    where = path or "the default vehicle"
+    weight = _wheel_weight(doc, where)
     model = dict(doc.get("model", {}))
     stage = model.pop("stage", "full")
     settings = doc.get("map", {})
-    slip, slip_max = float(settings.get("slip", 0.2)), float(settings.get("slip_max", 0.9))
+    slip, slip_max = _number(settings, "slip", 0.2, f"{where} [map]"), _number(settings, "slip_max", 0.9,
+                                                                                   f"{where} [map]")
     if not (0 < slip_max < 1 and 0 <= slip <= slip_max):
-        raise MapError(f"{path}: [map] slip = {slip} and slip_max = {slip_max}: need 0 <= slip <= slip_max < 1")
-    if not (weight > 0 and math.isfinite(weight)):
-        raise MapError(f"{path}: the weight on one wheel is {weight} N: [vehicle] masses and gravity must be positive")
-    return {"tyre": tt.Tyre(**doc.get("tyre", {})), "model": tt.Model(stage, **model), "weight": float(weight),
+        raise MapError(f"{where}: [map] slip = {slip} and slip_max = {slip_max}: need 0 <= slip <= slip_max < 1")
+    return {"tyre": tt.Tyre(**doc.get("tyre", {})), "model": tt.Model(stage, **model), "weight": weight,
             "slip": slip, "slip_max": slip_max}
 
 

@@ -1,8 +1,7 @@
 """A mobility map over a soil raster, class codes or parameter bands (and an
-elevation raster): tiles
-as tasks on a dask.distributed client (a LocalCluster, or a scheduler's
-address), or serially; written tile by tile in a fixed order, so the file
-is the same bytes whatever ran it."""
+elevation raster): tiles as tasks on a dask.distributed client (a
+LocalCluster, or a scheduler's address), or serially; written tile by tile
+in a fixed order, so the file is the same bytes whatever ran it."""
 import json
 import math
 import os
@@ -14,7 +13,6 @@ import numpy as np
 import terratyre as tt
 
 from .cells import GDAL_CACHE_MB, NODATA, REASON_GO, band_list, evaluate_tile
-
 
 
 class MapError(tt.InputError):
@@ -57,7 +55,7 @@ def _read_cv(cv, terrain, where):
         if key not in terrain.values:
             raise MapError(f"{where}: cv names {key!r}, which {terrain.name} does not give "
                            f"(it gives {', '.join(terrain.values)})")
-        if not isinstance(value, (int, float)) or not (0 <= value <= 10):
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not (0 <= value <= 10):
             raise MapError(f"{where}: cv {key} = {value!r}: a coefficient of variation from 0 to 10")
     return {k: float(v) for k, v in cv.items() if v > 0}
 
@@ -108,8 +106,8 @@ def read_vehicle(path):
     model = dict(doc.get("model", {}))
     stage = model.pop("stage", "full")
     settings = doc.get("map", {})
-    slip, slip_max = _number(settings, "slip", 0.2, f"{where} [map]"), _number(settings, "slip_max", 0.9,
-                                                                                   f"{where} [map]")
+    slip = _number(settings, "slip", 0.2, f"{where} [map]")
+    slip_max = _number(settings, "slip_max", 0.9, f"{where} [map]")
     if not (0 < slip_max < 1 and 0 <= slip <= slip_max):
         raise MapError(f"{where}: [map] slip = {slip} and slip_max = {slip_max}: need 0 <= slip <= slip_max < 1")
     return {"tyre": tt.Tyre(**doc.get("tyre", {})), "model": tt.Model(stage, **model), "weight": weight,

@@ -63,6 +63,9 @@ def synthesize(size, seed, out_dir, bands=False, cv=None):
     import rasterio
     from rasterio.transform import from_origin
 
+    unknown = [k for k in (cv or {}) if k not in BAND_KEYS or not (0 <= cv[k] <= 10)]
+    if unknown:
+        raise ValueError(f"--cv {unknown}: keys of {', '.join(BAND_KEYS)} with a coefficient of variation 0 to 10")
     if not (8 <= size <= 8192):  # the generator holds a few float64 fields of the whole region
         raise ValueError(f"--size {size}: a region of 8 to 8192 cells a side")
     rng = np.random.default_rng(seed)
@@ -100,9 +103,6 @@ def synthesize(size, seed, out_dir, bands=False, cv=None):
             f.write(f'[[class]]\ncode = {code}\nterrain = "{name}"\n')
     if not bands:
         return soil_path, dem_path, classes_path
-    unknown = [k for k in (cv or {}) if k not in BAND_KEYS or not (0 <= cv[k] <= 10)]
-    if unknown:
-        raise ValueError(f"--cv {unknown}: keys of {', '.join(BAND_KEYS)} with a coefficient of variation 0 to 10")
     params_path = os.path.join(out_dir, "params.tif")
     _parameter_bands(rng, codes, cv or {}, params_path, common)
     return soil_path, dem_path, classes_path, params_path

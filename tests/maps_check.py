@@ -2,10 +2,12 @@
 64 x 64 map equals the library's direct answer for its inputs; a
 LocalCluster of 2 workers writes the serial run's bytes, also when one of
 its workers is killed during the run; misaligned rasters, unknown class
-codes and bad tables are refused; nodata passes through.
+codes, bad tables and an output that is not a regular file are refused;
+nodata passes through.
 Usage: maps_check.py (with the built package on PYTHONPATH)"""
 import math
 import os
+import stat
 import sys
 import tempfile
 import threading
@@ -124,6 +126,11 @@ def main():
             f.write('[[class]]\ncode = 1\nterrain = "Moon dust"\n')
         done = cli("run", "--soil", soil, "--classes", small, "-o", os.path.join(tmp, "z.tif"), "--serial")
         check(done.returncode == 2 and "Moon dust" in done.stderr, f"an unknown terrain: {done.stderr.strip()}")
+        pipe = os.path.join(tmp, "pipe")  # a stand-in for a device: never a real one
+        os.mkfifo(pipe)
+        done = cli("run", "--soil", soil, "--classes", classes, "-o", pipe, "--serial")
+        check(done.returncode == 2 and "not a regular file" in done.stderr and stat.S_ISFIFO(os.stat(pipe).st_mode),
+              f"an output that is not a regular file is refused and left as it was: {done.stderr.strip()}")
 
     print(f"{len(failures)} failed")
     return 1 if failures else 0

@@ -259,10 +259,22 @@ def run_map(soil_path, classes_path, out_path, dem_path=None, vehicle_path=None,
                         heading, slope_bin, quiet, base, samples, seed, distribution, gradeability)
 
 
+def _check_output(path):
+    """The map replaces OUT whole (OUT.part, then a rename), so OUT must be a
+    new or regular file: renaming onto a device would replace the device."""
+    if os.path.lexists(path) and not os.path.isfile(path):
+        raise MapError(f"-o {path} exists and is not a regular file (a device, a folder, a pipe?): "
+                       f"give a new file or a regular one to replace")
+    folder = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(folder):
+        raise MapError(f"-o {path}: the folder {folder} does not exist")
+
+
 def _run_map(soil_path, classes_path, out_path, dem_path, vehicle_path, mode, workers, scheduler, tile, heading,
              slope_bin, quiet, base, samples, seed, distribution, gradeability):
     import rasterio
 
+    _check_output(out_path)
     soil = read_soil(soil_path, classes_path, base)
     vehicle = read_vehicle(vehicle_path)
     if distribution not in ("lognormal", "normal"):

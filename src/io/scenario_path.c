@@ -3,12 +3,13 @@
 #include "scenario_path.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "terratyre/terrain_library.h"
+
+#include "error.h"
 
 #define PFIELD(name) offsetof(tt_scenario, name)
 #define MAX_SLOPE 1.0 /* a profile no steeper than 45 degrees: the wheel meets it as a local slope */
@@ -31,19 +32,6 @@ const tt_param_info *tt_scenario_path_params(size_t *count)
     return path_params;
 }
 
-#if defined(__GNUC__)
-__attribute__((format(printf, 2, 3)))
-#endif
-static void path_error(tt_error *err, const char *fmt, ...)
-{
-    if (!err)
-        return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err->message, sizeof err->message, fmt, ap);
-    va_end(ap);
-}
-
 /* One x, height line: numbers, x past the previous point, the stretch no
  * steeper than MAX_SLOPE; errors at file:line. */
 static tt_status profile_point(char *s, const char *path, int line, double x_prev, double h_prev, double *xv,
@@ -56,16 +44,16 @@ static tt_status profile_point(char *s, const char *path, int line, double x_pre
         *comma = '\0';
     }
     if (!comma || tt_parse_number(s, xv, &why) != 0 || tt_parse_number(comma + 1, hv, &why) != 0) {
-        path_error(err, "%s:%d: %s (a line is x [m], height [m])", path, line, why);
+        tt_error_set(err, "%s:%d: %s (a line is x [m], height [m])", path, line, why);
         return TT_ERR_INVALID;
     }
     if (!isnan(x_prev) && !(*xv > x_prev)) {
-        path_error(err, "%s:%d: x = %g m after %g m: the profile must be sorted by "
+        tt_error_set(err, "%s:%d: x = %g m after %g m: the profile must be sorted by "
                  "increasing x", path, line, *xv, x_prev);
         return TT_ERR_INVALID;
     }
     if (!isnan(x_prev) && !(fabs(*hv - h_prev) <= MAX_SLOPE * (*xv - x_prev))) {
-        path_error(err, "%s:%d: the height changes by %g m over %g m (%.3g deg): "
+        tt_error_set(err, "%s:%d: the height changes by %g m over %g m (%.3g deg): "
                  "the wheel meets the ground as a local slope only up to 45 deg", path, line, *hv - h_prev,
                  *xv - x_prev, atan(fabs(*hv - h_prev) / (*xv - x_prev)) * 180.0 / M_PI);
         return TT_ERR_DOMAIN;
@@ -100,7 +88,7 @@ static tt_status read_profile(tt_scenario *sc, const char *path, tt_error *err)
         if (st != TT_OK) {
             break;
         } else if (n == MAX_POINTS) {
-            path_error(err, "%s:%d: more than %d points", path, line, MAX_POINTS);
+            tt_error_set(err, "%s:%d: more than %d points", path, line, MAX_POINTS);
             st = TT_ERR_INVALID;
         } else {
             if (n == cap) {
@@ -109,7 +97,7 @@ static tt_status read_profile(tt_scenario *sc, const char *path, tt_error *err)
                 if (nx)
                     x = nx;
                 if (!nx || !nh) {
-                    path_error(err, "%s: out of memory", path);
+                    tt_error_set(err, "%s: out of memory", path);
                     st = TT_ERR_INVALID;
                     break;
                 }
@@ -121,12 +109,12 @@ static tt_status read_profile(tt_scenario *sc, const char *path, tt_error *err)
     }
     free(text);
     if (st == TT_OK && n < 2) {
-        path_error(err, "%s: a profile needs at least 2 points (x, height)", path);
+        tt_error_set(err, "%s: a profile needs at least 2 points (x, height)", path);
         st = TT_ERR_INVALID;
     }
     double *m = st == TT_OK ? malloc(n * sizeof *m) : NULL, *work = m ? malloc(n * sizeof *work) : NULL;
     if (st == TT_OK && (!m || !work)) {
-        path_error(err, "%s: out of memory", path);
+        tt_error_set(err, "%s: out of memory", path);
         st = TT_ERR_INVALID;
     }
     if (st != TT_OK) {

@@ -126,6 +126,11 @@ def main():
             f.write('[[class]]\ncode = 1\nterrain = "Moon dust"\n')
         done = cli("run", "--soil", soil, "--classes", small, "-o", os.path.join(tmp, "z.tif"), "--serial")
         check(done.returncode == 2 and "Moon dust" in done.stderr, f"an unknown terrain: {done.stderr.strip()}")
+        done = cli("run", "--soil", dem, "--classes", classes, "-o", os.path.join(tmp, "w.tif"), "--serial")
+        check(done.returncode == 2 and "whole-number codes, but band 1 is float64" in done.stderr,
+              f"an elevation raster given as the class raster: {done.stderr.strip()}")
+        done = cli("run", "--soil", "", "--classes", classes, "-o", os.path.join(tmp, "v.tif"), "--serial")
+        check(done.returncode == 2 and "--soil '': no such file" in done.stderr, f"an empty --soil: {done.stderr.strip()}")
         pipe = os.path.join(tmp, "pipe")  # a stand-in for a device: never a real one
         os.mkfifo(pipe)
         done = cli("run", "--soil", soil, "--classes", classes, "-o", pipe, "--serial")

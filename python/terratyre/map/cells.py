@@ -124,9 +124,10 @@ def evaluate_cells(codes, slope_deg, classes, vehicle, slope_bin=None, spread=No
     out = np.full((len(band_list(spread)),) + codes.shape, NODATA)
     valid = (codes != 0) & np.isfinite(slope_deg)
     present = np.unique(codes[valid])
-    unknown = [int(c) for c in present if int(c) not in classes]
+    unknown = sorted({int(c) for c in present} - set(classes))
     if unknown:
-        raise ValueError(f"soil class codes {unknown} are not in the classes table (known: {sorted(classes)})")
+        listed = ", ".join(map(str, unknown[:10])) + (f" and {len(unknown) - 10} more" if len(unknown) > 10 else "")
+        raise ValueError(f"soil class codes {listed} are not in the classes table (known: {sorted(classes)})")
     weight = vehicle["weight"]
     for code in present:
         terrain, grade, cv = classes[int(code)]

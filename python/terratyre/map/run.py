@@ -120,14 +120,20 @@ def read_soil(path, classes_path, base_name):
     (with --base, the terrain that gives the law and the other values)."""
     import rasterio
 
+    if not os.path.isfile(path):
+        raise MapError(f"--soil {path!r}: no such file")
     keys = {p["key"] for p in tt._native.tables()["terrain"]}
     with rasterio.open(path) as src:
         names = [d or "" for d in src.descriptions]
+        dtype = src.dtypes[0]
     named = [n for n in names if n in keys or (n.startswith("cv_") and n[3:] in keys)]
     if not named:
         if classes_path is None:
             raise MapError(f"{path}: the bands name no terrain values ({', '.join(names) or 'none'}), so it is "
                            f"a class raster, and that needs --classes")
+        if not np.issubdtype(np.dtype(dtype), np.integer):
+            raise MapError(f"{path}: a class raster holds whole-number codes, but band 1 is {dtype} "
+                           f"(an elevation raster given as --soil?)")
         return {"kind": "classes", "path": path, "classes": read_classes(classes_path)}
     if len(named) != len(names):
         raise MapError(f"{path}: bands {[n for n in names if n not in named]} are not terrain values "

@@ -24,7 +24,7 @@ complete_words() { # the words bash offers after the given command line
         _ "$docs/terratyre.bash" "$@"
 }
 [ "$(complete_words terratyre con)" = contact ] && ok || bad "completes a command"
-[ "$(complete_words terratyre contact --sl)" = "--slip" ] && ok || bad "completes an option"
+[ "$(complete_words terratyre contact --sk)" = "--skid" ] && [ "$(complete_words terratyre contact --slip-a)" = "--slip-angle" ] && ok || bad "completes an option"
 [ "$(complete_words terratyre simulate --integ)" = "--integrator" ] && ok || bad "completes a simulate option"
 grep -q "^#compdef terratyre" "$docs/_terratyre" && grep -q "contact) compadd" "$docs/_terratyre" && ok ||
     bad "zsh completion"

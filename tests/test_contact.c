@@ -421,9 +421,13 @@ static void kinematics_entry_point(void **state)
     assert_int_equal(tt_contact_eval_warm(soil, &tyre, &model, 0.04, 0.3, b.r_star, &b, NULL), TT_OK);
     assert_memory_equal(&a, &b, sizeof a);
     tt_error err;
-    kin.slip_angle = 0.1;
+    kin.slip_angle = 2.0;
+    assert_int_equal(tt_contact_evaluate(soil, &tyre, &model, &kin, &a, &err), TT_ERR_DOMAIN);
+    assert_non_null(strstr(err.message, "outside (-90, 90) deg"));
+    kin.slip_angle = 0.0;
+    kin.ground_slope = 0.1;
     assert_int_equal(tt_contact_evaluate(soil, &tyre, &model, &kin, &a, &err), TT_ERR_INVALID);
-    assert_non_null(strstr(err.message, "not modelled yet"));
+    assert_non_null(strstr(err.message, "ground slope"));
     tt_terrain_library_free(&lib);
 }
 

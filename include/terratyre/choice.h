@@ -38,6 +38,8 @@ typedef enum tt_choice_id {
     TT_CHOICE_FIT_LOSS,     /* tt_fit_loss, "loss" */
     TT_CHOICE_FIT_TARGET,   /* tt_fit_target, a fit's measured quantity */
     TT_CHOICE_PROFILE,      /* tt_profile_kind, "profile" of a path */
+    TT_CHOICE_LATERAL_SHEAR, /* tt_lateral_shear, "lateral_shear" */
+    TT_CHOICE_BULLDOZING,   /* tt_bulldozing, "bulldozing" */
     TT_CHOICE_COUNT
 } tt_choice_id;
 

@@ -16,12 +16,21 @@
 extern "C" {
 #endif
 
+/* Axes (ISO 8855 wheel axes): x forward along the wheel's heading (the
+ * wheel plane), y to the left, z up, origin on the ground below the hub.
+ * F_x = DP, F_z = W, M_y = -M (M opposes the wheel's forward rotation,
+ * which is about +y), F_y and M_z as below.  The slip angle beta is ISO's:
+ * from x to the hub's velocity, about z, so beta > 0 when the wheel moves
+ * to the left of its heading; the soil then pushes it right, F_y < 0. */
 typedef struct tt_contact {
-    double W;              /* vertical load carried [N], up positive */
-    double DP;             /* drawbar pull [N], forward positive */
-    double M;              /* shear torque about the axle [N m], opposes rotation */
+    double W;              /* vertical load carried [N], up positive (F_z) */
+    double DP;             /* drawbar pull [N], forward positive (F_x) */
+    double M;              /* shear torque about the axle [N m], opposes rotation (-M_y) */
     double thrust;         /* gross thrust H [N] */
     double compaction;     /* compaction (motion) resistance R_c [N] */
+    double Fy;             /* lateral force [N], left positive: lateral shear + bulldozing */
+    double Mz;             /* aligning moment [N m] about z through the hub's foot */
+    double bulldozing;     /* side-wall bulldozing's part of Fy [N] (signed) */
     double theta_f;        /* entry angle [rad] */
     double theta_r;        /* exit angle [rad], a magnitude */
     double theta_m;        /* angle of maximum normal stress [rad] */
@@ -46,6 +55,8 @@ typedef struct tt_stress_sample {
     double shear;      /* shear stress on the base / plain rim [Pa] */
     double lug_pressure; /* normal stress on the lug tips [Pa] (0 without tread) */
     double lug_shear;    /* shear stress on the lug tips [Pa] (0 without tread) */
+    double lateral_shear;     /* lateral (y) shear stress on the base / plain rim [Pa] */
+    double lug_lateral_shear; /* lateral (y) shear stress on the lug tips [Pa] */
 } tt_stress_sample;
 
 /* Soil a previous wheel has passed over (multipass): it was loaded down to
@@ -69,8 +80,8 @@ TT_API double tt_terrain_state_surface(const tt_terrain *soil, const tt_terrain_
  * here already; today they must hold their neutral values. */
 typedef struct tt_kinematics {
     double hub_sinkage;  /* z0 [m], 0 < z0 <= sinkage_limit * r, below the (rut's) surface */
-    double slip;         /* longitudinal slip i [-] in [-1, 1] */
-    double slip_angle;   /* beta [rad]: must be 0 (no lateral model yet) */
+    double slip;         /* longitudinal slip i [-] in [-1, 1], of the velocity's x part */
+    double slip_angle;   /* beta [rad] in (-pi/2, pi/2), ISO 8855 (above tt_contact) */
     double ground_slope; /* alpha [rad]: must be 0; the contact works in the ground frame,
                           * a slope enters through the normal load (gradeability.h) */
     double r_star_guess; /* warm start of the pneumatic iteration [m], 0 for none */
@@ -113,6 +124,11 @@ TT_API tt_status tt_contact_eval_warm(const tt_terrain *soil, const tt_tyre *tyr
 TT_API tt_status tt_contact_distribution(const tt_terrain *soil, const tt_tyre *tyre,
                                   const tt_model *model, double z0, double slip, size_t count,
                                   tt_stress_sample *samples, tt_contact *out, tt_error *err);
+
+/* tt_contact_distribution for the motion kin (slip angle included). */
+TT_API tt_status tt_contact_distribution_at(const tt_terrain *soil, const tt_tyre *tyre,
+                                            const tt_model *model, const tt_kinematics *kin, size_t count,
+                                            tt_stress_sample *samples, tt_contact *out, tt_error *err);
 
 /* Tractive efficiency DP (1 - i) r / M for driving slip; 0 where it is not
  * defined (M <= 0 or i < 0). */

@@ -43,6 +43,17 @@ extern "C" {
     X(TT_BASE_SHEAR_JANOSI, "janosi", "soil-on-soil with the Janosi factor")                 \
     X(TT_BASE_SHEAR_LITERAL, "literal", "the report's S 16: c + p tan(phi), no factor")
 
+/* Shear under combined slip (slip angle beta != 0, docs/steering.md). */
+#define TT_LATERAL_SHEAR_LIST(X)                                                             \
+    X(TT_LATERAL_SHEAR_ISOTROPIC, "isotropic", "Janosi on |j|, stress along j: never beyond c + p tan(phi)") \
+    X(TT_LATERAL_SHEAR_INDEPENDENT, "independent", "Janosi on j_x (K) and j_y (Ky) apart (Ishigami et al. 2007)")
+
+/* Hegedus' bulldozing resistance on the side wall pushed into the soil. */
+#define TT_BULLDOZING_LIST(X)                                                                \
+    X(TT_BULLDOZING_MOBILISED, "mobilised", "Hegedus on the side wall, mobilised with the lateral displacement") \
+    X(TT_BULLDOZING_FULL, "full", "Hegedus on the side wall in full at any beta != 0 (Ishigami et al. 2007)") \
+    X(TT_BULLDOZING_NONE, "none", "no side-wall bulldozing")
+
 /* The kernels of exp, log, expm1 and sincos over the quadrature nodes.
  * Every path gives bit-identical results; they differ only in speed. */
 #define TT_MATH_LIST(X)                                                                      \
@@ -73,6 +84,10 @@ typedef enum tt_braking { TT_BRAKING_LIST(TT_CHOICE_ENUM) } tt_braking;
 typedef enum tt_math { TT_MATH_LIST(TT_CHOICE_ENUM) } tt_math;
 #define TT_MATH_COUNT TT_CHOICE_COUNT_OF(TT_MATH_LIST)
 typedef enum tt_stage { TT_STAGE_LIST(TT_CHOICE_ENUM) } tt_stage;
+typedef enum tt_lateral_shear { TT_LATERAL_SHEAR_LIST(TT_CHOICE_ENUM) } tt_lateral_shear;
+#define TT_LATERAL_SHEAR_COUNT TT_CHOICE_COUNT_OF(TT_LATERAL_SHEAR_LIST)
+typedef enum tt_bulldozing { TT_BULLDOZING_LIST(TT_CHOICE_ENUM) } tt_bulldozing;
+#define TT_BULLDOZING_COUNT TT_CHOICE_COUNT_OF(TT_BULLDOZING_LIST)
 #define TT_STAGE_COUNT TT_CHOICE_COUNT_OF(TT_STAGE_LIST)
 
 typedef struct tt_model {
@@ -93,6 +108,8 @@ typedef struct tt_model {
     tt_braking braking;      /* negative slip with pressure = wong-reece */
     double exit_angle;       /* theta_r [rad] for TT_EXIT_ANGLE, [0, pi/2] */
     double max_stress_angle; /* theta_m [rad] for TT_THETA_M_FIXED, [-pi/2, pi/2] */
+    tt_lateral_shear lateral_shear; /* shear under combined slip (read when beta != 0) */
+    tt_bulldozing bulldozing;       /* side-wall bulldozing (read when beta != 0) */
 } tt_model;
 
 
@@ -109,6 +126,8 @@ TT_API const char *tt_exit_angle_name(tt_exit_angle e);
 TT_API const char *tt_theta_m_reference_name(tt_theta_m_reference m);
 TT_API const char *tt_base_shear_name(tt_base_shear s);
 TT_API const char *tt_braking_name(tt_braking b);
+TT_API const char *tt_lateral_shear_name(tt_lateral_shear s);
+TT_API const char *tt_bulldozing_name(tt_bulldozing b);
 
 /* Numeric fields of tt_model with ranges (enums and switches are not in it). */
 TT_API const tt_param_info *tt_model_params(size_t *count);

@@ -34,6 +34,12 @@ TT_API tt_status tt_sinkage_solve_on(const tt_terrain *soil, const tt_tyre *tyre
                                      const tt_terrain_state *state, double load, double slip, double guess,
                                      tt_sinkage *out, tt_error *err);
 
+/* The same for the motion kin: its slip, slip angle and terrain state
+ * (its hub sinkage and r* guess are not read). */
+TT_API tt_status tt_sinkage_solve_kin(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
+                                      const tt_kinematics *kin, double load, double guess, tt_sinkage *out,
+                                      tt_error *err);
+
 #ifdef __cplusplus
 }
 #endif

@@ -41,7 +41,8 @@ typedef struct tt_terrain {
     double k2;         /* Wong-Reece 1967 pressure coefficient [Pa/m] */
     double kc_prime;   /* Reece cohesive modulus [-] */
     double kphi_prime; /* Reece frictional modulus [-] */
-    double gamma;      /* soil unit weight [N/m^3] (Reece law) */
+    double gamma;      /* soil unit weight [N/m^3] (Reece law, side-wall bulldozing);
+                        * NaN: not given */
     double c;          /* cohesion [Pa] */
     double phi;        /* angle of internal friction [rad], in (0, pi/2) */
     double K;          /* Janosi shear deformation modulus [m] */
@@ -54,6 +55,8 @@ typedef struct tt_terrain {
     double c2;         /* Wong-Reece maximum-stress slip coefficient [-] */
     double n2;         /* growth of the exponent with |slip| under skid, i < 0 [-]
                         * (bekker-slip law; NaN: n1 on both sides) */
+    double Ky;         /* lateral Janosi modulus [m] (lateral_shear = independent);
+                        * 0 or NaN: the same as K */
 } tt_terrain;
 
 /* The numeric fields of tt_terrain with units and ranges. */

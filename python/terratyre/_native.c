@@ -157,7 +157,7 @@ static PyObject *pack_tyre(PyObject *self, PyObject *args)
 }
 
 /* pack_model(stage, switches, settings) -> bytes.  switches: pressure,
- * exit, theta_m, base_shear, braking, math (names), tread, pneumatic
+ * exit, theta_m, base_shear, braking, math, lateral_shear, bulldozing (names), tread, pneumatic
  * (bools); settings: the numeric model settings in SI. */
 static PyObject *pack_model(PyObject *self, PyObject *args)
 {
@@ -180,6 +180,8 @@ static PyObject *pack_model(PyObject *self, PyObject *args)
         {"base_shear", TT_CHOICE_BASE_SHEAR, offsetof(tt_model, base_shear)},
         {"braking", TT_CHOICE_BRAKING, offsetof(tt_model, braking)},
         {"math", TT_CHOICE_MATH, offsetof(tt_model, math)},
+        {"lateral_shear", TT_CHOICE_LATERAL_SHEAR, offsetof(tt_model, lateral_shear)},
+        {"bulldozing", TT_CHOICE_BULLDOZING, offsetof(tt_model, bulldozing)},
     };
     PyObject *key, *value;
     Py_ssize_t pos = 0;
@@ -198,7 +200,7 @@ static PyObject *pack_model(PyObject *self, PyObject *args)
             ++i;
         if (i == sizeof choices / sizeof choices[0])
             return raise_input("model has no switch '%s' (known: pressure, exit, theta_m, base_shear, "
-                               "braking, math, tread, pneumatic)", k);
+                               "braking, math, lateral_shear, bulldozing, tread, pneumatic)", k);
         int v;
         if (lookup_choice(choices[i].id, value, &v) != 0)
             return NULL;

@@ -153,7 +153,8 @@ static int assign_param(const char *option, const char *text, const tt_param_inf
 enum {
     OPT_TERRAIN = 1, OPT_TERRAIN_FILE, OPT_SET, OPT_TYRE, OPT_MODEL, OPT_STAGE, OPT_PRESSURE, OPT_EXIT,
     OPT_LAMBDA, OPT_THETA_M, OPT_TREAD, OPT_BASE_SHEAR, OPT_PNEUMATIC, OPT_PASSES, OPT_NODES,
-    OPT_SINKAGE_LIMIT, OPT_MATH, OPT_OUTPUT, OPT_CSV, OPT_ALLOW_LARGE, OPT_THETA_R, OPT_BRAKING
+    OPT_SINKAGE_LIMIT, OPT_MATH, OPT_OUTPUT, OPT_CSV, OPT_ALLOW_LARGE, OPT_THETA_R, OPT_BRAKING,
+    OPT_LATERAL_SHEAR, OPT_BULLDOZING
 };
 
 /* A row for the numeric setting --theta-m DEG reads (the option itself
@@ -190,6 +191,11 @@ static const cli_option common_rows[] = {
     {"--tread", NULL, CLI_SWITCH, 0, 0, 0, CLI_NO_TABLE, NULL, "lug tips and base (Harnisch)", OPT_TREAD},
     {"--base-shear", NULL, CLI_CHOICE, 0, 0, TT_CHOICE_BASE_SHEAR, CLI_NO_TABLE, NULL, "shear on the tread base", OPT_BASE_SHEAR},
     {"--pneumatic", NULL, CLI_SWITCH, 0, 0, 0, CLI_NO_TABLE, NULL, "substitute-circle pneumatic tyre", OPT_PNEUMATIC},
+    {"--lateral-shear", NULL, CLI_CHOICE, 0, 0, TT_CHOICE_LATERAL_SHEAR, CLI_NO_TABLE, NULL,
+     "shear under a slip angle: isotropic (Janosi on |j|, the default) or independent\n"
+     "(j_x on K, j_y on the terrain's Ky, as Ishigami)", OPT_LATERAL_SHEAR},
+    {"--bulldozing", NULL, CLI_CHOICE, 0, 0, TT_CHOICE_BULLDOZING, CLI_NO_TABLE, NULL,
+     "side-wall bulldozing under a slip angle (Hegedus; reads the terrain's gamma)", OPT_BULLDOZING},
     {"--passes", "N", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, "pneumatic_passes",
      "pneumatic passes: 0 converges, 3 is the report's loop", OPT_PASSES},
     {"--nodes", "N", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, "nodes", "Gauss-Legendre nodes per contact segment", OPT_NODES},
@@ -241,6 +247,8 @@ static int take_common(void *ctx, const cli_option *o, const cli_value *v)
         break;
     }
     case OPT_BRAKING: r->braking = v->choice; break;
+    case OPT_LATERAL_SHEAR: r->lateral_shear = v->choice; break;
+    case OPT_BULLDOZING: r->bulldozing = v->choice; break;
     case OPT_BASE_SHEAR: r->base_shear = v->choice; break;
     case OPT_MATH: r->math = v->choice; break;
     case OPT_TREAD: r->tread = v->choice; break;
@@ -393,6 +401,10 @@ static int build_models(cli *c, const cli_raw *r, const cli_spec *spec, const cl
             m->base_shear = (tt_base_shear)r->base_shear;
         if (r->braking >= 0)
             m->braking = (tt_braking)r->braking;
+        if (r->lateral_shear >= 0)
+            m->lateral_shear = (tt_lateral_shear)r->lateral_shear;
+        if (r->bulldozing >= 0)
+            m->bulldozing = (tt_bulldozing)r->bulldozing;
         if (r->math >= 0)
             m->math = (tt_math)r->math;
         if (r->tread >= 0)
@@ -426,7 +438,7 @@ int cli_read(cli *c, cli_raw *r, int argc, char **argv, const cli_spec *spec, co
 {
     memset(r, 0, sizeof *r);
     r->pressure = r->exit = r->theta_m = r->tread = r->base_shear = r->pneumatic = r->math =
-        r->braking = -1;
+        r->braking = r->lateral_shear = r->bulldozing = -1;
     const size_t slots = (size_t)argc + 1;
     r->sets = calloc(slots, sizeof *r->sets);
     r->tyre = calloc(slots, sizeof *r->tyre);
@@ -573,6 +585,9 @@ void cli_write_header(FILE *f, const cli *c, const char *what)
         char buf[512];
         cli_model_summary(&c->models[k], buf, sizeof buf);
         fprintf(f, "# model %s: %s\n", c->model_labels[k], buf);
+        if (c->lateral)
+            fprintf(f, "# model %s under a slip angle: lateral_shear=%s bulldozing=%s\n", c->model_labels[k],
+                    tt_lateral_shear_name(c->models[k].lateral_shear), tt_bulldozing_name(c->models[k].bulldozing));
     }
 }
 

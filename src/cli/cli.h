@@ -30,6 +30,7 @@ typedef struct cli {
     int csv;             /* --csv */
     int help;
     int allow_large;     /* --allow-large: no CLI_MAX_WORK bound */
+    int lateral;         /* a slip angle is given: the header names the lateral model */
 } cli;
 
 /* A command's options and how the common ones resolve. */
@@ -58,7 +59,7 @@ typedef struct cli_raw {
     const char **sets, **tyre, **model_sets;
     int set_count, tyre_count, model_set_count;
     /* switches applied to every stage's model, -1 when not given */
-    int pressure, exit, theta_m, tread, base_shear, pneumatic, math, braking;
+    int pressure, exit, theta_m, tread, base_shear, pneumatic, math, braking, lateral_shear, bulldozing;
     /* --lambda, --nodes, ...: model settings whose row names the key */
     struct cli_setting {
         const cli_option *option;
@@ -165,6 +166,18 @@ typedef struct cli_row {
     "ground slope [deg], uphill positive: the load is the weight, the soil carries\n"       \
     "its normal part W cos(alpha) and the net pull is DP - W sin(alpha) (columns\n"         \
     "slope_deg, normal_load_N, grade_resistance_N, net_pull_N)"
+/* --slip-angle DEG of contact, sinkage, sweep and distribution: the slip
+ * angle beta (ISO 8855, terratyre/contact.h) and the lateral columns. */
+#define CLI_LATERAL_COLUMNS ",slip_angle_deg,Fy_N,Mz_Nm,bulldozing_N"
+#define CLI_LATERAL_VALUES 4
+#define CLI_SLIP_ANGLE_HELP                                                                   \
+    "slip angle beta [deg] (ISO 8855: from the wheel's heading to its velocity, > 0 when\n" \
+    "it moves to the left); adds the columns slip_angle_deg, Fy_N (lateral force, left\n"  \
+    "positive), Mz_Nm (aligning moment) and bulldozing_N (the side wall's part of Fy)"
+#define CLI_SLIP_ANGLE_MAX 89.9
+/* The lateral columns of a contact at slip angle beta [deg]. */
+void cli_lateral_values(double beta_deg, const tt_contact *contact, double *values);
+
 /* --rut ZU,PU: a soil a wheel has passed over (terratyre/contact.h). */
 #define CLI_RUT_HELP                                                                          \
     "a rutted soil: loaded to depth ZU [m] below the original surface at pressure PU\n"    \

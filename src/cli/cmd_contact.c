@@ -12,17 +12,19 @@ static const char synopsis[] =
     "resistance, the contact angles and, with the pneumatic stage, the substitute radius.\n"
     "\n";
 
-enum { OPT_SINKAGE = 1, OPT_SLIP, OPT_SKID, OPT_RUT };
+enum { OPT_SINKAGE = 1, OPT_SLIP, OPT_SKID, OPT_RUT, OPT_SLIP_ANGLE };
 static const cli_option own_rows[] = {
     {"--sinkage", "Z", CLI_NUMBER, 1e-12, 100.0, 0, CLI_NO_TABLE, NULL, "hub sinkage [m]", OPT_SINKAGE},
     {"--slip", "I", CLI_NUMBER, -1.0, 1.0, 0, CLI_NO_TABLE, NULL, CLI_SLIP_HELP, OPT_SLIP},
     {"--skid", "S", CLI_NUMBER, 0.0, 1e6, 0, CLI_NO_TABLE, NULL, CLI_SKID_HELP, OPT_SKID},
     {"--rut", "ZU,PU", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL, CLI_RUT_HELP ";\nthe sinkage is then below the rut's surface", OPT_RUT},
+    {"--slip-angle", "DEG", CLI_NUMBER, -CLI_SLIP_ANGLE_MAX, CLI_SLIP_ANGLE_MAX, 0, CLI_NO_TABLE, NULL,
+     CLI_SLIP_ANGLE_HELP, OPT_SLIP_ANGLE},
 };
 
 typedef struct options {
-    double sinkage, slip;
-    int has_sinkage, has_rut;
+    double sinkage, slip, slip_angle;
+    int has_sinkage, has_rut, has_slip_angle;
     tt_terrain_state rut;
 } options;
 
@@ -35,6 +37,9 @@ static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
     } else if (opt->id == OPT_RUT) {
         o->has_rut = 1;
         return cli_rut(v->text, &o->rut);
+    } else if (opt->id == OPT_SLIP_ANGLE) {
+        o->has_slip_angle = 1;
+        o->slip_angle = v->number;
     } else {
         o->slip = opt->id == OPT_SKID ? tt_slip_from_skid(v->number) : v->number;
     }
@@ -43,7 +48,7 @@ static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
 
 int cmd_contact(int argc, char **argv, int dry_run)
 {
-    options o = {0.0, 0.0, 0, 0, {0.0, 0.0}};
+    options o = {0.0, 0.0, 0.0, 0, 0, 0, {0.0, 0.0}};
     cli c;
     memset(&c, 0, sizeof c);
     c.command = "contact";
@@ -58,6 +63,7 @@ int cmd_contact(int argc, char **argv, int dry_run)
         cli_free(&c);
         return EXIT_USAGE;
     }
+    c.lateral = o.has_slip_angle;
     if (dry_run) {
         cli_free(&c);
         return EXIT_OK;
@@ -66,14 +72,19 @@ int cmd_contact(int argc, char **argv, int dry_run)
     tt_error err;
     tt_kinematics kin = tt_kinematics_at(o.sinkage, o.slip);
     kin.terrain_state = o.has_rut ? &o.rut : NULL;
+    kin.slip_angle = o.slip_angle * M_PI / 180.0;
     const tt_status st = tt_contact_evaluate(&c.terrains[0].soil, &c.tyre, &c.models[0], &kin, &res, &err);
     if (st < 0) {
         cli_error("%s", err.message);
         cli_free(&c);
         return st == TT_ERR_NONFINITE ? EXIT_MODEL : EXIT_USAGE;
     }
+    double lateral[CLI_LATERAL_VALUES];
+    cli_lateral_values(o.slip_angle, &res, lateral);
     const cli_row row = {c.terrains[0].name, c.model_labels[0], cli_status_word(st), res.W,
-                         o.slip, o.sinkage, &res, 1, res.W, NULL, 0, NULL};
+                         o.slip, o.sinkage, &res, 1, res.W,
+                         o.has_slip_angle ? lateral : NULL, o.has_slip_angle ? CLI_LATERAL_VALUES : 0,
+                         o.has_slip_angle ? CLI_LATERAL_COLUMNS : NULL};
     rc = cli_emit_result(&c, &row, "forces at a given hub sinkage", st);
     cli_free(&c);
     return rc;

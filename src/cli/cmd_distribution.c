@@ -20,7 +20,7 @@ static const char synopsis[] =
     "at each slip.\n"
     "\n";
 
-enum { OPT_SINKAGE = 1, OPT_LOAD, OPT_SLIP, OPT_POINTS, OPT_PLOT, OPT_PROFILE_PLOT };
+enum { OPT_SINKAGE = 1, OPT_LOAD, OPT_SLIP, OPT_POINTS, OPT_PLOT, OPT_PROFILE_PLOT, OPT_SLIP_ANGLE };
 static const cli_option own_rows[] = {
     {"--sinkage", "Z", CLI_NUMBER, 1e-12, 100.0, 0, CLI_NO_TABLE, NULL, "hub sinkage [m]", OPT_SINKAGE},
     {"--load", "W", CLI_NUMBER, 1e-6, 1e9, 0, CLI_NO_TABLE, NULL,
@@ -34,12 +34,15 @@ static const cli_option own_rows[] = {
     {"--profile-plot", "FIG", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL,
      "draw the loaded (pneumatic) profile against the rigid circle, for the first\n"
      "terrain and slip", OPT_PROFILE_PLOT},
+    {"--slip-angle", "DEG", CLI_NUMBER, -CLI_SLIP_ANGLE_MAX, CLI_SLIP_ANGLE_MAX, 0, CLI_NO_TABLE, NULL,
+     "slip angle beta [deg] (ISO 8855, > 0 moving left); adds the columns lateral_shear_Pa\n"
+     "and lug_lateral_shear_Pa (the y stresses, left positive)", OPT_SLIP_ANGLE},
 };
 
 typedef struct options {
     double value, slips[MAX_SLIPS];
-    int has_value, by_load, slip_count;
-    double points;
+    int has_value, by_load, slip_count, has_slip_angle;
+    double points, slip_angle; /* [deg] */
     const char *plot, *profile_plot;
 } options;
 
@@ -67,6 +70,10 @@ static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
         }
         o->points = v->number;
         return 0;
+    case OPT_SLIP_ANGLE:
+        o->has_slip_angle = 1;
+        o->slip_angle = v->number;
+        return 0;
     default:
         *(opt->id == OPT_PLOT ? &o->plot : &o->profile_plot) = v->text;
         return 0;
@@ -83,17 +90,20 @@ static tt_status one_series(const cli *c, const options *o, int t, double slip, 
     double z0 = o->value;
     tt_error err;
     tt_status st = TT_OK;
+    tt_kinematics kin = tt_kinematics_at(z0, slip);
+    kin.slip_angle = o->slip_angle * M_PI / 180.0;
     if (o->by_load) {
         tt_sinkage sink;
-        st = tt_sinkage_solve(&e->soil, &c->tyre, &c->models[0], o->value, slip, 0.0, &sink, &err);
+        st = tt_sinkage_solve_kin(&e->soil, &c->tyre, &c->models[0], &kin, o->value, 0.0, &sink, &err);
         if (st == TT_IMMOBILISED)
             cli_error("%s at slip %g: %s; showing the stresses at the sinkage limit", e->name, slip,
                       err.message);
         z0 = sink.z0;
     }
+    kin.hub_sinkage = z0;
     tt_contact res;
     if (st >= 0)
-        st = tt_contact_distribution(&e->soil, &c->tyre, &c->models[0], z0, slip, n, samples, &res, &err);
+        st = tt_contact_distribution_at(&e->soil, &c->tyre, &c->models[0], &kin, n, samples, &res, &err);
     if (st < 0) {
         cli_error("%s at slip %g: %s", e->name, slip, err.message);
         return st;
@@ -105,23 +115,29 @@ static tt_status one_series(const cli *c, const options *o, int t, double slip, 
         const tt_stress_sample *s = &samples[i];
         ds->p_max = fmax(ds->p_max, fmax(s->pressure, fabs(s->shear)));
         escape_csv(f, e->name);
-        fprintf(f, ",%.6g,%.10g,%.10g,%.8g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.8g,%.8g,%.8g\n", slip, z0,
+        fprintf(f, ",%.6g,%.10g,%.10g,%.8g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.8g,%.8g,%.8g", slip, z0,
                 res.W, s->theta * deg, s->radius, s->depth, s->pressure, s->shear, s->lug_pressure,
                 s->lug_shear, res.theta_f * deg, res.theta_r * deg, res.theta_m * deg);
+        if (o->has_slip_angle)
+            fprintf(f, ",%.10g,%.10g", s->lateral_shear, s->lug_lateral_shear);
+        fputc('\n', f);
     }
     return st;
 }
 
-static void write_columns(FILE *f, const cli *c)
+static void write_columns(FILE *f, const cli *c, const options *o)
 {
     cli_write_header(f, c, "stress distribution along the contact");
-    fputs("# columns: terrain, slip [-], hub sinkage z0 [m], W [N], theta [deg] (from BDC, "
-          "positive forward), loaded radius [m], depth [m], normal stress on the base/rim [Pa], "
-          "shear stress on the base/rim [Pa], normal stress on the lug tips [Pa], shear stress "
-          "on the lug tips [Pa], theta_f [deg], theta_r [deg], theta_m [deg]\n"
-          "terrain,slip,z0_m,W_N,theta_deg,radius_m,depth_m,pressure_Pa,shear_Pa,lug_pressure_Pa,"
-          "lug_shear_Pa,theta_f_deg,theta_r_deg,theta_m_deg\n",
-          f);
+    if (o->has_slip_angle)
+        fprintf(f, "# slip angle %.10g deg\n", o->slip_angle);
+    fprintf(f, "# columns: terrain, slip [-], hub sinkage z0 [m], W [N], theta [deg] (from BDC, "
+               "positive forward), loaded radius [m], depth [m], normal stress on the base/rim [Pa], "
+               "shear stress on the base/rim [Pa], normal stress on the lug tips [Pa], shear stress "
+               "on the lug tips [Pa], theta_f [deg], theta_r [deg], theta_m [deg]%s\n"
+               "terrain,slip,z0_m,W_N,theta_deg,radius_m,depth_m,pressure_Pa,shear_Pa,lug_pressure_Pa,"
+               "lug_shear_Pa,theta_f_deg,theta_r_deg,theta_m_deg%s\n",
+            o->has_slip_angle ? ", lateral shear on the base/rim [Pa], on the lug tips [Pa]" : "",
+            o->has_slip_angle ? ",lateral_shear_Pa,lug_lateral_shear_Pa" : "");
 }
 
 /* The figures' paths (the data goes where they read it) and their checks. */
@@ -177,6 +193,7 @@ int cmd_distribution(int argc, char **argv, int dry_run)
         rc = EXIT_USAGE;
         goto done;
     }
+    c.lateral = o.has_slip_angle;
     if (dry_run)
         goto done;
     samples = malloc(n * sizeof *samples);
@@ -187,7 +204,7 @@ int cmd_distribution(int argc, char **argv, int dry_run)
         rc = EXIT_USAGE;
         goto done;
     }
-    write_columns(out.f, &c);
+    write_columns(out.f, &c, &o);
     int ok = 1;
     for (int t = 0; t < c.terrain_count && ok; ++t)
         for (int k = 0; k < o.slip_count && ok; ++k) {

@@ -23,7 +23,7 @@ static const char synopsis[] =
     "the forces at the limit and the largest load carried.\n"
     "\n";
 
-enum { OPT_LOAD = 1, OPT_SINKAGE, OPT_SLIP, OPT_THREADS, OPT_PLOT, OPT_UNCERTAINTY, OPT_SLOPE };
+enum { OPT_LOAD = 1, OPT_SINKAGE, OPT_SLIP, OPT_THREADS, OPT_PLOT, OPT_UNCERTAINTY, OPT_SLOPE, OPT_SLIP_ANGLE };
 static const cli_option own_rows[] = {
     {"--load", "W,...", CLI_NUMBERS, 1e-6, 1e9, 0, CLI_NO_TABLE, NULL, "vertical loads [N]", OPT_LOAD},
     {"--sinkage", "Z,...", CLI_NUMBERS, 1e-12, 100.0, 0, CLI_NO_TABLE, NULL, "hub sinkages [m] instead of loads",
@@ -41,6 +41,8 @@ static const cli_option own_rows[] = {
      "linearised, or from N draws; columns KEY_std and the 95 % band KEY_lo, KEY_hi",
      OPT_UNCERTAINTY},
     {"--slope", "DEG", CLI_NUMBER, -89.9, 89.9, 0, CLI_NO_TABLE, NULL, CLI_SLOPE_HELP ", with --load", OPT_SLOPE},
+    {"--slip-angle", "FROM:TO:STEP|DEG,...", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL,
+     "slip angles [deg], each a chain over the slips: " CLI_SLIP_ANGLE_HELP, OPT_SLIP_ANGLE},
 };
 
 #define BAND_COLUMNS ",W_N_std,W_N_lo,W_N_hi,DP_N_std,DP_N_lo,DP_N_hi,M_Nm_std,M_Nm_lo,M_Nm_hi," \
@@ -52,6 +54,8 @@ typedef struct options {
     int value_count, by_sinkage;
     double slips[MAX_SLIPS];
     int slip_count;
+    double angles[MAX_SLIPS]; /* slip angles [deg] */
+    int angle_count, has_slip_angle;
     int threads; /* 0: every core */
     const char *plot;
     int uncertainty; /* 0 off, 1 linearised, 2 sampled */
@@ -60,39 +64,47 @@ typedef struct options {
     double slope; /* [deg] */
 } options;
 
+/* FROM:TO:STEP or a list of values in [lo, hi] into v (at most MAX_SLIPS);
+ * returns the count, or -1 with a message. */
+static int parse_range(const char *name, const char *text, double lo, double hi, double *v)
+{
+    if (!strchr(text, ':'))
+        return cli_number_list(name, text, lo, hi, v, MAX_SLIPS);
+    char *buf = strdup(text);
+    char *b = buf ? strchr(buf, ':') : NULL, *cpos = b ? strchr(b + 1, ':') : NULL;
+    if (!b || !cpos || strchr(cpos + 1, ':')) {
+        cli_error("%s '%s' must be FROM:TO:STEP or a comma-separated list", name, text);
+        free(buf);
+        return -1;
+    }
+    *b = *cpos = '\0';
+    char what[3][48];
+    snprintf(what[0], sizeof what[0], "%s FROM", name);
+    snprintf(what[1], sizeof what[1], "%s TO", name);
+    snprintf(what[2], sizeof what[2], "%s STEP", name);
+    double from, to, step;
+    const int bad = cli_number(what[0], buf, lo, hi, &from) || cli_number(what[1], b + 1, lo, hi, &to) ||
+                    cli_number(what[2], cpos + 1, 1e-6 * (hi - lo), hi - lo, &step);
+    free(buf);
+    if (bad)
+        return -1;
+    if (to < from) {
+        cli_error("%s %s: TO must not be below FROM", name, text);
+        return -1;
+    }
+    const double count = floor((to - from) / step + 1e-9) + 1.0;
+    if (count > MAX_SLIPS) {
+        cli_error("%s %s gives %.0f values; at most %d", name, text, count, MAX_SLIPS);
+        return -1;
+    }
+    for (int i = 0; i < (int)count; ++i)
+        v[i] = fmin(to, from + i * step);
+    return (int)count;
+}
+
 static int parse_slips(options *o, const char *text)
 {
-    if (strchr(text, ':')) {
-        char *buf = strdup(text);
-        char *b = buf ? strchr(buf, ':') : NULL, *cpos = b ? strchr(b + 1, ':') : NULL;
-        if (!b || !cpos || strchr(cpos + 1, ':')) {
-            cli_error("--slip '%s' must be FROM:TO:STEP or a comma-separated list", text);
-            free(buf);
-            return -1;
-        }
-        *b = *cpos = '\0';
-        double from, to, step;
-        const int bad = cli_number("--slip FROM", buf, -1.0, 1.0, &from) ||
-                        cli_number("--slip TO", b + 1, -1.0, 1.0, &to) ||
-                        cli_number("--slip STEP", cpos + 1, 1e-6, 2.0, &step);
-        free(buf);
-        if (bad)
-            return -1;
-        if (to < from) {
-            cli_error("--slip %s: TO must not be below FROM", text);
-            return -1;
-        }
-        const double count = floor((to - from) / step + 1e-9) + 1.0;
-        if (count > MAX_SLIPS) {
-            cli_error("--slip %s gives %.0f slips; at most %d", text, count, MAX_SLIPS);
-            return -1;
-        }
-        o->slip_count = (int)count;
-        for (int i = 0; i < o->slip_count; ++i)
-            o->slips[i] = fmin(to, from + i * step);
-        return 0;
-    }
-    o->slip_count = cli_number_list("--slip", text, -1.0, 1.0, o->slips, MAX_SLIPS);
+    o->slip_count = parse_range("--slip", text, -1.0, 1.0, o->slips);
     return o->slip_count > 0 ? 0 : -1;
 }
 
@@ -110,6 +122,11 @@ static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
     }
     if (opt->id == OPT_SLIP)
         return parse_slips(o, v->text);
+    if (opt->id == OPT_SLIP_ANGLE) {
+        o->has_slip_angle = 1;
+        o->angle_count = parse_range("--slip-angle", v->text, -CLI_SLIP_ANGLE_MAX, CLI_SLIP_ANGLE_MAX, o->angles);
+        return o->angle_count > 0 ? 0 : -1;
+    }
     if (opt->id == OPT_SLOPE) {
         o->has_slope = 1;
         o->slope = v->number;
@@ -211,8 +228,9 @@ static int sweep_chain(void *ctx, int job, FILE *f, char *msg, size_t size)
     const sweep_job *sj = ctx;
     const cli *c = sj->c;
     const options *o = sj->o;
-    const int v = job % o->value_count, m = job / o->value_count % c->model_count;
-    const int t = job / o->value_count / c->model_count;
+    const int a = job % o->angle_count, rest = job / o->angle_count;
+    const int v = rest % o->value_count, m = rest / o->value_count % c->model_count;
+    const int t = rest / o->value_count / c->model_count;
     double guess = 0.0;
     /* on a slope the soil carries the weight's normal part */
     const double normal_load = o->has_slope ? o->values[v] * cos(o->slope * M_PI / 180.0) : o->values[v];
@@ -224,15 +242,16 @@ static int sweep_chain(void *ctx, int job, FILE *f, char *msg, size_t size)
         tt_status st;
         tt_contact contact;
         tt_sinkage sink;
+        tt_kinematics kin = tt_kinematics_at(o->by_sinkage ? o->values[v] : 0.0, slip);
+        kin.slip_angle = o->angles[a] * M_PI / 180.0;
         if (o->by_sinkage) {
-            st = tt_contact_eval(&c->terrains[t].soil, &c->tyre, &c->models[m], o->values[v], slip,
-                                 &contact, &err);
+            st = tt_contact_evaluate(&c->terrains[t].soil, &c->tyre, &c->models[m], &kin, &contact, &err);
             row.contact = &contact;
             row.load = contact.W;
             row.max_load = contact.W;
         } else {
-            st = tt_sinkage_solve(&c->terrains[t].soil, &c->tyre, &c->models[m], normal_load, slip,
-                                  guess, &sink, &err);
+            st = tt_sinkage_solve_kin(&c->terrains[t].soil, &c->tyre, &c->models[m], &kin, normal_load, guess,
+                                      &sink, &err);
             row.contact = &sink.contact;
             row.z0 = sink.z0;
             row.evaluations = sink.evaluations;
@@ -244,10 +263,14 @@ static int sweep_chain(void *ctx, int job, FILE *f, char *msg, size_t size)
             return -1;
         }
         row.status = cli_status_word(st);
-        double extra[CLI_SLOPE_VALUES + BAND_VALUES];
+        double extra[CLI_LATERAL_VALUES + CLI_SLOPE_VALUES + BAND_VALUES];
+        if (o->has_slip_angle) {
+            cli_lateral_values(o->angles[a], row.contact, extra);
+            row.extra_count = CLI_LATERAL_VALUES;
+        }
         if (o->has_slope) {
-            cli_slope_values(o->values[v], o->slope, row.contact->DP, extra);
-            row.extra_count = CLI_SLOPE_VALUES;
+            cli_slope_values(o->values[v], o->slope, row.contact->DP, extra + row.extra_count);
+            row.extra_count += CLI_SLOPE_VALUES;
         }
         if (o->uncertainty) {
             if (uncertainty_band(c, t, m, o, normal_load, slip, st, extra + row.extra_count, msg, size) != 0)
@@ -269,12 +292,22 @@ static int check_request(options *o, cli *c, plot_request *plot)
     }
     if (o->slip_count == 0)
         parse_slips(o, "0:0.9:0.01");
+    if (o->angle_count == 0)
+        o->angle_count = 1; /* beta = 0 */
+    if (o->has_slip_angle && o->uncertainty) {
+        cli_error("--uncertainty is not modelled with --slip-angle (the band covers W, DP, M and z0 only)");
+        return -1;
+    }
     if (o->by_sinkage)
         for (int i = 0; i < o->value_count; ++i)
             if (!(o->values[i] <= c->tyre.radius)) {
                 cli_error("--sinkage %g m is deeper than the tyre radius %g m", o->values[i], c->tyre.radius);
                 return -1;
             }
+    if (o->plot && o->angle_count > 1) {
+        cli_error("--plot draws one slip angle (got %d): draw Fy against the slip angle from the CSV", o->angle_count);
+        return -1;
+    }
     if (o->plot) {
         if (plot_prepare(plot, o->plot, c->output, 1) != 0)
             return -1;
@@ -297,7 +330,7 @@ static int check_request(options *o, cli *c, plot_request *plot)
             return -1;
         }
     }
-    const double rows = (double)c->terrain_count * c->model_count * o->value_count * o->slip_count;
+    const double rows = (double)c->terrain_count * c->model_count * o->value_count * o->angle_count * o->slip_count;
     return cli_check_work(c, rows, "result rows");
 }
 
@@ -321,6 +354,7 @@ int cmd_sweep(int argc, char **argv, int dry_run)
         rc = EXIT_USAGE;
         goto done;
     }
+    c->lateral = o->has_slip_angle;
     if (dry_run)
         goto done;
     cli_output out;
@@ -336,11 +370,11 @@ int cmd_sweep(int argc, char **argv, int dry_run)
         fprintf(out.f, "# uncertainty: %d draws from the fitted covariance; KEY_lo, KEY_hi = 2.5 and 97.5 "
                        "percentiles\n", o->samples);
     char extra_names[512];
-    snprintf(extra_names, sizeof extra_names, "%s%s", o->has_slope ? CLI_SLOPE_COLUMNS : "",
-             o->uncertainty ? BAND_COLUMNS : "");
+    snprintf(extra_names, sizeof extra_names, "%s%s%s", o->has_slip_angle ? CLI_LATERAL_COLUMNS : "",
+             o->has_slope ? CLI_SLOPE_COLUMNS : "", o->uncertainty ? BAND_COLUMNS : "");
     cli_write_columns(out.f, extra_names);
     const sweep_job job = {c, o};
-    const int chains = c->terrain_count * c->model_count * o->value_count;
+    const int chains = c->terrain_count * c->model_count * o->value_count * o->angle_count;
     const int ok = cli_run_ordered(o->threads > 0 ? o->threads : cli_cores(), chains, sweep_chain,
                                    (void *)&job, out.f, "sweep", o->slip_count) == 0;
     if (cli_output_close(&out, ok) != 0 || !ok)

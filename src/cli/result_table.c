@@ -83,6 +83,14 @@ void cli_slope_values(double weight, double slope_deg, double pull, double *valu
     values[3] = pull - values[2];
 }
 
+void cli_lateral_values(double beta_deg, const tt_contact *contact, double *values)
+{
+    values[0] = beta_deg;
+    values[1] = contact->Fy;
+    values[2] = contact->Mz;
+    values[3] = contact->bulldozing;
+}
+
 int cli_emit_result(const cli *c, const cli_row *row, const char *what, tt_status st)
 {
     cli_output out;

@@ -32,6 +32,8 @@ NAMES(TT_FIT_KIND_LIST, fit_kind)
 NAMES(TT_FIT_LOSS_LIST, fit_loss)
 NAMES(TT_FIT_TARGET_LIST, fit_target)
 NAMES(TT_PROFILE_LIST, profile)
+NAMES(TT_LATERAL_SHEAR_LIST, lateral_shear)
+NAMES(TT_BULLDOZING_LIST, bulldozing)
 
 #define ROW(key, what, stem, count) {key, what, count, stem##_names, stem##_descriptions}
 static const tt_choice_info table[TT_CHOICE_COUNT] = {
@@ -51,6 +53,8 @@ static const tt_choice_info table[TT_CHOICE_COUNT] = {
     ROW("loss", "loss of a fit on the standardised residuals", fit_loss, TT_FIT_LOSS_COUNT),
     ROW("target", "measured quantity a fit matches", fit_target, TT_TARGET_COUNT),
     ROW("profile", "ground profile along the path", profile, TT_PROFILE_COUNT),
+    ROW("lateral_shear", "shear under combined slip (slip angle)", lateral_shear, TT_LATERAL_SHEAR_COUNT),
+    ROW("bulldozing", "side-wall bulldozing under a slip angle", bulldozing, TT_BULLDOZING_COUNT),
 };
 
 const tt_choice_info *tt_choices(size_t *count)

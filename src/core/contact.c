@@ -187,15 +187,36 @@ static tt_status shape_setup(const tt_terrain *soil, const tt_tyre *tyre, const 
     return TT_OK;
 }
 
-static tt_status evaluate(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
-                          const tt_terrain_state *state, double z0, double slip, double r_star_guess,
-                          tt_shape *s, tt_contact *out, tt_error *err)
+/* Combined slip (docs/steering.md); beta = 0 leaves the shape as it was. */
+static tt_status set_slip_angle(const tt_terrain *soil, const tt_model *model, double beta, tt_shape *s,
+                                tt_error *err)
 {
+    if (!(fabs(beta) < 0.5 * M_PI)) {
+        tt_error_set(err, "slip angle = %g rad (%g deg) is outside (-90, 90) deg", beta, beta * 180.0 / M_PI);
+        return TT_ERR_DOMAIN;
+    }
+    if (beta == 0.0)
+        return TT_OK;
+    s->lateral = 1;
+    s->isotropic = model->lateral_shear == TT_LATERAL_SHEAR_ISOTROPIC;
+    s->tan_beta = tan(beta);
+    s->Ky = soil->Ky > 0.0 ? soil->Ky : soil->K; /* 0 or NaN: K */
+    s->side_wall = model->bulldozing;
+    s->bd_K = s->isotropic ? s->K : s->Ky;
+    return tt_side_wall_setup(s, soil, err);
+}
+
+static tt_status evaluate(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
+                          const tt_kinematics *kin, tt_shape *s, tt_contact *out, tt_error *err)
+{
+    const double z0 = kin->hub_sinkage, slip = kin->slip, r_star_guess = kin->r_star_guess;
     if (!(r_star_guess >= 0.0) || !isfinite(r_star_guess)) {
         tt_error_set(err, "r* guess = %g m must be 0 (none) or a finite radius", r_star_guess);
         return TT_ERR_INVALID;
     }
-    tt_status st = shape_setup(soil, tyre, model, state, z0, slip, s, err);
+    tt_status st = shape_setup(soil, tyre, model, kin->terrain_state, z0, slip, s, err);
+    if (st == TT_OK)
+        st = set_slip_angle(soil, model, kin->slip_angle, s, err);
     if (st != TT_OK)
         return st;
     tt_resultants res;
@@ -215,6 +236,12 @@ static tt_status evaluate(const tt_terrain *soil, const tt_tyre *tyre, const tt_
     c.M = s->b * res.M;
     c.thrust = s->b * res.thrust;
     c.compaction = s->b * res.compaction;
+    if (s->lateral) { /* the side wall is pushed against the lateral motion */
+        const double side = s->tan_beta > 0.0 ? -1.0 : 1.0;
+        c.bulldozing = side * res.side_F;
+        c.Fy = s->b * res.Fy + c.bulldozing;
+        c.Mz = s->b * res.Mz + side * res.side_M;
+    }
     c.contact_area = s->b * res.area;
     c.theta_f = s->theta_f;
     c.theta_r = s->theta_r;
@@ -225,8 +252,8 @@ static tt_status evaluate(const tt_terrain *soil, const tt_tyre *tyre, const tt_
     c.exit_capped = s->exit_capped;
     c.deflection = model->pneumatic ? fmax(c.W, 0.0) / tyre->stiffness : 0.0;
     tt_shape_profile_metrics(s, &c.soil_sinkage, &c.contact_length);
-    const double check[] = {c.W, c.DP, c.M, c.thrust, c.compaction, c.contact_area, c.r_star,
-                            c.soil_sinkage, c.contact_length};
+    const double check[] = {c.W,      c.DP,           c.M,          c.thrust,         c.compaction, c.Fy,
+                            c.Mz,     c.contact_area, c.r_star,     c.soil_sinkage,   c.contact_length};
     for (size_t i = 0; i < sizeof check / sizeof check[0]; ++i) {
         if (!isfinite(check[i])) {
             tt_error_set(err, "non-finite result at z0 = %g m, slip = %g", z0, slip);
@@ -246,16 +273,14 @@ tt_kinematics tt_kinematics_at(double z0, double slip)
 tt_status tt_contact_evaluate(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
                               const tt_kinematics *kin, tt_contact *out, tt_error *err)
 {
-    if (kin->slip_angle != 0.0 || kin->ground_slope != 0.0) {
-        tt_error_set(err, "slip angle %g rad is not modelled yet and must be 0; ground slope %g rad must be 0: "
-                          "the contact works in the ground frame, a slope enters through the normal load "
-                          "(terratyre/gradeability.h)",
-                     kin->slip_angle, kin->ground_slope);
+    if (kin->ground_slope != 0.0) {
+        tt_error_set(err, "ground slope %g rad must be 0: the contact works in the ground frame, a slope "
+                          "enters through the normal load (terratyre/gradeability.h)",
+                     kin->ground_slope);
         return TT_ERR_INVALID;
     }
     tt_shape s;
-    return evaluate(soil, tyre, model, kin->terrain_state, kin->hub_sinkage, kin->slip, kin->r_star_guess, &s,
-                    out, err);
+    return evaluate(soil, tyre, model, kin, &s, out, err);
 }
 
 tt_status tt_contact_eval(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
@@ -278,13 +303,26 @@ tt_status tt_contact_distribution(const tt_terrain *soil, const tt_tyre *tyre,
                                   const tt_model *model, double z0, double slip, size_t count,
                                   tt_stress_sample *samples, tt_contact *out, tt_error *err)
 {
+    const tt_kinematics kin = tt_kinematics_at(z0, slip);
+    return tt_contact_distribution_at(soil, tyre, model, &kin, count, samples, out, err);
+}
+
+tt_status tt_contact_distribution_at(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
+                                     const tt_kinematics *kin, size_t count, tt_stress_sample *samples,
+                                     tt_contact *out, tt_error *err)
+{
+    if (kin->ground_slope != 0.0 || kin->r_star_guess != 0.0) {
+        tt_error_set(err, "a distribution takes no ground slope (%g rad) and no r* guess (%g m)",
+                     kin->ground_slope, kin->r_star_guess);
+        return TT_ERR_INVALID;
+    }
     if (count < 2 || !samples) {
         tt_error_set(err, "a distribution needs at least 2 sample points (got %zu)", count);
         return TT_ERR_CAPACITY;
     }
     tt_shape s;
     tt_contact c;
-    const tt_status st = evaluate(soil, tyre, model, NULL, z0, slip, 0.0, &s, &c, err);
+    const tt_status st = evaluate(soil, tyre, model, kin, &s, &c, err);
     if (st < 0)
         return st;
     for (size_t i = 0; i < count; ++i) {
@@ -300,7 +338,10 @@ tt_status tt_contact_distribution(const tt_terrain *soil, const tt_tyre *tyre,
         x->shear = pt.tau;
         x->lug_pressure = pt.p_lug;
         x->lug_shear = pt.tau_lug;
-        const double values[] = {x->radius, x->depth, x->pressure, x->shear, x->lug_pressure, x->lug_shear};
+        x->lateral_shear = pt.tau_y;
+        x->lug_lateral_shear = pt.tau_lug_y;
+        const double values[] = {x->radius,       x->depth,         x->pressure,     x->shear,
+                                 x->lug_pressure, x->lug_shear,     x->lateral_shear, x->lug_lateral_shear};
         for (size_t k = 0; k < sizeof values / sizeof values[0]; ++k)
             if (!isfinite(values[k])) {
                 tt_error_set(err, "the stress at theta = %.6g deg is not finite (the terrain's values "

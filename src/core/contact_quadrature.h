@@ -7,6 +7,8 @@
 /* Integrated resultants of one shape, before multiplying by the width. */
 typedef struct tt_resultants {
     double W, DP, M, thrust, compaction, area;
+    double Fy, Mz;             /* lateral shear's force and moment (per width) */
+    double side_F, side_M;     /* the side wall's bulldozing, a magnitude [N, N m] (not per width) */
 } tt_resultants;
 
 /* Integrates the stresses over the contact of the current profile. */

@@ -59,6 +59,8 @@ tt_model tt_model_stage(tt_stage stage)
         .braking = TT_BRAKING_SLIP_LAW,
         .exit_angle = 0.0,
         .max_stress_angle = 0.0,
+        .lateral_shear = TT_LATERAL_SHEAR_ISOTROPIC,
+        .bulldozing = TT_BULLDOZING_MOBILISED,
     };
     switch (stage) {
     case TT_STAGE_FRONT:
@@ -125,6 +127,16 @@ const char *tt_base_shear_name(tt_base_shear s)
 const char *tt_braking_name(tt_braking b)
 {
     return tt_choice_name(tt_choice(TT_CHOICE_BRAKING), (int)b);
+}
+
+const char *tt_lateral_shear_name(tt_lateral_shear s)
+{
+    return tt_choice_name(tt_choice(TT_CHOICE_LATERAL_SHEAR), (int)s);
+}
+
+const char *tt_bulldozing_name(tt_bulldozing b)
+{
+    return tt_choice_name(tt_choice(TT_CHOICE_BULLDOZING), (int)b);
 }
 
 void tt_model_settle_implied(tt_model *m, int exit_given, int theta_m_given)
@@ -206,9 +218,10 @@ tt_status tt_model_validate(const tt_model *m, tt_error *err)
 {
     if ((unsigned)m->pressure >= TT_PRESSURE_COUNT || (unsigned)m->exit >= TT_EXIT_COUNT ||
         (unsigned)m->theta_m >= TT_THETA_M_COUNT || (unsigned)m->base_shear >= TT_BASE_SHEAR_COUNT ||
-        (unsigned)m->braking >= TT_BRAKING_COUNT) {
+        (unsigned)m->braking >= TT_BRAKING_COUNT || (unsigned)m->lateral_shear >= TT_LATERAL_SHEAR_COUNT ||
+        (unsigned)m->bulldozing >= TT_BULLDOZING_COUNT) {
         tt_error_set(err, "model has an unknown pressure distribution, exit angle, theta_m "
-                          "reference, base shear or braking setting");
+                          "reference, base shear, braking, lateral shear or bulldozing setting");
         return TT_ERR_INVALID;
     }
     if ((unsigned)m->math >= TT_MATH_COUNT || !tt_vm_for(m->math)) {

@@ -44,6 +44,15 @@ typedef struct tt_shape {
      * depth.  rut_surface = 0 and rutted = 0 on virgin soil. */
     int rutted;
     double rut_surface, reload_depth, reload_k, reload_pu;
+    /* combined slip (slip angle beta != 0; docs/steering.md): lateral = 0
+     * keeps beta = 0 on the straight-ahead arithmetic, bit for bit */
+    int lateral;
+    int isotropic;         /* lateral_shear = isotropic */
+    double tan_beta;       /* signed */
+    double Ky;             /* lateral Janosi modulus [m] (independent) */
+    int side_wall;         /* tt_bulldozing; TT_BULLDOZING_NONE without a slip angle */
+    double bd_c, bd_g;     /* Hegedus: R_b(h) = bd_c h + bd_g h^2 [N/m] */
+    double bd_K;           /* modulus that mobilises the side wall [m] */
 } tt_shape;
 
 /* The pressure law at depth z below the surface (0 above it): p = k z^n,

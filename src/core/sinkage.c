@@ -17,8 +17,8 @@ typedef struct balance {
     const tt_terrain *soil;
     const tt_tyre *tyre;
     const tt_model *model;
-    double load, slip;
-    const tt_terrain_state *state; /* a rutted soil, or NULL */
+    double load;
+    tt_kinematics kin; /* slip, slip angle, terrain state */
     tt_contact last;
     double last_z;
     int evaluations;
@@ -33,9 +33,9 @@ static double excess(double z, void *ctx)
     tt_contact c;
     /* neighbouring sinkages have neighbouring substitute circles */
     const double guess = bal->evaluations > 0 && bal->last.r_star > bal->tyre->radius ? bal->last.r_star : 0.0;
-    tt_kinematics kin = tt_kinematics_at(z, bal->slip);
+    tt_kinematics kin = bal->kin;
+    kin.hub_sinkage = z;
     kin.r_star_guess = guess;
-    kin.terrain_state = bal->state;
     const tt_status st = tt_contact_evaluate(bal->soil, bal->tyre, bal->model, &kin, &c,
                                              bal->failure == TT_OK ? bal->err : NULL);
     bal->evaluations++;
@@ -139,6 +139,15 @@ tt_status tt_sinkage_solve_on(const tt_terrain *soil, const tt_tyre *tyre, const
                               const tt_terrain_state *state, double load, double slip, double guess,
                               tt_sinkage *out, tt_error *err)
 {
+    tt_kinematics kin = tt_kinematics_at(0.0, slip);
+    kin.terrain_state = state;
+    return tt_sinkage_solve_kin(soil, tyre, model, &kin, load, guess, out, err);
+}
+
+tt_status tt_sinkage_solve_kin(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
+                               const tt_kinematics *kin, double load, double guess, tt_sinkage *out,
+                               tt_error *err)
+{
     if (!(load > 0.0) || !isfinite(load)) {
         tt_error_set(err, "load = %g N must be a positive finite force", load);
         return TT_ERR_INVALID;
@@ -153,8 +162,7 @@ tt_status tt_sinkage_solve_on(const tt_terrain *soil, const tt_tyre *tyre, const
     bal.tyre = tyre;
     bal.model = model;
     bal.load = load;
-    bal.slip = slip;
-    bal.state = state;
+    bal.kin = *kin;
     bal.failure = TT_OK;
     bal.err = err;
     /* validates every input once, at the first evaluation */

@@ -165,7 +165,12 @@ void tt_stress_nodes(const tt_shape *s, int n, tt_nodes *q)
         q->z_lug[i] = tt_shape_depth_lug(s, q->R[i], q->cs[i]);
     }
     normal_stress(s, n, q);
-    shear_stress(s, n, q);
+    if (!s->lateral) {
+        shear_stress(s, n, q);
+        return;
+    }
+    tt_shear_combined(s, n, q);
+    tt_side_wall_nodes(s, n, q);
 }
 
 void tt_stress_at(const tt_shape *s, double theta, tt_point *pt)
@@ -173,6 +178,9 @@ void tt_stress_at(const tt_shape *s, double theta, tt_point *pt)
     tt_nodes q;
     q.theta[0] = theta;
     tt_stress_nodes(s, 1, &q);
+    const int lateral = s->lateral;
     *pt = (tt_point){q.theta[0], q.cs[0],    q.sn[0],    q.R[0],       q.z[0],    q.p[0],
-                     q.tau[0],   q.R_lug[0], q.z_lug[0], q.p_lug[0], q.tau_lug[0], q.cross[0]};
+                     q.tau[0],   q.R_lug[0], q.z_lug[0], q.p_lug[0], q.tau_lug[0], q.cross[0],
+                     lateral ? q.tau_y[0] : 0.0, lateral ? q.tau_lug_y[0] : 0.0,
+                     lateral ? q.cross_y[0] : 0.0, lateral ? q.side[0] : 0.0};
 }

@@ -14,6 +14,10 @@ typedef struct tt_nodes {
     double R[TT_MAX_NODES], z[TT_MAX_NODES], p[TT_MAX_NODES], tau[TT_MAX_NODES];
     double R_lug[TT_MAX_NODES], z_lug[TT_MAX_NODES], p_lug[TT_MAX_NODES], tau_lug[TT_MAX_NODES];
     double cross[TT_MAX_NODES]; /* mu p_lug - soil strength of the lug shear */
+    /* with a slip angle only: lateral (y) shear on the base and the lug
+     * tips, the lateral lug indicator (independent shear), and the side
+     * wall's bulldozing force per radian [N/rad], a magnitude */
+    double tau_y[TT_MAX_NODES], tau_lug_y[TT_MAX_NODES], cross_y[TT_MAX_NODES], side[TT_MAX_NODES];
 } tt_nodes;
 
 /* The same at one point. */
@@ -22,6 +26,7 @@ typedef struct tt_point {
     double R, z, p, tau;
     double R_lug, z_lug, p_lug, tau_lug;
     double cross;
+    double tau_y, tau_lug_y, cross_y, side;
 } tt_point;
 
 /* Shear displacement per unit radius: (theta_f - theta) - kappa (sin theta_f - sin theta)
@@ -37,6 +42,17 @@ static inline double tt_slip_arc(const tt_shape *s, double theta, double sn)
                    : (s->theta_m - theta) - s->kappa * (s->sin_m - sn);
     return (s->theta_f - theta) - s->kappa * (s->sin_f - sn);
 }
+
+/* Shear under combined slip (s->lateral): tau, tau_lug, cross and their
+ * lateral parts, from q->p and q->p_lug (stress_combined.c). */
+void tt_shear_combined(const tt_shape *s, int n, tt_nodes *q);
+
+/* Hegedus' coefficients of the side wall into s (side_wall.c); refuses a
+ * terrain without a unit weight. */
+tt_status tt_side_wall_setup(tt_shape *s, const tt_terrain *soil, tt_error *err);
+
+/* The side wall's bulldozing force per radian at the nodes (side_wall.c). */
+void tt_side_wall_nodes(const tt_shape *s, int n, tt_nodes *q);
 
 /* The stresses at q->theta[0 .. n-1] [rad], 1 <= n <= TT_MAX_NODES. */
 void tt_stress_nodes(const tt_shape *s, int n, tt_nodes *q);

@@ -18,7 +18,8 @@ static const tt_param_info params[] = {
     {"k2", "Pa/m", FIELD(k2), 0.0, INFINITY, 0, "Wong-Reece 1967 pressure coefficient", NULL, 0},
     {"kc_prime", "-", FIELD(kc_prime), 0.0, INFINITY, 0, "Reece cohesive modulus", NULL, 0},
     {"kphi_prime", "-", FIELD(kphi_prime), 0.0, INFINITY, 0, "Reece frictional modulus", NULL, 0},
-    {"gamma", "N/m^3", FIELD(gamma), 0.0, INFINITY, 0, "soil unit weight (read by the reece law)", NULL, 0},
+    {"gamma", "N/m^3", FIELD(gamma), 0.0, INFINITY, TT_PARAM_OPTIONAL,
+     "soil unit weight (read by the reece law and by side-wall bulldozing)", NULL, 0},
     {"c", "Pa", FIELD(c), 0.0, INFINITY, 0, "cohesion", NULL, 0},
     {"phi", "rad", FIELD(phi), 0.0, M_PI / 2, TT_PARAM_LO_OPEN | TT_PARAM_HI_OPEN,
      "angle of internal friction", "deg", DEG},
@@ -35,6 +36,8 @@ static const tt_param_info params[] = {
     {"n1", "-", FIELD(n1), -1.0, 5.0, 0, "growth of the sinkage exponent with |slip|", NULL, 0},
     {"n2", "-", FIELD(n2), -1.0, 5.0, TT_PARAM_OPTIONAL,
      "growth of the sinkage exponent with |slip| under skid (bekker-slip; not given: n1)", NULL, 0},
+    {"Ky", "m", FIELD(Ky), 0.0, INFINITY, TT_PARAM_OPTIONAL,
+     "lateral Janosi shear modulus (read by lateral_shear = independent; 0 or not given: K)", NULL, 0},
 };
 
 _Static_assert(sizeof params / sizeof params[0] <= TT_TERRAIN_PARAM_MAX,
@@ -85,6 +88,11 @@ tt_status tt_terrain_validate(const tt_terrain *soil, tt_error *err)
         const tt_status s = tt_param_check(&params[i], tt_param_get(&params[i], soil), err);
         if (s != TT_OK)
             return s;
+    }
+    if (soil->law == TT_LAW_REECE && isnan(soil->gamma)) {
+        tt_error_set(err, "the reece law reads the soil unit weight gamma (N/m^3), which the terrain "
+                          "does not give");
+        return TT_ERR_INVALID;
     }
     return TT_OK;
 }

@@ -241,9 +241,9 @@ static tt_status read_model(const tt_config *config, tt_config_table *t, tt_scen
         sc->model = tt_model_stage((tt_stage)stage);
         snprintf(sc->stage, sizeof sc->stage, "%s", tt_stage_name((tt_stage)stage));
     }
-    int v[7] = {(int)sc->model.pressure, (int)sc->model.exit, (int)sc->model.theta_m,
+    int v[9] = {(int)sc->model.pressure, (int)sc->model.exit, (int)sc->model.theta_m,
                 (int)sc->model.base_shear, (int)sc->wheel_torque, (int)sc->model.math,
-                (int)sc->model.braking};
+                (int)sc->model.braking, (int)sc->model.lateral_shear, (int)sc->model.bulldozing};
     const int exit_given = tt_config_take(t, "exit") != NULL;
     const int theta_m_given = tt_config_take(t, "theta_m") != NULL;
     if ((st = take_choice(config, t, TT_CHOICE_PRESSURE, &v[0], err)) != TT_OK ||
@@ -253,6 +253,8 @@ static tt_status read_model(const tt_config *config, tt_config_table *t, tt_scen
         (st = take_choice(config, t, TT_CHOICE_BASE_SHEAR, &v[3], err)) != TT_OK ||
         (st = take_choice(config, t, TT_CHOICE_WHEEL_TORQUE, &v[4], err)) != TT_OK ||
         (st = take_choice(config, t, TT_CHOICE_MATH, &v[5], err)) != TT_OK ||
+        (st = take_choice(config, t, TT_CHOICE_LATERAL_SHEAR, &v[7], err)) != TT_OK ||
+        (st = take_choice(config, t, TT_CHOICE_BULLDOZING, &v[8], err)) != TT_OK ||
         (st = take_bool(config, t, "tread", &sc->model.tread, err)) != TT_OK ||
         (st = take_bool(config, t, "pneumatic", &sc->model.pneumatic, err)) != TT_OK)
         return st;
@@ -263,6 +265,8 @@ static tt_status read_model(const tt_config *config, tt_config_table *t, tt_scen
     sc->wheel_torque = (tt_wheel_torque)v[4];
     sc->model.math = (tt_math)v[5];
     sc->model.braking = (tt_braking)v[6];
+    sc->model.lateral_shear = (tt_lateral_shear)v[7];
+    sc->model.bulldozing = (tt_bulldozing)v[8];
     size_t count;
     const tt_param_info *p = tt_model_params(&count);
     st = apply_params(config, t, p, count, &sc->model, err);

@@ -35,6 +35,7 @@ static const struct file_unit {
     {"k2", "kPa/m", "lb/in^3", 1e3, 1},
     {"gamma", "kN/m^3", "lb/in^3", 1e3, 1},
     {"K", "m", "in", 1.0, 3},
+    {"Ky", "m", "in", 1.0, 3},
     {"k0", "kN/m^3", "lb/in^3", 1e3, 1},
     {"Au", "kN/m^4", "lb/in^4", 1e3, 2},
 };
@@ -169,10 +170,6 @@ static tt_status take_value(const tt_config *config, tt_config_table *table, tt_
     if (assumed && read_param(config, assumed, assumed_units, info, x->soil.n, &x->soil, &st, err)) {
         *provenance = TT_PROVENANCE_ASSUMED;
         return st;
-    }
-    if (strcmp(info->key, "gamma") == 0 && x->soil.law != TT_LAW_REECE) { /* optional */
-        *provenance = TT_PROVENANCE_UNUSED;
-        return TT_OK;
     }
     if (info->flags & TT_PARAM_OPTIONAL) { /* read by some models only: they refuse without it */
         *provenance = TT_PROVENANCE_MISSING;
@@ -491,8 +488,7 @@ static tt_status change_law(tt_terrain_entry *entry, const char *name, tt_error 
         if (!tt_terrain_param_applies(entry->soil.law, &params[i])) {
             if (*p != TT_PROVENANCE_MISSING)
                 *p = TT_PROVENANCE_UNUSED;
-        } else if (*p == TT_PROVENANCE_UNUSED &&
-                   !(strcmp(params[i].key, "gamma") == 0 && law != TT_LAW_REECE)) {
+        } else if (*p == TT_PROVENANCE_UNUSED) {
             *p = TT_PROVENANCE_MISSING;
             tt_param_set(&params[i], &entry->soil, NAN);
         }

@@ -75,6 +75,9 @@ target_link_libraries(headers_after_signal PRIVATE terratyre_static)
 add_test(NAME headers_after_signal COMMAND headers_after_signal)
 
 # Independent reference: SciPy through Debian's system python3
+# the wheel under a slip angle against an independent quad + brentq reference
+add_test(NAME scipy_steering
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scipy_steering.py $<TARGET_FILE:terratyre_cli>)
 add_test(NAME scipy_reference
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scipy_reference.py $<TARGET_FILE:terratyre_cli>)
 # The Python package built against this build (clang + ASan/UBSan in a sanitized build)

@@ -11,8 +11,9 @@
  * Ishigami applies it in full at any beta != 0 (bulldozing = full), so F_y
  * jumps at beta = 0.  A passive resistance needs the wall to move before it
  * is mobilised: bulldozing = mobilised scales each strip by 1 - exp(-|j_y| /
- * K) of its lateral displacement (the shear's modulus), which is continuous
- * through beta = 0 and Ishigami's at large beta. */
+ * K_b) of its lateral displacement on the rim, with the lateral shear's
+ * modulus K_b (K isotropic, Ky independent); that is continuous through
+ * beta = 0 and Ishigami's at large beta. */
 #include <math.h>
 
 #include "error.h"

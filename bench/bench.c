@@ -30,6 +30,7 @@ typedef struct job {
     tt_model model;
     int solve;     /* 1: load balance, 0: contact at a sinkage */
     int terrain;   /* -1: cycle through the library */
+    double slip_angle; /* [rad] */
 } job;
 
 static double sink_cache;
@@ -39,13 +40,15 @@ static void one(const job *j, int k)
     const size_t t = j->terrain >= 0 ? (size_t)j->terrain : (size_t)k % j->lib->count;
     const tt_terrain *soil = &j->lib->entries[t].soil;
     const double slip = 0.1 * (k % 10);
+    tt_kinematics kin = tt_kinematics_at(0.05, slip);
+    kin.slip_angle = j->slip_angle;
     if (j->solve) {
         tt_sinkage s;
-        tt_sinkage_solve(soil, &j->tyre, &j->model, 3000.0, slip, 0.0, &s, NULL);
+        tt_sinkage_solve_kin(soil, &j->tyre, &j->model, &kin, 3000.0, 0.0, &s, NULL);
         sink_cache += s.z0;
     } else {
         tt_contact c;
-        tt_contact_eval(soil, &j->tyre, &j->model, 0.05, slip, &c, NULL);
+        tt_contact_evaluate(soil, &j->tyre, &j->model, &kin, &c, NULL);
         sink_cache += c.W;
     }
 }
@@ -168,6 +171,41 @@ static void quarter_car_runs(const tt_terrain_library *lib, int lete)
     }
 }
 
+/* Under a slip angle against straight ahead, in the same run (target: the
+ * pneumatic full model at beta != 0 costs at most 1.5x beta = 0). */
+static void steering_costs(const tt_terrain_library *lib)
+{
+    const struct {
+        const char *label;
+        tt_stage stage;
+        tt_lateral_shear shear;
+        tt_bulldozing side;
+        int solve, calls;
+    } cases[] = {
+        {"rigid full, isotropic, side wall", TT_STAGE_TREAD, TT_LATERAL_SHEAR_ISOTROPIC,
+         TT_BULLDOZING_MOBILISED, 0, 2000},
+        {"rigid full, independent shear", TT_STAGE_TREAD, TT_LATERAL_SHEAR_INDEPENDENT, TT_BULLDOZING_MOBILISED, 0,
+         2000},
+        {"pneumatic full, isotropic, side wall", TT_STAGE_PNEUMATIC, TT_LATERAL_SHEAR_ISOTROPIC,
+         TT_BULLDOZING_MOBILISED, 0, 200},
+        {"pneumatic full, no side wall", TT_STAGE_PNEUMATIC, TT_LATERAL_SHEAR_ISOTROPIC, TT_BULLDOZING_NONE, 0, 200},
+        {"load balance 3 kN, pneumatic full", TT_STAGE_PNEUMATIC, TT_LATERAL_SHEAR_ISOTROPIC,
+         TT_BULLDOZING_MOBILISED, 1, 23},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
+        job j = {lib, tt_tyre_default(), tt_model_stage(cases[i].stage), cases[i].solve, -1, 0.0};
+        j.model.lateral_shear = cases[i].shear;
+        j.model.bulldozing = cases[i].side;
+        const double straight = 1e6 * median_time(&j, cases[i].calls);
+        j.slip_angle = 10.0 * M_PI / 180.0;
+        const double steered = 1e6 * median_time(&j, cases[i].calls);
+        char label[96];
+        snprintf(label, sizeof label, "beta 10 deg, %s, all terrains", cases[i].label);
+        printf("  %-62s %9.2f us  (%.2fx beta = 0%s)\n", label, steered, steered / straight,
+               cases[i].stage == TT_STAGE_PNEUMATIC && !cases[i].solve ? "; target <= 1.5x" : "");
+    }
+}
+
 int main(void)
 {
     tt_terrain_library lib;
@@ -195,7 +233,7 @@ int main(void)
            TERRATYRE_VERSION, BATCHES);
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
         job j = {&lib, tt_tyre_default(), tt_model_stage(cases[i].stage), cases[i].solve,
-                 cases[i].terrain};
+                 cases[i].terrain, 0.0};
         const double us = 1e6 * median_time(&j, cases[i].calls);
         if (cases[i].target_us > 0)
             printf("  %-62s %9.2f us  (target <= %g us)\n", cases[i].label, us, cases[i].target_us);
@@ -204,7 +242,7 @@ int main(void)
     }
     /* each math path on the rigid and pneumatic full model, in the same run */
     for (int stage = TT_STAGE_TREAD; stage <= TT_STAGE_PNEUMATIC; ++stage) {
-        job j = {&lib, tt_tyre_default(), tt_model_stage((tt_stage)stage), 0, -1};
+        job j = {&lib, tt_tyre_default(), tt_model_stage((tt_stage)stage), 0, -1, 0.0};
         j.model.math = TT_MATH_SCALAR;
         const int calls = stage == TT_STAGE_TREAD ? 2000 : 200;
         const double scalar_us = 1e6 * median_time(&j, calls);
@@ -220,6 +258,7 @@ int main(void)
             printf("  %-62s %9.2f us  (%.2fx scalar)\n", label, us, scalar_us / us);
         }
     }
+    steering_costs(&lib);
     quarter_car_runs(&lib, lete);
     tt_terrain_library_free(&lib);
     return sink_cache == 0.12345 ? 2 : 0; /* keeps the work observable */

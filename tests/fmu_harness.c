@@ -398,6 +398,39 @@ static void tyre_checks(const api *f, const description *d)
     set_real(f, a, d, "speed", 1.0);
     set_real(f, a, d, "omega", 3.0);
     CHECK(close_to(get_real(f, h, d, "Fz"), get_real(f, a, d, "Fz"), 1e-8), "hub height input");
+    /* steering: the slip angle, or the lateral speed, gives the library's Fy and Mz */
+    {
+        set_real(f, a, d, "slip_angle", 0.2); /* outputs follow the inputs without a step */
+        tt_terrain_library lib;
+        tt_terrain_library_builtin(&lib, NULL);
+        const tt_tyre tyre = tt_tyre_default();
+        const tt_model model = tt_model_default();
+        tt_kinematics kin = tt_kinematics_at(0.04, tt_slip_from_speeds(1.0, 3.0, 0.4, 0.01));
+        kin.slip_angle = 0.2;
+        tt_contact ref;
+        CHECK(tt_contact_evaluate(&tt_terrain_library_find(&lib, "LETE sand")->soil, &tyre, &model, &kin, &ref,
+                                  NULL) == TT_OK, "library contact under a slip angle");
+        tt_terrain_library_free(&lib);
+        const double fy = get_real(f, a, d, "Fy"), mz = get_real(f, a, d, "Mz");
+        CHECK(ref.Fy < 0.0 && close_to(fy, ref.Fy, 1e-8) && close_to(mz, ref.Mz, 1e-8),
+              "slip angle 0.2 rad: Fy %.12g vs %.12g, Mz %.12g vs %.12g", fy, ref.Fy, mz, ref.Mz);
+        printf("  tyre FMU, slip angle 0.2 rad: Fy %.8g N, Mz %.8g N m (library %.8g, %.8g)\n", fy, mz, ref.Fy,
+               ref.Mz);
+        host_log ll = {0};
+        fmi2Component l = instantiate(f, d, "lateral speed", &ll);
+        const fmi2ValueReference lateral = vr_of(d, "use_lateral_speed");
+        CHECK(f->SetBoolean(l, &lateral, 1, &yes) == fmi2OK, "use_lateral_speed");
+        initialise(f, l, &ll);
+        set_real(f, l, d, "hub_sinkage", 0.04);
+        set_real(f, l, d, "speed", 1.0);
+        set_real(f, l, d, "omega", 3.0);
+        set_real(f, l, d, "lateral_speed", tan(0.2));
+        CHECK(f->DoStep(l, 0.0, 0.01, fmi2True) == fmi2OK, "step with a lateral speed");
+        CHECK(close_to(get_real(f, l, d, "slip_angle_used"), 0.2, 1e-14) && close_to(get_real(f, l, d, "Fy"), fy, 1e-8),
+              "lateral speed tan(0.2) m/s at 1 m/s: the slip angle 0.2 rad");
+        f->FreeInstance(l);
+        set_real(f, a, d, "slip_angle", 0.0);
+    }
     /* reset and run again: the same answer */
     const double before = get_real(f, a, d, "Fz");
     CHECK(f->Reset(a) == fmi2OK, "reset");

@@ -6,7 +6,10 @@
 #include "fmu_common_variables.h"
 #include "fmu_model.h"
 
-enum { HUB_SINKAGE, HUB_HEIGHT, SPEED, OMEGA, FZ, FX, MY, SLIP, SOIL_SINKAGE, THETA_F, THETA_R, R_STAR, THRUST };
+enum {
+    HUB_SINKAGE, HUB_HEIGHT, SPEED, OMEGA, FZ, FX, MY, SLIP, SOIL_SINKAGE, THETA_F, THETA_R, R_STAR, THRUST,
+    FY, MZ, SLIP_ANGLE, LATERAL_SPEED, SLIP_ANGLE_OUT
+};
 
 static const fmu_variable variables[] = {
     FMU_TERRAIN_TYRE_STAGE_VARIABLES,
@@ -25,6 +28,17 @@ static const fmu_variable variables[] = {
     FMU_OUT("theta_r", THETA_R, "rad", "exit angle"),
     FMU_OUT("r_star", R_STAR, "m", "substitute-circle radius of the pneumatic tyre (r when rigid)"),
     FMU_OUT("thrust", THRUST, "N", "gross thrust"),
+    /* steering (docs/steering.md), ISO 8855 wheel axes: x heading, y left, z up */
+    FMU_IN("slip_angle", SLIP_ANGLE, "rad", -1.5, 1.5,
+           "slip angle beta from the wheel's heading to the hub's velocity, > 0 moving left"),
+    {"use_lateral_speed", FMU_BOOLEAN, FMU_PARAMETER, FMU_AT_FLAG, NULL, FMU_FLAG_USE_LATERAL_SPEED, NULL,
+     "true: the slip angle is atan(lateral_speed / |speed|) (speed at least the vehicle's slip speed); "
+     "false: the input slip_angle", 0, 0},
+    FMU_IN("lateral_speed", LATERAL_SPEED, "m/s", -1e3, 1e3, "lateral speed of the hub v_y, left positive (with use_lateral_speed)"),
+    FMU_OUT("Fy", FY, "N", "lateral force (left positive): lateral shear and side-wall bulldozing"),
+    FMU_OUT("Mz", MZ, "N.m", "aligning moment about the vertical through the hub's foot"),
+    FMU_OUT("slip_angle_used", SLIP_ANGLE_OUT, "rad", "the slip angle the forces were computed at"),
+    FMU_PAR("soil.gamma", FMU_AT_SOIL, "gamma", "N/m3", "soil unit weight (side-wall bulldozing)"),
 };
 
 static void defaults(fmu_instance *inst)
@@ -39,10 +53,16 @@ static fmi2Status outputs(fmu_instance *inst)
 {
     const double r = inst->tyre.radius;
     const double z0 = inst->flag[FMU_FLAG_USE_HEIGHT] ? r - inst->real[HUB_HEIGHT] : inst->real[HUB_SINKAGE];
-    const double slip = tt_slip_from_speeds(inst->real[SPEED], inst->real[OMEGA], r, tt_vehicle_default().slip_speed);
+    const double slip_speed = tt_vehicle_default().slip_speed;
+    const double slip = tt_slip_from_speeds(inst->real[SPEED], inst->real[OMEGA], r, slip_speed);
+    const double beta = inst->flag[FMU_FLAG_USE_LATERAL_SPEED]
+                            ? atan(inst->real[LATERAL_SPEED] / fmax(fabs(inst->real[SPEED]), slip_speed))
+                            : inst->real[SLIP_ANGLE];
     for (int k = FZ; k <= THRUST; ++k)
         inst->real[k] = 0.0;
+    inst->real[FY] = inst->real[MZ] = 0.0;
     inst->real[SLIP] = slip;
+    inst->real[SLIP_ANGLE_OUT] = beta;
     inst->real[R_STAR] = r;
     if (!(z0 > 0.0))
         return fmi2OK; /* in the air */
@@ -52,8 +72,10 @@ static fmi2Status outputs(fmu_instance *inst)
     }
     tt_contact c;
     tt_error err;
-    const tt_status st = tt_contact_eval_warm(&inst->terrain.soil, &inst->tyre, &inst->tmodel, z0, slip,
-                                              inst->r_star, &c, &err);
+    tt_kinematics kin = tt_kinematics_at(z0, slip);
+    kin.slip_angle = beta;
+    kin.r_star_guess = inst->r_star;
+    const tt_status st = tt_contact_evaluate(&inst->terrain.soil, &inst->tyre, &inst->tmodel, &kin, &c, &err);
     if (st < 0) {
         fmu_log(inst, fmi2Error, "logStatusError", "%s", err.message);
         return fmi2Error;
@@ -68,6 +90,8 @@ static fmi2Status outputs(fmu_instance *inst)
     inst->real[THETA_R] = c.theta_r;
     inst->real[R_STAR] = c.r_star;
     inst->real[THRUST] = c.thrust;
+    inst->real[FY] = c.Fy;
+    inst->real[MZ] = c.Mz;
     return fmi2OK;
 }
 

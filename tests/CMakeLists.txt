@@ -2,7 +2,7 @@ find_library(CMOCKA_LIBRARY cmocka REQUIRED)
 find_path(CMOCKA_INCLUDE_DIR cmocka.h REQUIRED)
 
 foreach(name test_terrain_library test_contact test_sinkage test_quarter_car test_hostile_input
-             test_model_combinations test_fit test_gradeability test_map_cell test_steering)
+             test_model_combinations test_fit test_gradeability test_map_cell test_steering test_single_track)
   add_executable(${name} ${name}.c)
   target_include_directories(${name} PRIVATE ${CMOCKA_INCLUDE_DIR})
   target_link_libraries(${name} PRIVATE terratyre_static ${CMOCKA_LIBRARY} m)

@@ -10,6 +10,7 @@
 #include "terratyre/multipass.h"
 #include "terratyre/param.h"
 #include "terratyre/quarter_car.h"
+#include "terratyre/single_track.h"
 #include "terratyre/sinkage.h"
 #include "terratyre/status.h"
 #include "terratyre/terrain.h"

@@ -27,6 +27,7 @@
 
 #include "terratyre/path.h"
 #include "terratyre/quarter_car.h"
+#include "terratyre/single_track.h"
 #include "terratyre/terrain_library.h"
 
 #ifdef __cplusplus
@@ -56,6 +57,8 @@ typedef struct tt_scenario {
     int has_path;              /* [path] gave a profile or soil patches */
     tt_path path;              /* its table points into the arrays below */
     double *profile_x, *profile_h, *profile_m; /* owned by the scenario */
+    int has_single_track;      /* [single_track]: simulate runs the steering vehicle, not the quarter car */
+    tt_single_track single_track; /* its initial speed is speed0, its wheels' omega0 */
 } tt_scenario;
 
 TT_API tt_status tt_scenario_default(tt_scenario *sc, tt_error *err);

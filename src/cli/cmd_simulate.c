@@ -7,6 +7,7 @@
 #include "cli.h"
 #include "escape.h"
 #include "plot.h"
+#include "simulate_single_track.h"
 #include "terratyre/scenario.h"
 
 static const char synopsis[] =
@@ -382,6 +383,18 @@ int cmd_simulate(int argc, char **argv, int dry_run)
     if (check_size(&sc, ro.allow_large) != 0) {
         tt_scenario_free(&sc);
         return EXIT_USAGE;
+    }
+    if (sc.has_single_track) {
+        int rc = EXIT_USAGE;
+        if (ro.torque_option || ro.mode >= 0 || ro.values[OPT_DT] || ro.values[OPT_ATOL] || ro.values[OPT_SLOPE] ||
+            ro.integrator >= 0)
+            cli_error("the single-track vehicle ([single_track]) takes its torques and steer from that section "
+                      "and runs the adaptive integrator at rtol: --torque, --ramp, --mode, --dt, --atol, --slope, "
+                      "and --integrator are the quarter car's");
+        else
+            rc = dry_run ? EXIT_OK : cli_simulate_single_track(&sc, output, plot_path);
+        tt_scenario_free(&sc);
+        return rc;
     }
     tt_quarter_car qc;
     tt_scenario_quarter_car(&sc, &qc);

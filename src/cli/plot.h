@@ -66,6 +66,8 @@ void plot_distribution_script(FILE *f, const cli *c, const distribution_series *
 void plot_profile_script(FILE *f, const cli *c, const distribution_series *s);
 
 void plot_simulate_script(FILE *f, const char *title, double radius);
+/* The single-track vehicle: its path, yaw rate and steer, lateral forces. */
+void plot_single_track_script(FILE *f, const char *title);
 /* Over a path: the ground, the rim and the rut, and the forces, against distance. */
 void plot_path_script(FILE *f, const char *title, double radius);
 

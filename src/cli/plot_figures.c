@@ -258,6 +258,25 @@ void plot_simulate_script(FILE *f, const char *title, double radius)
                "data using (column('t_s')):(column('My_Nm')) with lines lw 2 dt 2 lc 8 title 'M_y (soil)'\n");
 }
 
+void plot_single_track_script(FILE *f, const char *title)
+{
+    const double sx = plot_text_scale_x(), sy = plot_text_scale_y();
+    fprintf(f, "set multiplot layout 3,1 margins %.3f,%.3f,%.3f,%.3f spacing 0,%.3f title \"Single-track vehicle\\n"
+               "{/*0.8 \" . ", 0.09 * sx, 1.0 - 0.17 * sx, 0.07 * sy, 1.0 - 0.1 * sy, 0.06 * sy);
+    escape_gnuplot(f, title);
+    fprintf(f, " . \"}\" font F14\nset key outside right top font F10\nset lmargin 12\n");
+    fprintf(f, "set xlabel 'X [m]'\nset ylabel 'Y [m]'\n"
+               "plot data using (column('X_m')):(column('Y_m')) with lines lw 2 lc 1 title 'path of the centre of mass'\n");
+    fprintf(f, "set autoscale xfix\nset xlabel 't [s]'\nset ylabel 'yaw rate [rad/s]'\nset y2label 'steer [deg]'\n"
+               "set y2tics nomirror\nset ytics nomirror\n"
+               "plot data using (column('t_s')):(column('r_radps')) with lines lw 2 lc 2 title 'r', "
+               "data using (column('t_s')):(column('steer_deg')) axes x1y2 with lines lw 2 dt 2 lc 7 title "
+               "'steer {/Symbol d}'\nunset y2tics\nunset y2label\nset ytics mirror\n");
+    fprintf(f, "set ylabel 'lateral force [N]'\n"
+               "plot data using (column('t_s')):(column('Fy_front_N')) with lines lw 2 lc 4 title 'F_y front', "
+               "data using (column('t_s')):(column('Fy_rear_N')) with lines lw 2 lc 6 title 'F_y rear'\n");
+}
+
 void plot_path_script(FILE *f, const char *title, double radius)
 {
     const double sx = plot_text_scale_x(), sy = plot_text_scale_y();

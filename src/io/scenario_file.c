@@ -1,6 +1,7 @@
 #include "terratyre/scenario.h"
 
 #include "scenario_path.h"
+#include "error.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -362,10 +363,16 @@ static tt_status parse_sections(tt_config *config, tt_scenario *sc, const char *
             st = read_run(config, t, sc, err);
         } else if (strcmp(t->name, "path") == 0) {
             st = tt_scenario_read_path(config, t, sc, base_dir, err);
+        } else if (strcmp(t->name, "single_track") == 0) {
+            if (!sc->has_single_track)
+                sc->single_track = tt_single_track_default();
+            sc->has_single_track = 1;
+            p = tt_single_track_params(&n);
+            st = apply_params(config, t, p, n, &sc->single_track, err);
         } else if (t->name[0]) {
             tt_config_error_at(err, config, t->line, 1,
                                "unknown section [%s] (allowed: terrain, tyre, model, vehicle, "
-                               "initial, torque, run, path)", t->name);
+                               "initial, torque, run, path, single_track)", t->name);
             st = TT_ERR_INVALID;
         }
         if (st == TT_OK)
@@ -598,6 +605,16 @@ void tt_scenario_quarter_car(const tt_scenario *sc, tt_quarter_car *qc)
 
 tt_status tt_scenario_validate(const tt_scenario *sc, tt_error *err)
 {
+    if (sc->has_single_track) {
+        if (sc->has_path || sc->slope != 0.0) {
+            tt_error_set(err, "[path] and its slope are the quarter car's; the single-track vehicle runs on level "
+                              "uniform ground");
+            return TT_ERR_INVALID;
+        }
+        const tt_status st = tt_single_track_validate(&sc->single_track, err);
+        if (st != TT_OK)
+            return st;
+    }
     tt_quarter_car qc;
     tt_scenario_quarter_car(sc, &qc);
     tt_status st = tt_quarter_car_validate(&qc, err);

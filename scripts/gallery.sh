@@ -42,4 +42,9 @@ rm -f "$out/fitted_smooth_sand.toml"
 run gradeability --terrain all --stage wong-reece --plot "$out/gradeability.png"
 run multipass --terrain "LETE sand" --stage wong-reece --exit none --passes 12 --set Au=5e10 --plot "$out/multipass.png"
 run simulate examples/path_bump_and_soils.toml --plot "$out/path_bump_and_soils.png"
+# steering: a steady turn and a lane change of the single-track vehicle, and the
+# tyre's lateral force and friction ellipse (matplotlib, from terratyre sweep)
+"$tt" simulate examples/steady_turn.toml --quiet --plot "$out/steady_turn.png" # three panels: the screen size
+"$tt" simulate examples/lane_change.toml --quiet --plot "$out/lane_change.png"
+/usr/bin/python3 scripts/steering_figures.py "$tt" "$out"
 echo "figures in $out/"

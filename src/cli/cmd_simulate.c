@@ -368,6 +368,23 @@ static int check_size(const tt_scenario *sc, int allow_large)
     return 0;
 }
 
+/* A [single_track] scenario: the steering vehicle, which the quarter
+ * car's run options do not drive.  Frees the scenario. */
+static int single_track(tt_scenario *sc, const run_options *ro, int dry_run)
+{
+    int rc = EXIT_USAGE;
+    if (ro->torque_option || ro->mode >= 0 || ro->values[OPT_DT] || ro->values[OPT_ATOL] || ro->values[OPT_SLOPE] ||
+        ro->integrator >= 0) {
+        cli_error("the single-track vehicle ([single_track]) takes its torques and steer from that section and runs "
+                  "the adaptive integrator at rtol: --torque, --ramp, --mode, --dt, --atol, --slope and --integrator "
+                  "are the quarter car's");
+    } else {
+        rc = dry_run ? EXIT_OK : cli_simulate_single_track(sc, ro->output, ro->plot);
+    }
+    tt_scenario_free(sc);
+    return rc;
+}
+
 int cmd_simulate(int argc, char **argv, int dry_run)
 {
     tt_scenario sc;
@@ -384,18 +401,8 @@ int cmd_simulate(int argc, char **argv, int dry_run)
         tt_scenario_free(&sc);
         return EXIT_USAGE;
     }
-    if (sc.has_single_track) {
-        int rc = EXIT_USAGE;
-        if (ro.torque_option || ro.mode >= 0 || ro.values[OPT_DT] || ro.values[OPT_ATOL] || ro.values[OPT_SLOPE] ||
-            ro.integrator >= 0)
-            cli_error("the single-track vehicle ([single_track]) takes its torques and steer from that section "
-                      "and runs the adaptive integrator at rtol: --torque, --ramp, --mode, --dt, --atol, --slope, "
-                      "and --integrator are the quarter car's");
-        else
-            rc = dry_run ? EXIT_OK : cli_simulate_single_track(&sc, output, plot_path);
-        tt_scenario_free(&sc);
-        return rc;
-    }
+    if (sc.has_single_track)
+        return single_track(&sc, &ro, dry_run);
     tt_quarter_car qc;
     tt_scenario_quarter_car(&sc, &qc);
     plot_request plot;

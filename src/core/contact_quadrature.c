@@ -116,11 +116,6 @@ static int end_sample(const tt_shape *s, const segment *g, double u, int which, 
     return z_lug > 1024.0 * DBL_EPSILON * (s->r + s->t);
 }
 
-static int sign_change(double a, double b)
-{
-    return (a > 0.0 && b < 0.0) || (a < 0.0 && b > 0.0);
-}
-
 /* u-interval holding one change of branch, with the indicator at its ends */
 typedef struct bracket {
     double lo, hi, f_lo, f_hi;
@@ -146,11 +141,11 @@ static void scan_indicator(const tt_shape *s, const segment *g, const double *su
                            int first, int last, int which, bracket_list *list)
 {
     for (int i = first; i < last; ++i) {
-        if (sign_change(sc[i], sc[i + 1])) {
+        if (tt_sign_change(sc[i], sc[i + 1])) {
             add_bracket(list, su[i], su[i + 1], sc[i], sc[i + 1], which);
             continue;
         }
-        if (i + 2 > last || sign_change(sc[i + 1], sc[i + 2]))
+        if (i + 2 > last || tt_sign_change(sc[i + 1], sc[i + 2]))
             continue;
         /* vertex of the parabola through samples i, i+1, i+2 */
         const double h1 = su[i + 1] - su[i], h2 = su[i + 2] - su[i + 1];
@@ -162,11 +157,11 @@ static void scan_indicator(const tt_shape *s, const segment *g, const double *su
         if (!(uv > su[i] && uv < su[i + 2]))
             continue;
         const double pv = sc[i + 1] + (uv - su[i + 1]) * (d1 + curv * (uv - su[i]));
-        if (!sign_change(pv, sc[i + 1]) && pv != 0.0)
+        if (!tt_sign_change(pv, sc[i + 1]) && pv != 0.0)
             continue;
         double z_lug;
         const double cv = cross_sample(s, g, uv, which, &z_lug);
-        if (sign_change(cv, sc[i + 1])) {
+        if (tt_sign_change(cv, sc[i + 1])) {
             const int k = uv < su[i + 1] ? i : i + 1;
             add_bracket(list, su[k], uv, sc[k], cv, which);
             add_bracket(list, uv, su[k + 1], cv, sc[k + 1], which);

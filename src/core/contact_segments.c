@@ -7,11 +7,6 @@
 #include "roots.h"
 #include "stress.h"
 
-static int sign_change(double a, double b)
-{
-    return (a > 0.0 && b < 0.0) || (a < 0.0 && b > 0.0);
-}
-
 /* Angles where the shear displacement changes sign inside the contact
  * (only when braking, kappa > 1).  slip_arc is monotone between -theta_c,
  * theta_c = acos(1/kappa), so each monotone piece holds at most one root;
@@ -107,7 +102,7 @@ static int reload_kinks(const tt_shape *s, double *roots)
         for (int lug = 0; lug <= s->tread; ++lug) {
             reload_ctx ctx = {s, lug};
             const double fa = reload_at(seg[k].a, &ctx), fb = reload_at(seg[k].b, &ctx);
-            if (sign_change(fa, fb))
+            if (tt_sign_change(fa, fb))
                 roots[found++] = tt_root_brent(reload_at, &ctx, seg[k].a, seg[k].b, fa, fb, 1e-15, 0.0, 80).x;
         }
     }

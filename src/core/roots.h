@@ -28,4 +28,10 @@ typedef struct tt_min_result {
  * they do not shrink), to xtol in x.  Stops at the first non-finite f. */
 tt_min_result tt_min_brent(tt_root_fn f, void *ctx, double a, double b, double xtol, int max_evals);
 
+/* 1 when a and b have strictly opposite signs (a zero is neither). */
+static inline int tt_sign_change(double a, double b)
+{
+    return (a > 0.0 && b < 0.0) || (a < 0.0 && b > 0.0);
+}
+
 #endif

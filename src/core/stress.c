@@ -105,21 +105,22 @@ static void normal_stress(const tt_shape *s, int n, tt_nodes *q)
     }
 }
 
-/* Janosi factors 1 - exp(-|j| / K) of the shear displacement j = radius arc. */
-static void janosi_factors(const tt_shape *s, const double *arc, double radius, double *f, int n)
+void tt_janosi_factors(const tt_shape *s, const double *arc, double radius, double modulus, double *f, int n)
 {
+    double x[TT_MAX_NODES];
+    if (n < 1)
+        return;
     if (s->locked) {
         for (int i = 0; i < n; ++i)
             f[i] = 1.0;
         return;
     }
-    double x[TT_MAX_NODES];
-    if (n < 1)
-        return;
-    for (int i = 0; i < n; ++i)
-        x[i] = -fabs(radius * arc[i]) / s->K;
+    int i = 0;
+    do /* n >= 1: a do-loop lets the compiler see x written */
+        x[i] = -fabs(radius * arc[i]) / modulus;
+    while (++i < n);
     s->vm->expm1(x, f, n);
-    for (int i = 0; i < n; ++i)
+    for (i = 0; i < n; ++i)
         f[i] = -f[i];
 }
 
@@ -136,7 +137,7 @@ static void shear_stress(const tt_shape *s, int n, tt_nodes *q)
     }
     const int literal = s->tread && s->model->base_shear == TT_BASE_SHEAR_LITERAL;
     if (!literal)
-        janosi_factors(s, arc, s->r, f, n);
+        tt_janosi_factors(s, arc, s->r, s->K, f, n);
     for (int i = 0; i < n; ++i) {
         const double strength = s->c + q->p[i] * s->tan_phi;
         q->tau[i] = literal ? sign[i] * strength : sign[i] * strength * f[i];
@@ -146,7 +147,7 @@ static void shear_stress(const tt_shape *s, int n, tt_nodes *q)
             q->tau_lug[i] = q->cross[i] = 0.0;
         return;
     }
-    janosi_factors(s, arc, s->r + s->t, f, n);
+    tt_janosi_factors(s, arc, s->r + s->t, s->K, f, n);
     for (int i = 0; i < n; ++i) {
         const double rubber = s->mu * q->p_lug[i];
         const double soil = (s->c + q->p_lug[i] * s->tan_phi) * f[i];

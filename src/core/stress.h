@@ -43,6 +43,10 @@ static inline double tt_slip_arc(const tt_shape *s, double theta, double sn)
     return (s->theta_f - theta) - s->kappa * (s->sin_f - sn);
 }
 
+/* Janosi factors 1 - exp(-|radius a| / modulus) of the slip arcs a at the
+ * nodes; 1 on a locked wheel. */
+void tt_janosi_factors(const tt_shape *s, const double *arc, double radius, double modulus, double *f, int n);
+
 /* Shear under combined slip (s->lateral): tau, tau_lug, cross and their
  * lateral parts, from q->p and q->p_lug (stress_combined.c). */
 void tt_shear_combined(const tt_shape *s, int n, tt_nodes *q);

@@ -21,24 +21,6 @@
 #include "stress.h"
 #include "vector_math.h"
 
-/* 1 - exp(-radius |a| / modulus) at every node; 1 when locked. */
-static void mobilised(const tt_shape *s, const double *a, double radius, double modulus, double *f, int n)
-{
-    if (s->locked) {
-        for (int i = 0; i < n; ++i)
-            f[i] = 1.0;
-        return;
-    }
-    double x[TT_MAX_NODES];
-    if (n < 1)
-        return;
-    for (int i = 0; i < n; ++i)
-        x[i] = -radius * fabs(a[i]) / modulus;
-    s->vm->expm1(x, f, n);
-    for (int i = 0; i < n; ++i)
-        f[i] = -f[i];
-}
-
 /* The sliding per unit R_e, along (a_x) and across (a_y) the wheel. */
 static void slip_arcs(const tt_shape *s, int n, const tt_nodes *q, double *ax, double *ay)
 {
@@ -67,7 +49,7 @@ static void isotropic(const tt_shape *s, int n, const double *ax, const double *
         for (int i = 0; i < n; ++i)
             f[i] = 1.0;
     else
-        mobilised(s, hyp, s->r, s->K, f, n);
+        tt_janosi_factors(s, hyp, s->r, s->K, f, n);
     for (int i = 0; i < n; ++i) {
         const double tau = (s->c + q->p[i] * s->tan_phi) * f[i];
         q->tau[i] = tau * ux[i];
@@ -78,7 +60,7 @@ static void isotropic(const tt_shape *s, int n, const double *ax, const double *
             q->tau_lug[i] = q->tau_lug_y[i] = q->cross[i] = q->cross_y[i] = 0.0;
         return;
     }
-    mobilised(s, hyp, s->r + s->t, s->K, f, n);
+    tt_janosi_factors(s, hyp, s->r + s->t, s->K, f, n);
     for (int i = 0; i < n; ++i) {
         const double rubber = s->mu * q->p_lug[i];
         const double soil = (s->c + q->p_lug[i] * s->tan_phi) * f[i];
@@ -99,8 +81,8 @@ static void independent(const tt_shape *s, int n, const double *ax, const double
         for (int i = 0; i < n; ++i)
             fx[i] = fy[i] = 1.0;
     } else {
-        mobilised(s, ax, s->r, s->K, fx, n);
-        mobilised(s, ay, s->r, s->Ky, fy, n);
+        tt_janosi_factors(s, ax, s->r, s->K, fx, n);
+        tt_janosi_factors(s, ay, s->r, s->Ky, fy, n);
     }
     for (int i = 0; i < n; ++i) {
         const double strength = s->c + q->p[i] * s->tan_phi;
@@ -112,8 +94,8 @@ static void independent(const tt_shape *s, int n, const double *ax, const double
             q->tau_lug[i] = q->tau_lug_y[i] = q->cross[i] = q->cross_y[i] = 0.0;
         return;
     }
-    mobilised(s, ax, s->r + s->t, s->K, fx, n);
-    mobilised(s, ay, s->r + s->t, s->Ky, fy, n);
+    tt_janosi_factors(s, ax, s->r + s->t, s->K, fx, n);
+    tt_janosi_factors(s, ay, s->r + s->t, s->Ky, fy, n);
     for (int i = 0; i < n; ++i) {
         const double rubber = s->mu * q->p_lug[i], strength = s->c + q->p_lug[i] * s->tan_phi;
         const double soil_x = strength * fx[i], soil_y = strength * fy[i];

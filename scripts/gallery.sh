@@ -46,5 +46,6 @@ run simulate examples/path_bump_and_soils.toml --plot "$out/path_bump_and_soils.
 # tyre's lateral force and friction ellipse (matplotlib, from terratyre sweep)
 "$tt" simulate examples/steady_turn.toml --quiet --plot "$out/steady_turn.png" # three panels: the screen size
 "$tt" simulate examples/lane_change.toml --quiet --plot "$out/lane_change.png"
+run distribution --terrain "LETE sand" --sinkage 0.04 --slip 0,0.3 --slip-angle 15 --plot "$out/distribution_slip_angle.png"
 /usr/bin/python3 scripts/steering_figures.py "$tt" "$out"
 echo "figures in $out/"

@@ -113,7 +113,7 @@ static tt_status one_series(const cli *c, const options *o, int t, double slip, 
     const double deg = 180.0 / M_PI;
     for (size_t i = 0; i < n; ++i) {
         const tt_stress_sample *s = &samples[i];
-        ds->p_max = fmax(ds->p_max, fmax(s->pressure, fabs(s->shear)));
+        ds->p_max = fmax(ds->p_max, fmax(s->pressure, fmax(fabs(s->shear), fabs(s->lateral_shear))));
         escape_csv(f, e->name);
         fprintf(f, ",%.6g,%.10g,%.10g,%.8g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.8g,%.8g,%.8g", slip, z0,
                 res.W, s->theta * deg, s->radius, s->depth, s->pressure, s->shear, s->lug_pressure,

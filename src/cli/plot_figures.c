@@ -130,8 +130,8 @@ static void polar_panel(FILE *f, const cli *c, const distribution_series *s, int
     fprintf(f, "reset\nset datafile separator ','\nset datafile columnheaders\nunset grid\n");
     fputs("set title ", f);
     escape_gnuplot(f, terrain);
-    fprintf(f, " . \", hub sinkage %.4g m\\n{/*0.85 normal stress solid, shear dashed, out from the rim}\"\n",
-            z0);
+    fprintf(f, " . \", hub sinkage %.4g m\\n{/*0.85 normal stress solid, shear dashed%s, out from the rim}\"\n",
+            z0, c->lateral ? ", |lateral shear| dotted" : "");
     fprintf(f, "set size ratio -1\nset xrange [%g:%g]\nset yrange [%g:%g]\n", -1.7 * r, 1.7 * r,
             -2.0 * r, 1.1 * r);
     fprintf(f, "set xlabel 'x [m] (direction of travel ->)'\nset ylabel 'y [m]'\n");
@@ -160,8 +160,9 @@ static void polar_panel(FILE *f, const cli *c, const distribution_series *s, int
         const int lc = 1 + k % 8;
         if (k)
             fprintf(f, ", \\\n     ");
-        const char *const columns[3] = {"column('pressure_Pa')", "column('shear_Pa')", "0"};
-        for (int part = 0; part < 3; ++part) {
+        const char *const columns[4] = {"column('pressure_Pa')", "column('shear_Pa')", "0",
+                                        "abs(column('lateral_shear_Pa'))"};
+        for (int part = 0; part < 3 + c->lateral; ++part) {
             write_rows(f, &s[i]);
             fprintf(f, "(px(column('theta_deg'), column('radius_m'), %s)):"
                        "(py(column('theta_deg'), column('radius_m'), %s)) ",
@@ -172,8 +173,11 @@ static void polar_panel(FILE *f, const cli *c, const distribution_series *s, int
                         lc, 4 + k % 6, s[i].slip);
             else if (part == 1)
                 fprintf(f, "with lines lw 1.5 dt 2 lc %d notitle, \\\n     ", lc);
+            else if (part == 2)
+                fprintf(f, "with lines lw 3 dt 1 lc rgb 'black' %s%s", k == 0 ? "title 'loaded rim'" : "notitle",
+                        c->lateral ? ", \\\n     " : "");
             else
-                fprintf(f, "with lines lw 3 dt 1 lc rgb 'black' %s", k == 0 ? "title 'loaded rim'" : "notitle");
+                fprintf(f, "with lines lw 1.5 dt 3 lc %d notitle", lc);
         }
         ++k;
     }

@@ -19,7 +19,6 @@
 #include <math.h>
 
 #include "stress.h"
-#include "vector_math.h"
 
 /* The sliding per unit R_e, along (a_x) and across (a_y) the wheel. */
 static void slip_arcs(const tt_shape *s, int n, const tt_nodes *q, double *ax, double *ay)

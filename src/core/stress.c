@@ -105,25 +105,6 @@ static void normal_stress(const tt_shape *s, int n, tt_nodes *q)
     }
 }
 
-void tt_janosi_factors(const tt_shape *s, const double *arc, double radius, double modulus, double *f, int n)
-{
-    double x[TT_MAX_NODES];
-    if (n < 1)
-        return;
-    if (s->locked) {
-        for (int i = 0; i < n; ++i)
-            f[i] = 1.0;
-        return;
-    }
-    int i = 0;
-    do /* n >= 1: a do-loop lets the compiler see x written */
-        x[i] = -fabs(radius * arc[i]) / modulus;
-    while (++i < n);
-    s->vm->expm1(x, f, n);
-    for (i = 0; i < n; ++i)
-        f[i] = -f[i];
-}
-
 static void shear_stress(const tt_shape *s, int n, tt_nodes *q)
 {
     double arc[TT_MAX_NODES], sign[TT_MAX_NODES], f[TT_MAX_NODES];

@@ -44,7 +44,7 @@ static inline double tt_slip_arc(const tt_shape *s, double theta, double sn)
 }
 
 /* Janosi factors 1 - exp(-|radius a| / modulus) of the slip arcs a at the
- * nodes; 1 on a locked wheel. */
+ * nodes; 1 on a locked wheel (janosi.c). */
 void tt_janosi_factors(const tt_shape *s, const double *arc, double radius, double modulus, double *f, int n);
 
 /* Shear under combined slip (s->lateral): tau, tau_lug, cross and their

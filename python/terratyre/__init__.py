@@ -132,7 +132,8 @@ class Tyre:
         return f"Tyre({', '.join(f'{k}={v}' for k, v in self.values.items())})"
 
 
-_SWITCHES = ("pressure", "exit", "theta_m", "base_shear", "braking", "math", "tread", "pneumatic")
+_SWITCHES = ("pressure", "exit", "theta_m", "base_shear", "braking", "math", "lateral_shear", "bulldozing", "tread",
+             "pneumatic")
 
 
 class Model:
@@ -212,30 +213,34 @@ def _slip_of(slip, skid):
     return slip_from_skid(skid) if np.ndim(skid) else float(slip_from_skid(skid))
 
 
-def contact(terrain, tyre=None, model=None, *, sinkage, slip=0.0, skid=None, dataframe=False):
+def contact(terrain, tyre=None, model=None, *, sinkage, slip=0.0, skid=None, slip_angle=0.0, dataframe=False):
     """Forces at a hub sinkage [m] and slip (or Wong & Reece skid).
 
     sinkage and slip are numbers or arrays that broadcast.  The result maps
     the CLI's CSV columns to arrays (floats for scalars); a list of terrains
     adds a first axis.  dataframe=True returns a pandas DataFrame.
+    slip_angle [rad] (one number for the call; ISO 8855, > 0 moving left)
+    gives Fy_N, Mz_Nm and bulldozing_N (docs/steering.md); they are 0 at 0.
     """
+    beta = float(slip_angle)
     if (type(sinkage) is float and type(slip) is float and skid is None and not dataframe
             and type(terrain) is Terrain and type(tyre) is Tyre and type(model) is Model):
-        return _native.contact(terrain._packed, tyre._packed, model._packed, sinkage, slip)  # the scalar fast path
+        return _native.contact(terrain._packed, tyre._packed, model._packed, sinkage, slip, beta)  # the fast path
     slip = _slip_of(slip, skid)
-    return _over_terrains(lambda t, y, m, a, s: _native.contact(t._packed, y._packed, m._packed, a, s),
+    return _over_terrains(lambda t, y, m, a, s: _native.contact(t._packed, y._packed, m._packed, a, s, beta),
                           terrain, tyre, model, _number(sinkage), _number(slip), dataframe)
 
 
-def sinkage(terrain, tyre=None, model=None, *, load, slip=0.0, skid=None, dataframe=False):
+def sinkage(terrain, tyre=None, model=None, *, load, slip=0.0, skid=None, slip_angle=0.0, dataframe=False):
     """The smallest hub sinkage that carries load [N] at slip: the load balance.
 
     A wheel that no sinkage within the limit can carry is a status,
     "immobilised", with the largest load carried in max_load_N.  It does not
-    raise.
+    raise.  slip_angle [rad] as in contact().
     """
     slip = _slip_of(slip, skid)
-    return _over_terrains(lambda t, y, m, a, s: _native.sinkage(t._packed, y._packed, m._packed, a, s),
+    beta = float(slip_angle)
+    return _over_terrains(lambda t, y, m, a, s: _native.sinkage(t._packed, y._packed, m._packed, a, s, beta),
                           terrain, tyre, model, _number(load), _number(slip), dataframe)
 
 

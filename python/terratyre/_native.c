@@ -301,11 +301,13 @@ static PyObject *library(PyObject *self, PyObject *args)
 /* ---- result rows: the CLI's CSV columns ---------------------------------- */
 
 enum { COL_LOAD, COL_SLIP, COL_Z0, COL_SOIL, COL_W, COL_DP, COL_M, COL_H, COL_RC, COL_EFF, COL_TF, COL_TR,
-       COL_TM, COL_RSTAR, COL_DEFL, COL_LEN, COL_AREA, COL_PASSES, COL_EVALS, COL_MAXLOAD, COL_COUNT };
+       COL_TM, COL_RSTAR, COL_DEFL, COL_LEN, COL_AREA, COL_PASSES, COL_EVALS, COL_MAXLOAD, COL_FY, COL_MZ,
+       COL_BULLDOZING, COL_COUNT };
 static const char *const column_names[COL_COUNT] = {
     "load_N", "slip", "z0_m", "soil_sinkage_m", "W_N", "DP_N", "M_Nm", "thrust_N", "compaction_N",
     "efficiency", "theta_f_deg", "theta_r_deg", "theta_m_deg", "r_star_m", "deflection_m",
-    "contact_length_m", "contact_area_m2", "passes", "evaluations", "max_load_N"};
+    "contact_length_m", "contact_area_m2", "passes", "evaluations", "max_load_N", "Fy_N", "Mz_Nm",
+    "bulldozing_N"};
 
 /* The column names and status words as interned strings, made once at
  * import: a scalar call builds its dict without making new strings. */
@@ -334,24 +336,28 @@ static void fill_row(double *row, double load, double slip, double z0, const tt_
     const double v[COL_COUNT] = {load, slip, z0, c->soil_sinkage, c->W, c->DP, c->M, c->thrust, c->compaction,
                                  tt_tractive_efficiency(c, slip, radius), c->theta_f * DEG, c->theta_r * DEG,
                                  c->theta_m * DEG, c->r_star, c->deflection, c->contact_length, c->contact_area,
-                                 c->passes, evals, max_load};
+                                 c->passes, evals, max_load, c->Fy, c->Mz, c->bulldozing};
     memcpy(row, v, sizeof v);
 }
 
 typedef enum { CALL_CONTACT, CALL_SINKAGE } call_kind;
 
-/* One element: contact at (sinkage, slip) or the load balance at (load, slip). */
-static tt_status evaluate_one(const inputs *in, call_kind kind, double a, double slip, double *row, tt_error *err)
+/* One element: contact at (sinkage, slip) or the load balance at (load,
+ * slip), at slip angle beta [rad]. */
+static tt_status evaluate_one(const inputs *in, call_kind kind, double a, double slip, double beta, double *row,
+                              tt_error *err)
 {
+    tt_kinematics kin = tt_kinematics_at(kind == CALL_CONTACT ? a : 0.0, slip);
+    kin.slip_angle = beta;
     if (kind == CALL_CONTACT) {
         tt_contact c;
-        const tt_status st = tt_contact_eval(&in->soil, &in->tyre, &in->model, a, slip, &c, err);
+        const tt_status st = tt_contact_evaluate(&in->soil, &in->tyre, &in->model, &kin, &c, err);
         if (st >= 0)
             fill_row(row, c.W, slip, a, &c, 1, c.W, in->tyre.radius);
         return st;
     }
     tt_sinkage s;
-    const tt_status st = tt_sinkage_solve(&in->soil, &in->tyre, &in->model, a, slip, 0.0, &s, err);
+    const tt_status st = tt_sinkage_solve_kin(&in->soil, &in->tyre, &in->model, &kin, a, 0.0, &s, err);
     if (st >= 0)
         fill_row(row, a, slip, s.z0, &s.contact, s.evaluations, s.max_load, in->tyre.radius);
     return st;
@@ -467,7 +473,8 @@ static PyObject *result_dict(PyArrayObject **cols, const tt_status *st, const br
 static PyObject *evaluate_many(PyObject *args, call_kind kind)
 {
     PyObject *t, *y, *m, *a_obj, *slip_obj;
-    if (!PyArg_ParseTuple(args, "OOOOO", &t, &y, &m, &a_obj, &slip_obj))
+    double beta = 0.0; /* slip angle [rad], one for the whole call */
+    if (!PyArg_ParseTuple(args, "OOOOO|d", &t, &y, &m, &a_obj, &slip_obj, &beta))
         return NULL;
     inputs in;
     if (unpack_inputs(t, y, m, &in) != 0)
@@ -479,7 +486,7 @@ static PyObject *evaluate_many(PyObject *args, call_kind kind)
         const double a = PyFloat_AsDouble(a_obj), slip = PyFloat_AsDouble(slip_obj);
         if (PyErr_Occurred())
             return NULL;
-        const tt_status st = evaluate_one(&in, kind, a, slip, row, &err);
+        const tt_status st = evaluate_one(&in, kind, a, slip, beta, row, &err);
         if (st < 0)
             return raise_input("%s = %g, slip = %g: %s", a_name, a, slip, err.message);
         return scalar_result(row, st);
@@ -499,7 +506,7 @@ static PyObject *evaluate_many(PyObject *args, call_kind kind)
     npy_intp failed = -1;
     Py_BEGIN_ALLOW_THREADS
     for (npy_intp i = 0; i < b.n; ++i) {
-        st[i] = evaluate_one(&in, kind, b.a[i], b.slip[i], row, &err);
+        st[i] = evaluate_one(&in, kind, b.a[i], b.slip[i], beta, row, &err);
         if (st[i] < 0) {
             failed = i;
             break;

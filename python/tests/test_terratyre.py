@@ -75,6 +75,24 @@ def test_sinkage_equals_the_cli_on_every_terrain(stage):
         assert_same_as_cli(result, row)
 
 
+def test_slip_angle_equals_the_cli_and_is_odd():
+    beta = math.radians(12.0)
+    for terrain in ("LETE sand", "Dry sand", "Compact sand"):
+        left = tt.contact(terrain, sinkage=0.03, slip=0.2, slip_angle=beta)
+        right = tt.contact(terrain, sinkage=0.03, slip=0.2, slip_angle=-beta)
+        row = cli_rows("contact", "--terrain", terrain, "--sinkage", "0.03", "--slip", "0.2", "--slip-angle", "12",
+                       "--csv")[0]
+        for column in ("W_N", "DP_N", "M_Nm", "Fy_N", "Mz_Nm", "bulldozing_N"):
+            assert printed(column, left[column]) == row[column], column
+        assert left["Fy_N"] < 0 and right["Fy_N"] == -left["Fy_N"] and right["W_N"] == left["W_N"]
+        assert tt.contact(terrain, sinkage=0.03, slip=0.2)["Fy_N"] == 0.0
+        flat = tt.contact(terrain, tt.Tyre(), tt.Model(bulldozing="none"), sinkage=0.03, slip=0.2, slip_angle=beta)
+        assert flat["bulldozing_N"] == 0.0 and left["bulldozing_N"] < 0
+        assert abs(flat["Fy_N"] - (left["Fy_N"] - left["bulldozing_N"])) <= 1e-12 * abs(left["Fy_N"])
+        balanced = tt.sinkage(terrain, load=3000.0, slip=np.array([0.1, 0.3]), slip_angle=beta)
+        assert np.all(balanced["Fy_N"] < 0) and np.allclose(balanced["W_N"], 3000.0, rtol=1e-9)
+
+
 def test_array_and_scalar_calls_agree_bit_for_bit():
     z = np.linspace(0.005, 0.2, 40)
     arrays = tt.contact("Dry sand", sinkage=z, slip=0.25)

@@ -18,7 +18,6 @@
 
 #include "error.h"
 #include "stress.h"
-#include "vector_math.h"
 
 tt_status tt_side_wall_setup(tt_shape *s, const tt_terrain *soil, tt_error *err)
 {
@@ -57,17 +56,13 @@ void tt_side_wall_nodes(const tt_shape *s, int n, tt_nodes *q)
             q->side[i] = 0.0;
         return;
     }
-    double m[TT_MAX_NODES];
-    for (int i = 0; i < n; ++i)
+    double m[TT_MAX_NODES], ay[TT_MAX_NODES];
+    for (int i = 0; i < n; ++i) {
         m[i] = 1.0;
-    if (s->side_wall == TT_BULLDOZING_MOBILISED && !s->locked) {
-        double x[TT_MAX_NODES];
-        for (int i = 0; i < n; ++i)
-            x[i] = -s->r * fabs(s->kappa * (s->theta_f - q->theta[i]) * s->tan_beta) / s->bd_K;
-        s->vm->expm1(x, m, n);
-        for (int i = 0; i < n; ++i)
-            m[i] = -m[i];
+        ay[i] = s->locked ? 0.0 : s->kappa * (s->theta_f - q->theta[i]) * s->tan_beta; /* the lateral arc */
     }
+    if (s->side_wall == TT_BULLDOZING_MOBILISED)
+        tt_janosi_factors(s, ay, s->r, s->bd_K, m, n); /* 1 when locked */
     for (int i = 0; i < n; ++i) {
         const double h = q->z[i] > 0.0 ? q->z[i] : 0.0;
         q->side[i] = m[i] * h * (s->bd_c + s->bd_g * h) * strip_width(s, q->R[i], q->sn[i], q->cs[i]);

@@ -13,15 +13,8 @@
 
 static void write_header(FILE *f, const tt_scenario *sc)
 {
-    const tt_single_track *v = &sc->single_track;
     fprintf(f, "# terratyre %s simulate: single-track (bicycle) vehicle time history\n", TERRATYRE_VERSION);
     cli_write_scenario(f, sc);
-    fprintf(f, "# single_track: mass=%g kg yaw_inertia=%g kg m^2 cg_to_front=%g m cg_to_rear=%g m wheel_inertia=%g "
-               "kg m^2 tyres_per_axle=%d gravity=%g m/s^2 slip_speed=%g m/s; torque_front=%g N m torque_rear=%g "
-               "N m; steer=%g deg, lane change %g deg over %g s from %g s\n",
-            v->mass, v->yaw_inertia, v->cg_to_front, v->cg_to_rear, v->wheel_inertia, v->tyres_per_axle,
-            v->gravity, v->slip_speed, v->torque_front, v->torque_rear, v->steer * DEG, v->steer_amplitude * DEG,
-            v->steer_period, v->steer_start);
     fputs("# axes ISO 8855: X, Y on the ground, psi the yaw from X; u, v the body's forward and left speeds; "
           "front and rear axle values are axle totals in the wheel's own axes\n"
           "# columns: t [s], X [m], Y [m], yaw psi [deg], u [m/s], v [m/s], yaw rate r [rad/s], steer [deg], "

@@ -30,7 +30,6 @@ static void write_header(FILE *f, const tt_scenario *sc)
 typedef struct writer {
     const tt_st_setup *setup;
     FILE *f;
-    double kinetic0;
     long done, total;
     tt_st_state last;
     tt_status failed;
@@ -44,8 +43,6 @@ static int write_row(void *ctx, const tt_st_state *s)
     w->failed = tt_st_report_at(w->setup, s, &o, &w->err);
     if (w->failed != TT_OK)
         return 1;
-    if (w->done == 0 && s->t == 0.0)
-        w->kinetic0 = o.kinetic_energy;
     fprintf(w->f,
             "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.8g,%.10g,%.10g,%.10g,%.8g,%.8g,%.8g,%.8g,%.10g,%.10g,"
             "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n",
@@ -58,7 +55,7 @@ static int write_row(void *ctx, const tt_st_state *s)
     return 0;
 }
 
-static void draw(const tt_scenario *sc, plot_request *plot, const char *status)
+static int draw(const tt_scenario *sc, plot_request *plot, const char *status)
 {
     const tt_single_track *v = &sc->single_track;
     char title[512];
@@ -68,8 +65,7 @@ static void draw(const tt_scenario *sc, plot_request *plot, const char *status)
     FILE *script = plot_begin(plot, "terratyre simulate");
     if (script)
         plot_single_track_script(script, title);
-    if (script)
-        plot_finish(plot, script);
+    return script && plot_finish(plot, script) == 0 ? 0 : -1;
 }
 
 int cli_simulate_single_track(const tt_scenario *sc, const char *output, const char *plot_path)
@@ -86,7 +82,7 @@ int cli_simulate_single_track(const tt_scenario *sc, const char *output, const c
     write_header(out.f, sc);
     const tt_st_setup setup = {&sc->terrain.soil, &sc->tyre, &sc->model, &sc->single_track};
     tt_st_state s = {0.0, 0.0, 0.0, 0.0, sc->speed0, 0.0, 0.0, sc->omega0, sc->omega0, 0.0, 0.0};
-    writer w = {&setup, out.f, 0.0, 0, (long)ceil(sc->end_time / sc->output_interval - 1e-9) + 1, s, TT_OK, {""}};
+    writer w = {&setup, out.f, 0, (long)ceil(sc->end_time / sc->output_interval - 1e-9) + 1, s, TT_OK, {""}};
     tt_error err;
     long evaluations = 0;
     const clock_t c0 = clock();
@@ -103,7 +99,8 @@ int cli_simulate_single_track(const tt_scenario *sc, const char *output, const c
     if (st == TT_OK)
         fprintf(out.f, "# status: end time reached at t = %g s\n", s.t);
     else
-        fprintf(out.f, "# status: %s: %s; the last row is the last state reached\n", status, err.message);
+        fprintf(out.f, "# status: %s%s%s\n", st == TT_IMMOBILISED ? "" : "error: ", err.message,
+                w.done ? "; the last row is the last state reached" : "; no state could be written");
     const int written = cli_output_close(&out, 1) == 0;
     if (!cli_quiet())
         fprintf(stderr, "terratyre simulate: single-track vehicle, %s; t = %.4g s at X %.4g m, Y %.4g m, yaw %.4g "
@@ -113,7 +110,8 @@ int cli_simulate_single_track(const tt_scenario *sc, const char *output, const c
                 wall > 0 ? w.last.t / wall : INFINITY);
     if (st != TT_OK)
         cli_error("%s", err.message);
-    if (written && plot_path)
-        draw(sc, &plot, status);
-    return !written ? EXIT_USAGE : st == TT_OK ? EXIT_OK : EXIT_MODEL;
+    int rc = !written ? EXIT_USAGE : st == TT_OK ? EXIT_OK : EXIT_MODEL;
+    if (written && plot_path && draw(sc, &plot, status) != 0 && rc == EXIT_OK)
+        rc = EXIT_MODEL;
+    return rc;
 }

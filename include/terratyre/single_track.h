@@ -76,6 +76,7 @@ typedef struct tt_st_state {
 
 /* An axle at a state: its kinematics and its forces (axle totals, wheel axes). */
 typedef struct tt_st_axle {
+    double vx, vy;            /* the hub's speed along and across the wheel [m/s] */
     double slip, slip_angle;  /* [-], [rad] */
     double z0;                /* hub sinkage [m] */
     double Fx, Fy, Mz, M;     /* [N], [N], [N m], [N m] (M resists the spin) */

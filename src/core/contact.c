@@ -202,7 +202,6 @@ static tt_status set_slip_angle(const tt_terrain *soil, const tt_model *model, d
     s->tan_beta = tan(beta);
     s->Ky = soil->Ky > 0.0 ? soil->Ky : soil->K; /* 0 or NaN: K */
     s->side_wall = model->bulldozing;
-    s->bd_K = s->isotropic ? s->K : s->Ky;
     return tt_side_wall_setup(s, soil, err);
 }
 

@@ -52,7 +52,6 @@ typedef struct tt_shape {
     double Ky;             /* lateral Janosi modulus [m] (independent) */
     int side_wall;         /* tt_bulldozing; TT_BULLDOZING_NONE without a slip angle */
     double bd_c, bd_g;     /* Hegedus: R_b(h) = bd_c h + bd_g h^2 [N/m] */
-    double bd_K;           /* modulus that mobilises the side wall [m] */
 } tt_shape;
 
 /* The pressure law at depth z below the surface (0 above it): p = k z^n,

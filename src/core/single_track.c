@@ -88,7 +88,7 @@ tt_status tt_st_axle_forces(const tt_st_setup *s, double load, double vx, double
     if (status != TT_OK && !near)
         return status;
     *guess = sink.z0;
-    *out = (tt_st_axle){slip, beta, sink.z0, n * sink.contact.DP, n * sink.contact.Fy, n * sink.contact.Mz,
+    *out = (tt_st_axle){vx, vy, slip, beta, sink.z0, n * sink.contact.DP, n * sink.contact.Fy, n * sink.contact.Mz,
                         n * sink.contact.M};
     return TT_OK;
 }
@@ -132,10 +132,8 @@ tt_status tt_st_rhs(const tt_st_setup *s, double t, const double *y, double *dy,
     dy[TT_ST_WORK] = st->torque_front * y[TT_ST_WF] + st->torque_rear * y[TT_ST_WR];
     /* the soil's share: what its torque takes from the spin less what its
      * forces and moments give the motion (each in the axle's own frame) */
-    const double vxf = u * cd + (v + st->cg_to_front * r) * sd, vyf = -u * sd + (v + st->cg_to_front * r) * cd;
-    const double vyr = v - st->cg_to_rear * r;
-    dy[TT_ST_SOIL] = f.M * y[TT_ST_WF] - f.Fx * vxf - f.Fy * vyf - f.Mz * r + b.M * y[TT_ST_WR] - b.Fx * u -
-                     b.Fy * vyr - b.Mz * r;
+    dy[TT_ST_SOIL] = f.M * y[TT_ST_WF] - f.Fx * f.vx - f.Fy * f.vy - f.Mz * r + b.M * y[TT_ST_WR] - b.Fx * b.vx -
+                     b.Fy * b.vy - b.Mz * r;
     if (rep) {
         rep->steer = d;
         rep->front = f;

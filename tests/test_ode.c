@@ -41,7 +41,7 @@ static outcome solve(int method, double lambda, double rtol, long limit)
     stiff_problem sp = {lambda};
     outcome o = {0.0, 0, {0, 0, 0, 0, 0, 0}, TT_OK};
     const tt_ode_problem p = {3, prothero_robinson, accept_all, &sp, &o.evaluations, limit, 0, 2,
-                              7u, 1, &o.stats, NULL, NULL};
+                              7u, 1, &o.stats, NULL, NULL, NULL};
     double y[3] = {1.0, 0.0, 1.0}, t = 0.0, h = 1e-4;
     int switched = 0, stiff = 0;
     if (method == DP5)
@@ -124,7 +124,7 @@ static void a_terminal_event_is_located(void **state)
     for (int method = DP5; method <= ROS; ++method) {
         long evaluations = 0;
         const tt_ode_problem p = {1, uniform_motion, stop_past, NULL, &evaluations, 0, 0, 0, 1u, 0, NULL,
-                                  passes_0_3, NULL};
+                                  passes_0_3, NULL, NULL};
         double y[1] = {0.0}, t = 0.0, h = 0.25; /* steps of 0.25 s would stop at 0.5 */
         int switched;
         const tt_status st = method == DP5
@@ -134,6 +134,44 @@ static void a_terminal_event_is_located(void **state)
         assert_true(t > 0.3 && t <= 0.3 + 1e-6);
         assert_double_equal(y[0], t, 1e-12);
     }
+}
+
+/* A short pulse of forcing at x = y[1] in [5, 5.1]: dy0/dt = 1 there, 0
+ * elsewhere; y0 ends at 0.1 when the pulse is seen. */
+static tt_status pulse(void *ctx, double t, const double *y, double *dy, tt_error *err)
+{
+    (void)ctx, (void)t, (void)err;
+    dy[0] = y[1] >= 5.0 && y[1] <= 5.1 ? 1.0 : 0.0;
+    dy[1] = 1.0;
+    return TT_OK;
+}
+
+static double pulse_step_limit(void *ctx, const double *y)
+{
+    (void)ctx;
+    const double x = y[1], away = x < 5.0 ? 5.0 - x : x > 5.1 ? x - 5.1 : 0.0;
+    return away + 0.025;
+}
+
+static void a_step_limit_keeps_short_forcing_in_view(void **state)
+{
+    (void)state;
+    for (int method = DP5; method <= ROS; ++method)
+        for (int capped = 0; capped <= 1; ++capped) {
+            long evaluations = 0;
+            const tt_ode_problem p = {2,    pulse, accept_all, NULL, &evaluations, 0, 0, 1, 3u, 0, NULL, NULL,
+                                      NULL, capped ? pulse_step_limit : NULL};
+            double y[2] = {0.0, 0.0}, t = 0.0, h = 0.25;
+            int switched;
+            const tt_status st = method == DP5
+                                     ? tt_ode_dp5_advance(&p, &t, y, 10.0, 1e-8, 1e-10, &h, 0, &switched, NULL)
+                                     : tt_ode_ros_advance(&p, &t, y, 10.0, 1e-8, 1e-10, &h, 0, &switched, NULL);
+            assert_int_equal(st, TT_OK);
+            if (capped)
+                assert_double_equal(y[0], 0.1, 1e-6);
+            else
+                assert_true(y[0] == 0.0); /* the steps jump the pulse: why the limit exists */
+        }
 }
 
 /* samples every 0.07 s from the continuous extensions, against the closed form */
@@ -165,7 +203,7 @@ static void output_rows_come_from_the_continuous_extensions(void **state)
         rows.fn = check_sample;
         rows.ctx = &got;
         const tt_ode_problem p = {3, prothero_robinson, accept_all, &sp, &evaluations, 0, 0, 2, 7u, 1, NULL, NULL,
-                                  &rows};
+                                  &rows, NULL};
         double y[3] = {1.0, 0.0, 1.0}, t = 0.0, h = 1e-4;
         int switched;
         const tt_status st = method == DP5
@@ -191,6 +229,7 @@ int main(void)
         cmocka_unit_test(the_implicit_method_is_l_stable),
         cmocka_unit_test(the_adaptive_driver_switches_only_when_stiff),
         cmocka_unit_test(a_terminal_event_is_located),
+        cmocka_unit_test(a_step_limit_keeps_short_forcing_in_view),
         cmocka_unit_test(output_rows_come_from_the_continuous_extensions),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -4,6 +4,7 @@
  * the steady state of a direct solve, weak terrain immobilises. */
 #include <stdio.h>
 
+#include "terratyre/path.h"
 #include "terratyre/scenario.h"
 #include "test_support.h"
 
@@ -214,6 +215,41 @@ static void bad_car_is_rejected(void **state)
     tt_terrain_library_free(&lib);
 }
 
+/* The step limit over a path, against its definition: a quarter of the
+ * feature's scale on it (the reach widening it), the distance to it added
+ * away from it; a soil boundary counts as a feature of the reach's scale. */
+static void path_features_bound_the_travel_per_step(void **state)
+{
+    (void)state;
+    tt_path p;
+    memset(&p, 0, sizeof p);
+    p.kind = TT_PROFILE_FLAT;
+    assert_true(isinf(tt_path_travel_limit(&p, 3.0, 0.5)));
+    p.kind = TT_PROFILE_BUMP;
+    p.start = 10.0;
+    p.length = 2.0;
+    p.height = 0.01;
+    assert_double_equal(tt_path_travel_limit(&p, 4.0, 0.5), 5.5 + 0.5, 1e-12);
+    assert_double_equal(tt_path_travel_limit(&p, 9.7, 0.5), 0.5, 1e-12);
+    assert_double_equal(tt_path_travel_limit(&p, 11.0, 0.5), 0.5, 1e-12);
+    assert_double_equal(tt_path_travel_limit(&p, 13.0, 0.5), 0.5 + 0.5, 1e-12);
+    p.kind = TT_PROFILE_SINE; /* from start on, for ever */
+    assert_double_equal(tt_path_travel_limit(&p, 1e4, 0.5), 0.5, 1e-12);
+    const double x[] = {0.0, 1.0, 1.2, 3.0}, h[] = {0.0, 0.01, 0.0, 0.0};
+    p.kind = TT_PROFILE_TABLE;
+    p.x = x;
+    p.h = h;
+    p.count = 4;
+    assert_double_equal(tt_path_travel_limit(&p, 0.5, 0.5), 0.25 * 0.2, 1e-12); /* the next segment is short */
+    assert_double_equal(tt_path_travel_limit(&p, 2.5, 0.5), 0.25 * 0.2, 1e-12);
+    assert_double_equal(tt_path_travel_limit(&p, 5.0, 0.5), 1.5 + 0.25 * 0.2, 1e-12); /* the last segment and its neighbour */
+    p.kind = TT_PROFILE_FLAT;
+    p.soil_count = 1;
+    p.soil_start[0] = 20.0;
+    assert_double_equal(tt_path_travel_limit(&p, 10.0, 0.5), 9.5 + 0.125, 1e-12);
+    assert_double_equal(tt_path_travel_limit(&p, 20.2, 0.5), 0.125, 1e-12);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -222,6 +258,7 @@ int main(void)
         cmocka_unit_test(constant_torque_reaches_the_drag_balance),
         cmocka_unit_test(weak_terrain_immobilises_within_a_second),
         cmocka_unit_test(bad_car_is_rejected),
+        cmocka_unit_test(path_features_bound_the_travel_per_step),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -58,6 +58,14 @@ TT_API void tt_path_height(const tt_path *path, double x, double *height, double
 /* The patch at x: its index (-1 before the first patch or with none). */
 TT_API int tt_path_patch(const tt_path *path, double x);
 
+/* How far [m] the hub may travel from x [m] in one step of an
+ * error-controlled integrator so that no feature of the path goes unseen:
+ * a quarter of a feature's scale (its length; a table's segment; a soil
+ * boundary's reach) while the contact, reaching reach [m] ahead of and
+ * behind the hub, is on it, and no further than that past its near end
+ * otherwise.  INFINITY on flat ground of one soil. */
+TT_API double tt_path_travel_limit(const tt_path *path, double x, double reach);
+
 /* Second derivatives of the natural cubic spline through x, h (count >= 2)
  * into m; work holds count doubles. */
 TT_API void tt_path_spline(const double *x, const double *h, size_t count, double *m, double *work);

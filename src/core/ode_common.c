@@ -25,6 +25,14 @@ int tt_ode_budget_spent(const tt_ode_problem *p, double t, tt_error *err)
     return 0;
 }
 
+double tt_ode_capped_step(const tt_ode_problem *p, const double *y, double h)
+{
+    if (!p->max_step)
+        return h;
+    const double cap = p->max_step(p->ctx, y);
+    return cap > 0.0 && cap < h ? cap : h;
+}
+
 double tt_ode_error_norm(int n, const double *e, const double *y, const double *next, double rtol,
                          double atol)
 {

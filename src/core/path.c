@@ -30,6 +30,21 @@ void tt_path_spline(const double *x, const double *h, size_t count, double *m, d
     }
 }
 
+/* The table's segment [x[lo], x[lo + 1]] holding x (the first or last
+ * beyond the ends). */
+static size_t table_segment(const tt_path *p, double x)
+{
+    size_t lo = 0, hi = p->count - 1; /* x[lo] <= x < x[hi] */
+    while (hi - lo > 1) {
+        const size_t mid = lo + (hi - lo) / 2;
+        if (p->x[mid] <= x)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
 /* The table at x: linear, or the natural cubic spline; level beyond the ends. */
 static void table_height(const tt_path *p, double x, double *h, double *dh)
 {
@@ -39,14 +54,7 @@ static void table_height(const tt_path *p, double x, double *h, double *dh)
         *dh = 0.0;
         return;
     }
-    size_t lo = 0, hi = n - 1; /* x[lo] <= x < x[hi] */
-    while (hi - lo > 1) {
-        const size_t mid = lo + (hi - lo) / 2;
-        if (p->x[mid] <= x)
-            lo = mid;
-        else
-            hi = mid;
-    }
+    const size_t lo = table_segment(p, x), hi = lo + 1;
     const double L = p->x[hi] - p->x[lo], t = (x - p->x[lo]) / L;
     if (!p->cubic) {
         *h = p->h[lo] + t * (p->h[hi] - p->h[lo]);
@@ -56,6 +64,40 @@ static void table_height(const tt_path *p, double x, double *h, double *dh)
     const double a = 1.0 - t, ml = p->m[lo], mh = p->m[hi];
     *h = a * p->h[lo] + t * p->h[hi] + L * L / 6.0 * ((a * a * a - a) * ml + (t * t * t - t) * mh);
     *dh = (p->h[hi] - p->h[lo]) / L + L / 6.0 * ((1.0 - 3.0 * a * a) * ml + (3.0 * t * t - 1.0) * mh);
+}
+
+/* How far x is from [a, b]: 0 inside. */
+static double distance_to(double x, double a, double b)
+{
+    return x < a ? a - x : x > b ? x - b : 0.0;
+}
+
+/* A table's features are its segments: the shorter of the one under x and
+ * its neighbours. */
+static double table_scale(const tt_path *p, double x)
+{
+    const size_t lo = table_segment(p, x);
+    double L = p->x[lo + 1] - p->x[lo];
+    if (lo > 0)
+        L = fmin(L, p->x[lo] - p->x[lo - 1]);
+    if (lo + 2 < p->count)
+        L = fmin(L, p->x[lo + 2] - p->x[lo + 1]);
+    return L;
+}
+
+double tt_path_travel_limit(const tt_path *p, double x, double reach)
+{
+    double limit = INFINITY;
+    if (p->kind == TT_PROFILE_TABLE)
+        limit = distance_to(x, p->x[0] - reach, p->x[p->count - 1] + reach) + 0.25 * table_scale(p, x);
+    else if (p->kind == TT_PROFILE_SINE)
+        limit = distance_to(x, p->start - reach, INFINITY) + 0.25 * p->length;
+    else if (p->kind != TT_PROFILE_FLAT)
+        limit = distance_to(x, p->start - reach, p->start + p->length + reach) + 0.25 * p->length;
+    /* a soil boundary changes the forces while the contact crosses it */
+    for (int k = 0; k < p->soil_count; ++k)
+        limit = fmin(limit, distance_to(x, p->soil_start[k] - reach, p->soil_start[k] + reach) + 0.25 * reach);
+    return limit;
 }
 
 void tt_path_height(const tt_path *p, double x, double *h, double *dh)

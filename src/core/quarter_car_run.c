@@ -2,6 +2,7 @@
  * the error-controlled methods (src/core/ode*.c, rosenbrock.c) and the runs
  * to a time, with output rows from the methods' continuous extensions. */
 #include "terratyre/quarter_car.h"
+#include "terratyre/path.h"
 
 #include <math.h>
 #include <string.h>
@@ -51,13 +52,25 @@ static double sinkage_event(void *ctx, const double *y)
                                         : y[TT_QC_XW] - qc->model->sinkage_limit * qc->tyre->radius;
 }
 
+/* The longest step that samples the path's features (tt_path_travel_limit),
+ * the tyre's radius taken as the contact's reach. */
+static double path_step_limit(void *ctx, const double *y)
+{
+    const qc_system *sys = ctx;
+    const tt_quarter_car *qc = sys->qc;
+    const double speed = fabs(y[TT_QC_V]);
+    if (!qc->path || !(speed > 0.0))
+        return INFINITY;
+    return tt_path_travel_limit(qc->path, y[TT_QC_X], qc->tyre->radius) / speed;
+}
+
 static tt_ode_problem problem_of(qc_system *sys, tt_ode_stats *stats, tt_ode_samples *samples)
 {
     const tt_torque_kind kind = sys->qc->torque.kind;
     const tt_ode_problem p = {TT_QC_STATES, system_rhs, system_accept, sys, &sys->state->evaluations,
                               sys->state->evaluation_limit, TT_QC_V, TT_QC_VQ, force_states,
                               kind == TT_TORQUE_RAMP || kind == TT_TORQUE_SERIES, stats, sinkage_event,
-                              samples};
+                              samples, path_step_limit};
     return p;
 }
 

@@ -85,7 +85,7 @@ tt_status tt_st_run(const tt_st_setup *setup, tt_st_state *state, double t_end, 
     const unsigned forces = BIT(TT_ST_PSI) | BIT(TT_ST_U) | BIT(TT_ST_V) | BIT(TT_ST_R) | BIT(TT_ST_WF) |
                             BIT(TT_ST_WR);
     const tt_ode_problem p = {TT_ST_STATES, rhs, accept, &sys, &counted, 0, TT_ST_U, TT_ST_WR, forces,
-                              setup->vehicle->steer_period > 0.0, NULL, NULL, row ? &rows : NULL};
+                              setup->vehicle->steer_period > 0.0, NULL, NULL, row ? &rows : NULL, NULL};
     if (row && row(ctx, state))
         return tt_ode_stopped(state->t, err);
     double h = 1e-3, y[TT_ST_STATES];

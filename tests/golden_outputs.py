@@ -7,7 +7,11 @@ with rows from its continuous extension; all but the two that solve no
 pneumatic tyre again on 2026-12-15, when warm starts of the substitute
 circle began carrying its slope (load balances moved by up to 1e-9, toward
 the converged answer; the quarter cars by their integrators' step choice,
-within rtol).  A printed value carries only its
+within rtol).  The simulate runs once more that day, when the kernels'
+polynomials went to Estrin's scheme (results moved by ulps, the
+integrators' step choices with them, within rtol), and steps over a path
+stopped jumping its features (path_bump_and_soils moved by up to 1e-3 of
+My, 3x closer to an rtol 1e-11 run).  A printed value carries only its
 digits: where 1e-12 is finer than one unit in the golden text's last digit,
 that unit is the tolerance (a result moved by 1e-15 can round to the
 neighbouring printed value).  A change meant to alter results regenerates

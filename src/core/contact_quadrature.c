@@ -114,20 +114,20 @@ static double cross_sample(const tt_shape *s, const segment *g, double u, int wh
     return which ? pt.cross_y : pt.cross;
 }
 
-/* The indicator at an end of a piece.  At a graded end both branches
- * vanish, so the limit is read just inside; returns 0 when the lug depth
+/* Where the indicator at an end of a piece is read.  At a graded end both
+ * branches vanish, so the limit is read just inside. */
+static double end_u(const segment *g, double u)
+{
+    return g->kind == MAP_LINEAR || u != 0.0 ? u : 1e-4;
+}
+
+/* Whether the indicator read at an end counts: not when the lug depth
  * there is below what the subtraction resolves (the rubber branch is then
  * 0 by rounding, not by physics, and a bisection toward it would chase
  * that jump). */
-static int end_sample(const tt_shape *s, const segment *g, double u, int which, double *cross)
+static int end_resolved(const tt_shape *s, const segment *g, double u, double z_lug)
 {
-    double z_lug;
-    if (g->kind == MAP_LINEAR || u != 0.0) {
-        *cross = cross_sample(s, g, u, which, &z_lug);
-        return 1;
-    }
-    *cross = cross_sample(s, g, 1e-4, which, &z_lug);
-    return z_lug > 1024.0 * DBL_EPSILON * (s->r + s->t);
+    return end_u(g, u) == u || z_lug > 1024.0 * DBL_EPSILON * (s->r + s->t);
 }
 
 /* u-interval holding one change of branch, with the indicator at its ends */
@@ -184,7 +184,9 @@ static void scan_indicator(const tt_shape *s, const segment *g, const double *su
 }
 
 /* Gauss-Legendre over [u0, u1] of a segment.  Records up to max_crossings
- * u-brackets where the lug shear changes branch; returns how many. */
+ * u-brackets where the lug shear changes branch; returns how many.  The
+ * ends' indicators ride along with the nodes (elements nodes and
+ * nodes + 1), so the search costs no separate evaluations. */
 static int integrate_piece(const tt_shape *s, const segment *g, double u0, double u1,
                            tt_resultants *acc, bracket *crossings, int max_crossings)
 {
@@ -201,9 +203,15 @@ static int integrate_piece(const tt_shape *s, const segment *g, double u0, doubl
         weight[i] = w[i] * du * dtheta;
         su[i + 1] = u;
     }
-    tt_stress_nodes(s, nodes, &q);
+    const int search = max_crossings > 0;
+    if (search) {
+        double dtheta;
+        q.theta[nodes] = segment_theta(s, g, end_u(g, u0), &dtheta);
+        q.theta[nodes + 1] = segment_theta(s, g, end_u(g, u1), &dtheta);
+    }
+    tt_stress_nodes(s, search ? nodes + 2 : nodes, &q);
     accumulate(s, &q, weight, nodes, acc);
-    if (max_crossings <= 0)
+    if (!search)
         return 0;
     /* samples first..last: the ends (unless unresolved) and the nodes */
     const int m = nodes + 2;
@@ -211,11 +219,14 @@ static int integrate_piece(const tt_shape *s, const segment *g, double u0, doubl
     su[m - 1] = u1;
     bracket_list list = {crossings, 0, max_crossings};
     const int indicators = s->lateral && !s->isotropic ? 2 : 1;
+    const int first = end_resolved(s, g, u0, q.z_lug[nodes]) ? 0 : 1;
+    const int last = end_resolved(s, g, u1, q.z_lug[nodes + 1]) ? m - 1 : m - 2;
     for (int which = 0; which < indicators; ++which) {
+        const double *cross = which ? q.cross_y : q.cross;
         for (int i = 0; i < nodes; ++i)
-            sc[i + 1] = which ? q.cross_y[i] : q.cross[i];
-        const int first = end_sample(s, g, u0, which, &sc[0]) ? 0 : 1;
-        const int last = end_sample(s, g, u1, which, &sc[m - 1]) ? m - 1 : m - 2;
+            sc[i + 1] = cross[i];
+        sc[0] = cross[nodes];
+        sc[m - 1] = cross[nodes + 1];
         scan_indicator(s, g, su, sc, first, last, which, &list);
     }
     return list.found;

@@ -7,7 +7,7 @@
 
 void tt_janosi_factors(const tt_shape *s, const double *arc, double radius, double modulus, double *f, int n)
 {
-    double x[TT_MAX_NODES];
+    double x[TT_STRESS_CAP];
     if (n < 1)
         return;
     if (s->locked) {

@@ -56,7 +56,7 @@ void tt_side_wall_nodes(const tt_shape *s, int n, tt_nodes *q)
             q->side[i] = 0.0;
         return;
     }
-    double m[TT_MAX_NODES], ay[TT_MAX_NODES];
+    double m[TT_STRESS_CAP], ay[TT_STRESS_CAP];
     for (int i = 0; i < n; ++i) {
         m[i] = 1.0;
         ay[i] = s->locked ? 0.0 : s->kappa * (s->theta_f - q->theta[i]) * s->tan_beta; /* the lateral arc */

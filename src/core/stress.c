@@ -15,7 +15,7 @@ static double unloading(double z, double zu, double pu, double ku)
  * arrays' form of tt_shape_pressure_at_depth, rutted soil included). */
 static void pressure_at_depths(const tt_shape *s, const double *z, double *p, int n)
 {
-    double arg[TT_MAX_NODES];
+    double arg[TT_STRESS_CAP];
     int i = 0;
     do /* n >= 1: a do-loop lets the compiler see arg written */
         arg[i] = z[i] > 0.0 ? z[i] + s->rut_surface : 1.0;
@@ -54,7 +54,7 @@ static void law_depths(const tt_shape *s, int n, const tt_nodes *q, double *zb, 
     }
     if (!rear)
         return;
-    double te[TT_MAX_NODES], se[TT_MAX_NODES], ce[TT_MAX_NODES];
+    double te[TT_STRESS_CAP], se[TT_STRESS_CAP], ce[TT_STRESS_CAP];
     for (int i = 0; i < n; ++i)
         te[i] = equivalent_angle(s, q->theta[i]);
     s->vm->sincos(te, se, ce, n);
@@ -83,7 +83,7 @@ void tt_stress_law_depths_at(const tt_shape *s, double theta, double *zb, double
 
 static void normal_stress(const tt_shape *s, int n, tt_nodes *q)
 {
-    double zb[TT_MAX_NODES], zl[TT_MAX_NODES];
+    double zb[TT_STRESS_CAP], zl[TT_STRESS_CAP];
     law_depths(s, n, q, zb, zl);
     pressure_at_depths(s, zb, q->p, n);
     /* On the rigid wheel the lug depth is the base depth times (r+t)/r, so
@@ -107,7 +107,7 @@ static void normal_stress(const tt_shape *s, int n, tt_nodes *q)
 
 static void shear_stress(const tt_shape *s, int n, tt_nodes *q)
 {
-    double arc[TT_MAX_NODES], sign[TT_MAX_NODES], f[TT_MAX_NODES];
+    double arc[TT_STRESS_CAP], sign[TT_STRESS_CAP], f[TT_STRESS_CAP];
     if (n < 1)
         return;
     for (int i = 0; i < n; ++i) {

@@ -8,16 +8,20 @@
 
 #include "shape.h"
 
-/* The stresses at up to TT_MAX_NODES angles; theta is the input. */
+/* Most angles at a time: a piece's nodes and its two ends, whose lug
+ * indicator the crossing search reads. */
+#define TT_STRESS_CAP (TT_MAX_NODES + 2)
+
+/* The stresses at up to TT_STRESS_CAP angles; theta is the input. */
 typedef struct tt_nodes {
-    double theta[TT_MAX_NODES], cs[TT_MAX_NODES], sn[TT_MAX_NODES];
-    double R[TT_MAX_NODES], z[TT_MAX_NODES], p[TT_MAX_NODES], tau[TT_MAX_NODES];
-    double R_lug[TT_MAX_NODES], z_lug[TT_MAX_NODES], p_lug[TT_MAX_NODES], tau_lug[TT_MAX_NODES];
-    double cross[TT_MAX_NODES]; /* mu p_lug - soil strength of the lug shear */
+    double theta[TT_STRESS_CAP], cs[TT_STRESS_CAP], sn[TT_STRESS_CAP];
+    double R[TT_STRESS_CAP], z[TT_STRESS_CAP], p[TT_STRESS_CAP], tau[TT_STRESS_CAP];
+    double R_lug[TT_STRESS_CAP], z_lug[TT_STRESS_CAP], p_lug[TT_STRESS_CAP], tau_lug[TT_STRESS_CAP];
+    double cross[TT_STRESS_CAP]; /* mu p_lug - soil strength of the lug shear */
     /* with a slip angle only: lateral (y) shear on the base and the lug
      * tips, the lateral lug indicator (independent shear), and the side
      * wall's bulldozing force per radian [N/rad], a magnitude */
-    double tau_y[TT_MAX_NODES], tau_lug_y[TT_MAX_NODES], cross_y[TT_MAX_NODES], side[TT_MAX_NODES];
+    double tau_y[TT_STRESS_CAP], tau_lug_y[TT_STRESS_CAP], cross_y[TT_STRESS_CAP], side[TT_STRESS_CAP];
 } tt_nodes;
 
 /* The same at one point. */
@@ -58,7 +62,7 @@ tt_status tt_side_wall_setup(tt_shape *s, const tt_terrain *soil, tt_error *err)
 /* The side wall's bulldozing force per radian at the nodes (side_wall.c). */
 void tt_side_wall_nodes(const tt_shape *s, int n, tt_nodes *q);
 
-/* The stresses at q->theta[0 .. n-1] [rad], 1 <= n <= TT_MAX_NODES. */
+/* The stresses at q->theta[0 .. n-1] [rad], 1 <= n <= TT_STRESS_CAP. */
 void tt_stress_nodes(const tt_shape *s, int n, tt_nodes *q);
 
 /* The stresses at angle theta [rad] (the same arithmetic as the arrays). */

@@ -37,7 +37,7 @@ static void slip_arcs(const tt_shape *s, int n, const tt_nodes *q, double *ax, d
 
 static void isotropic(const tt_shape *s, int n, const double *ax, const double *ay, tt_nodes *q)
 {
-    double hyp[TT_MAX_NODES], ux[TT_MAX_NODES], uy[TT_MAX_NODES], f[TT_MAX_NODES];
+    double hyp[TT_STRESS_CAP], ux[TT_STRESS_CAP], uy[TT_STRESS_CAP], f[TT_STRESS_CAP];
     for (int i = 0; i < n; ++i) {
         hyp[i] = sqrt(ax[i] * ax[i] + ay[i] * ay[i]);
         ux[i] = hyp[i] > 0.0 ? ax[i] / hyp[i] : 0.0;
@@ -73,7 +73,7 @@ static void isotropic(const tt_shape *s, int n, const double *ax, const double *
 
 static void independent(const tt_shape *s, int n, const double *ax, const double *ay, tt_nodes *q)
 {
-    double fx[TT_MAX_NODES], fy[TT_MAX_NODES];
+    double fx[TT_STRESS_CAP], fy[TT_STRESS_CAP];
     const int literal = s->tread && s->model->base_shear == TT_BASE_SHEAR_LITERAL;
     const double sign_y = s->tan_beta > 0.0 ? -1.0 : 1.0;
     if (literal) {
@@ -107,7 +107,7 @@ static void independent(const tt_shape *s, int n, const double *ax, const double
 
 void tt_shear_combined(const tt_shape *s, int n, tt_nodes *q)
 {
-    double ax[TT_MAX_NODES], ay[TT_MAX_NODES];
+    double ax[TT_STRESS_CAP], ay[TT_STRESS_CAP];
     if (n < 1)
         return;
     slip_arcs(s, n, q, ax, ay);

@@ -47,24 +47,26 @@ static const double PIO2_2 = 0x1.0b4611a600000p-34;
 static const double PIO2_3 = 0x1.3198a2e037073p-69;
 static const uint64_t SQRT_HALF_BITS = 0x3fe6a09e667f3bcdULL;
 
+/* Polynomials go by Estrin's scheme: pairs a + b x, then pairs of pairs
+ * with x^2, x^4, x^8.  Its chain of dependent operations is about a third
+ * of Horner's, and that chain, not the arithmetic, bounds a loop over the
+ * 20 nodes of a piece. */
+static inline double pair(double a, double b, double x)
+{
+    return a + b * x;
+}
+
 /* exp(r) - 1 for |r| <= ln2/2, Taylor to r^15: r + r^2 (1/2! + r/3! + ...) */
 static inline double expm1_reduced(double r)
 {
-    double q = 1.0 / 1307674368000.0; /* 1/15! */
-    q = 1.0 / 87178291200.0 + r * q;
-    q = 1.0 / 6227020800.0 + r * q;
-    q = 1.0 / 479001600.0 + r * q;
-    q = 1.0 / 39916800.0 + r * q;
-    q = 1.0 / 3628800.0 + r * q;
-    q = 1.0 / 362880.0 + r * q;
-    q = 1.0 / 40320.0 + r * q;
-    q = 1.0 / 5040.0 + r * q;
-    q = 1.0 / 720.0 + r * q;
-    q = 1.0 / 120.0 + r * q;
-    q = 1.0 / 24.0 + r * q;
-    q = 1.0 / 6.0 + r * q;
-    q = 0.5 + r * q;
-    return r + r * (r * q);
+    const double r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
+    const double q01 = pair(pair(1.0 / 2.0, 1.0 / 6.0, r), pair(1.0 / 24.0, 1.0 / 120.0, r), r2);
+    const double q23 = pair(pair(1.0 / 720.0, 1.0 / 5040.0, r), pair(1.0 / 40320.0, 1.0 / 362880.0, r), r2);
+    const double q45 = pair(pair(1.0 / 3628800.0, 1.0 / 39916800.0, r),
+                            pair(1.0 / 479001600.0, 1.0 / 6227020800.0, r), r2);
+    const double q67 = pair(1.0 / 87178291200.0, 1.0 / 1307674368000.0, r); /* 1/14!, 1/15! */
+    const double q = pair(pair(q01, q23, r4), pair(q45, q67, r4), r8);
+    return r + r2 * q;
 }
 
 /* x = k ln2 + r, |r| <= ln2/2 (plus rounding); returns r and k as a
@@ -125,17 +127,11 @@ void TT_VM_FN(tt_vm_log)(const double *restrict x, double *restrict y, int n)
         const double f = z - 1.0;
         const double s = f / (2.0 + f);
         const double w = s * s;
-        double q = 1.0 / 23.0;
-        q = 1.0 / 21.0 + w * q;
-        q = 1.0 / 19.0 + w * q;
-        q = 1.0 / 17.0 + w * q;
-        q = 1.0 / 15.0 + w * q;
-        q = 1.0 / 13.0 + w * q;
-        q = 1.0 / 11.0 + w * q;
-        q = 1.0 / 9.0 + w * q;
-        q = 1.0 / 7.0 + w * q;
-        q = 1.0 / 5.0 + w * q;
-        q = 1.0 / 3.0 + w * q;
+        const double w2 = w * w, w4 = w2 * w2, w8 = w4 * w4;
+        const double q03 = pair(pair(1.0 / 3.0, 1.0 / 5.0, w), pair(1.0 / 7.0, 1.0 / 9.0, w), w2);
+        const double q47 = pair(pair(1.0 / 11.0, 1.0 / 13.0, w), pair(1.0 / 15.0, 1.0 / 17.0, w), w2);
+        const double q8a = pair(pair(1.0 / 19.0, 1.0 / 21.0, w), 1.0 / 23.0, w2);
+        const double q = pair(pair(q03, q47, w4), q8a, w8);
         const double R = 2.0 * w * q;
         const double log_z = f - s * (f - R);
         y[i] = kd * LN2_HI + (kd * LN2_LO + log_z);
@@ -157,23 +153,16 @@ void TT_VM_FN(tt_vm_sincos)(const double *restrict x, double *restrict s, double
         const double r = ((xi - kd * PIO2_1) - kd * PIO2_2) - kd * PIO2_3;
         const double w = r * r;
         /* sin r = r + r^3 (-1/3! + r^2/5! - ...) to r^17; cos r = 1 - r^2/2! + ... to r^18 */
-        double ps = 1.0 / 355687428096000.0;
-        ps = -1.0 / 1307674368000.0 + w * ps;
-        ps = 1.0 / 6227020800.0 + w * ps;
-        ps = -1.0 / 39916800.0 + w * ps;
-        ps = 1.0 / 362880.0 + w * ps;
-        ps = -1.0 / 5040.0 + w * ps;
-        ps = 1.0 / 120.0 + w * ps;
-        ps = -1.0 / 6.0 + w * ps;
+        const double w2 = w * w, w4 = w2 * w2;
+        const double ps = pair(pair(pair(-1.0 / 6.0, 1.0 / 120.0, w), pair(-1.0 / 5040.0, 1.0 / 362880.0, w), w2),
+                               pair(pair(-1.0 / 39916800.0, 1.0 / 6227020800.0, w),
+                                    pair(-1.0 / 1307674368000.0, 1.0 / 355687428096000.0, w), w2),
+                               w4);
         const double sin_r = r + r * w * ps;
-        double pc = -1.0 / 6402373705728000.0;
-        pc = 1.0 / 20922789888000.0 + w * pc;
-        pc = -1.0 / 87178291200.0 + w * pc;
-        pc = 1.0 / 479001600.0 + w * pc;
-        pc = -1.0 / 3628800.0 + w * pc;
-        pc = 1.0 / 40320.0 + w * pc;
-        pc = -1.0 / 720.0 + w * pc;
-        pc = 1.0 / 24.0 + w * pc;
+        const double pc = pair(pair(pair(1.0 / 24.0, -1.0 / 720.0, w), pair(1.0 / 40320.0, -1.0 / 3628800.0, w), w2),
+                               pair(pair(1.0 / 479001600.0, -1.0 / 87178291200.0, w),
+                                    pair(1.0 / 20922789888000.0, -1.0 / 6402373705728000.0, w), w2),
+                               w4);
         const double cos_r = 1.0 - (0.5 * w - w * w * pc);
         const double a = (quadrant & 1u) ? cos_r : sin_r;
         const double b = (quadrant & 1u) ? sin_r : cos_r;

@@ -5,21 +5,36 @@
 #include "stress.h"
 #include "vector_math.h"
 
-void tt_janosi_factors(const tt_shape *s, const double *arc, double radius, double modulus, double *f, int n)
+void tt_janosi_factors(const tt_shape *s, const double *arc, double modulus, double *rim, double *lug, int n)
 {
-    double x[TT_STRESS_CAP];
+    double x[2 * TT_STRESS_CAP], f[2 * TT_STRESS_CAP];
     if (n < 1)
         return;
     if (s->locked) {
-        for (int i = 0; i < n; ++i)
-            f[i] = 1.0;
+        for (int i = 0; i < n; ++i) {
+            if (rim)
+                rim[i] = 1.0;
+            if (lug)
+                lug[i] = 1.0;
+        }
         return;
     }
-    int i = 0;
-    do /* n >= 1: a do-loop lets the compiler see x written */
-        x[i] = -fabs(radius * arc[i]) / modulus;
-    while (++i < n);
-    s->vm->expm1(x, f, n);
-    for (i = 0; i < n; ++i)
-        f[i] = -f[i];
+    /* both radii in one kernel call: the rim's factors first, the lug tips' after */
+    const int at_lug = rim ? n : 0, count = at_lug + (lug ? n : 0);
+    if (count == 0)
+        return;
+    const double r_lug = s->r + s->t;
+    if (rim)
+        for (int i = 0; i < n; ++i)
+            x[i] = -fabs(s->r * arc[i]) / modulus;
+    if (lug)
+        for (int i = 0; i < n; ++i)
+            x[at_lug + i] = -fabs(r_lug * arc[i]) / modulus;
+    s->vm->expm1(x, f, count);
+    if (rim)
+        for (int i = 0; i < n; ++i)
+            rim[i] = -f[i];
+    if (lug)
+        for (int i = 0; i < n; ++i)
+            lug[i] = -f[at_lug + i];
 }

@@ -62,7 +62,7 @@ void tt_side_wall_nodes(const tt_shape *s, int n, tt_nodes *q)
         ay[i] = s->locked ? 0.0 : s->kappa * (s->theta_f - q->theta[i]) * s->tan_beta; /* the lateral arc */
     }
     if (s->side_wall == TT_BULLDOZING_MOBILISED)
-        tt_janosi_factors(s, ay, s->r, s->isotropic ? s->K : s->Ky, m, n); /* the lateral shear's; 1 when locked */
+        tt_janosi_factors(s, ay, s->isotropic ? s->K : s->Ky, m, NULL, n); /* the lateral shear's; 1 when locked */
     for (int i = 0; i < n; ++i) {
         const double h = q->z[i] > 0.0 ? q->z[i] : 0.0;
         q->side[i] = m[i] * h * (s->bd_c + s->bd_g * h) * strip_width(s, q->R[i], q->sn[i], q->cs[i]);

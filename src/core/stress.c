@@ -15,7 +15,7 @@ static double unloading(double z, double zu, double pu, double ku)
  * arrays' form of tt_shape_pressure_at_depth, rutted soil included). */
 static void pressure_at_depths(const tt_shape *s, const double *z, double *p, int n)
 {
-    double arg[TT_STRESS_CAP];
+    double arg[2 * TT_STRESS_CAP];
     int i = 0;
     do /* n >= 1: a do-loop lets the compiler see arg written */
         arg[i] = z[i] > 0.0 ? z[i] + s->rut_surface : 1.0;
@@ -83,14 +83,18 @@ void tt_stress_law_depths_at(const tt_shape *s, double theta, double *zb, double
 
 static void normal_stress(const tt_shape *s, int n, tt_nodes *q)
 {
-    double zb[TT_STRESS_CAP], zl[TT_STRESS_CAP];
-    law_depths(s, n, q, zb, zl);
-    pressure_at_depths(s, zb, q->p, n);
+    /* the rim's depths, then the lug tips', so that one kernel call takes both */
+    double z[2 * TT_STRESS_CAP], p[2 * TT_STRESS_CAP];
+    law_depths(s, n, q, z, z + n);
     /* On the rigid wheel the lug depth is the base depth times (r+t)/r, so
      * every distribution gives p_lug = p ((r+t)/r)^n: one power, not two. */
     const int lug_separate = s->tread && (s->deformed || s->rutted);
+    pressure_at_depths(s, z, p, lug_separate ? 2 * n : n);
+    for (int i = 0; i < n; ++i)
+        q->p[i] = p[i];
     if (lug_separate)
-        pressure_at_depths(s, zl, q->p_lug, n);
+        for (int i = 0; i < n; ++i)
+            q->p_lug[i] = p[n + i];
     else
         for (int i = 0; i < n; ++i)
             q->p_lug[i] = s->tread ? q->p[i] * s->lug_pressure_factor : 0.0;
@@ -107,7 +111,7 @@ static void normal_stress(const tt_shape *s, int n, tt_nodes *q)
 
 static void shear_stress(const tt_shape *s, int n, tt_nodes *q)
 {
-    double arc[TT_STRESS_CAP], sign[TT_STRESS_CAP], f[TT_STRESS_CAP];
+    double arc[TT_STRESS_CAP], sign[TT_STRESS_CAP], f[TT_STRESS_CAP], fl[TT_STRESS_CAP];
     if (n < 1)
         return;
     for (int i = 0; i < n; ++i) {
@@ -117,8 +121,7 @@ static void shear_stress(const tt_shape *s, int n, tt_nodes *q)
                             : (arc[i] < 0.0 ? -1.0 : 1.0);
     }
     const int literal = s->tread && s->model->base_shear == TT_BASE_SHEAR_LITERAL;
-    if (!literal)
-        tt_janosi_factors(s, arc, s->r, s->K, f, n);
+    tt_janosi_factors(s, arc, s->K, literal ? NULL : f, s->tread ? fl : NULL, n);
     for (int i = 0; i < n; ++i) {
         const double strength = s->c + q->p[i] * s->tan_phi;
         q->tau[i] = literal ? sign[i] * strength : sign[i] * strength * f[i];
@@ -128,10 +131,9 @@ static void shear_stress(const tt_shape *s, int n, tt_nodes *q)
             q->tau_lug[i] = q->cross[i] = 0.0;
         return;
     }
-    tt_janosi_factors(s, arc, s->r + s->t, s->K, f, n);
     for (int i = 0; i < n; ++i) {
         const double rubber = s->mu * q->p_lug[i];
-        const double soil = (s->c + q->p_lug[i] * s->tan_phi) * f[i];
+        const double soil = (s->c + q->p_lug[i] * s->tan_phi) * fl[i];
         q->cross[i] = rubber - soil;
         q->tau_lug[i] = sign[i] * (rubber < soil ? rubber : soil);
     }

@@ -48,8 +48,9 @@ static inline double tt_slip_arc(const tt_shape *s, double theta, double sn)
 }
 
 /* Janosi factors 1 - exp(-|radius a| / modulus) of the slip arcs a at the
- * nodes; 1 on a locked wheel (janosi.c). */
-void tt_janosi_factors(const tt_shape *s, const double *arc, double radius, double modulus, double *f, int n);
+ * nodes, at the rim's radius into rim and at the lug tips' into lug (either
+ * may be NULL); 1 on a locked wheel (janosi.c). */
+void tt_janosi_factors(const tt_shape *s, const double *arc, double modulus, double *rim, double *lug, int n);
 
 /* Shear under combined slip (s->lateral): tau, tau_lug, cross and their
  * lateral parts, from q->p and q->p_lug (stress_combined.c). */

@@ -37,7 +37,7 @@ static void slip_arcs(const tt_shape *s, int n, const tt_nodes *q, double *ax, d
 
 static void isotropic(const tt_shape *s, int n, const double *ax, const double *ay, tt_nodes *q)
 {
-    double hyp[TT_STRESS_CAP], ux[TT_STRESS_CAP], uy[TT_STRESS_CAP], f[TT_STRESS_CAP];
+    double hyp[TT_STRESS_CAP], ux[TT_STRESS_CAP], uy[TT_STRESS_CAP], f[TT_STRESS_CAP], fl[TT_STRESS_CAP];
     for (int i = 0; i < n; ++i) {
         hyp[i] = sqrt(ax[i] * ax[i] + ay[i] * ay[i]);
         ux[i] = hyp[i] > 0.0 ? ax[i] / hyp[i] : 0.0;
@@ -47,8 +47,7 @@ static void isotropic(const tt_shape *s, int n, const double *ax, const double *
     if (literal)
         for (int i = 0; i < n; ++i)
             f[i] = 1.0;
-    else
-        tt_janosi_factors(s, hyp, s->r, s->K, f, n);
+    tt_janosi_factors(s, hyp, s->K, literal ? NULL : f, s->tread ? fl : NULL, n);
     for (int i = 0; i < n; ++i) {
         const double tau = (s->c + q->p[i] * s->tan_phi) * f[i];
         q->tau[i] = tau * ux[i];
@@ -59,10 +58,9 @@ static void isotropic(const tt_shape *s, int n, const double *ax, const double *
             q->tau_lug[i] = q->tau_lug_y[i] = q->cross[i] = q->cross_y[i] = 0.0;
         return;
     }
-    tt_janosi_factors(s, hyp, s->r + s->t, s->K, f, n);
     for (int i = 0; i < n; ++i) {
         const double rubber = s->mu * q->p_lug[i];
-        const double soil = (s->c + q->p_lug[i] * s->tan_phi) * f[i];
+        const double soil = (s->c + q->p_lug[i] * s->tan_phi) * fl[i];
         const double tau = rubber < soil ? rubber : soil;
         q->cross[i] = rubber - soil;
         q->cross_y[i] = 0.0;
@@ -73,16 +71,14 @@ static void isotropic(const tt_shape *s, int n, const double *ax, const double *
 
 static void independent(const tt_shape *s, int n, const double *ax, const double *ay, tt_nodes *q)
 {
-    double fx[TT_STRESS_CAP], fy[TT_STRESS_CAP];
+    double fx[TT_STRESS_CAP], fy[TT_STRESS_CAP], fxl[TT_STRESS_CAP], fyl[TT_STRESS_CAP];
     const int literal = s->tread && s->model->base_shear == TT_BASE_SHEAR_LITERAL;
     const double sign_y = s->tan_beta > 0.0 ? -1.0 : 1.0;
-    if (literal) {
+    if (literal)
         for (int i = 0; i < n; ++i)
             fx[i] = fy[i] = 1.0;
-    } else {
-        tt_janosi_factors(s, ax, s->r, s->K, fx, n);
-        tt_janosi_factors(s, ay, s->r, s->Ky, fy, n);
-    }
+    tt_janosi_factors(s, ax, s->K, literal ? NULL : fx, s->tread ? fxl : NULL, n);
+    tt_janosi_factors(s, ay, s->Ky, literal ? NULL : fy, s->tread ? fyl : NULL, n);
     for (int i = 0; i < n; ++i) {
         const double strength = s->c + q->p[i] * s->tan_phi;
         q->tau[i] = (ax[i] < 0.0 ? -1.0 : 1.0) * strength * fx[i];
@@ -93,11 +89,9 @@ static void independent(const tt_shape *s, int n, const double *ax, const double
             q->tau_lug[i] = q->tau_lug_y[i] = q->cross[i] = q->cross_y[i] = 0.0;
         return;
     }
-    tt_janosi_factors(s, ax, s->r + s->t, s->K, fx, n);
-    tt_janosi_factors(s, ay, s->r + s->t, s->Ky, fy, n);
     for (int i = 0; i < n; ++i) {
         const double rubber = s->mu * q->p_lug[i], strength = s->c + q->p_lug[i] * s->tan_phi;
-        const double soil_x = strength * fx[i], soil_y = strength * fy[i];
+        const double soil_x = strength * fxl[i], soil_y = strength * fyl[i];
         q->cross[i] = rubber - soil_x;
         q->cross_y[i] = rubber - soil_y;
         q->tau_lug[i] = (ax[i] < 0.0 ? -1.0 : 1.0) * (rubber < soil_x ? rubber : soil_x);

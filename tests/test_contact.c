@@ -409,6 +409,45 @@ static void warm_start_slope_converges_in_fewer_passes(void **state)
     tt_terrain_library_free(&lib);
 }
 
+/* r_star_root, the Newton step from the final pass, against the circle
+ * converged to 1e-14: it stays within the tolerance of r_star and lies
+ * closer to the converged circle, cold and warm. */
+static void the_root_estimate_improves_on_the_last_pass(void **state)
+{
+    (void)state;
+    tt_terrain_library lib = test_library();
+    const tt_tyre tyre = tt_tyre_default();
+    const tt_model model = tt_model_default();
+    tt_model tight = model;
+    tight.pneumatic_tol = 1e-14;
+    double err_pass = 0.0, err_root = 0.0;
+    int cases = 0;
+    for (size_t i = 0; i < lib.count; ++i) {
+        tt_contact warm = {0};
+        for (int k = 0; k < 10; ++k) {
+            const double z = 0.02 + 2e-4 * k, slip = 0.1 * k;
+            tt_kinematics kin = tt_kinematics_at(z, slip);
+            kin.r_star_guess = warm.r_star > tyre.radius ? warm.r_star_root : 0.0;
+            kin.r_star_slope = kin.r_star_guess > 0.0 ? warm.r_star_slope : 0.0;
+            tt_contact ref;
+            assert_int_equal(tt_contact_evaluate(&lib.entries[i].soil, &tyre, &model, &kin, &warm, NULL), TT_OK);
+            assert_int_equal(tt_contact_eval(&lib.entries[i].soil, &tyre, &tight, z, slip, &ref, NULL), TT_OK);
+            if (ref.r_star == tyre.radius)
+                continue;
+            const double tol = model.pneumatic_tol * fmin(tyre.radius, 100.0 * z);
+            assert_true(fabs(warm.r_star_root - warm.r_star) <= tol);
+            err_pass = fmax(err_pass, fabs(warm.r_star - ref.r_star));
+            err_root = fmax(err_root, fabs(warm.r_star_root - ref.r_star));
+            cases++;
+        }
+    }
+    printf("  %d contacts: the final pass within %.2g m of the converged r*, its root estimate within %.2g m\n",
+           cases, err_pass, err_root);
+    assert_true(cases > 100);
+    assert_true(err_root < 0.1 * err_pass);
+    tt_terrain_library_free(&lib);
+}
+
 static void rejects_bad_input_with_a_message(void **state)
 {
     (void)state;
@@ -547,6 +586,7 @@ int main(void)
         cmocka_unit_test(quadrature_converged),
         cmocka_unit_test(pneumatic_warm_start_agrees),
         cmocka_unit_test(warm_start_slope_converges_in_fewer_passes),
+        cmocka_unit_test(the_root_estimate_improves_on_the_last_pass),
         cmocka_unit_test(rejects_bad_input_with_a_message),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

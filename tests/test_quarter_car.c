@@ -215,6 +215,37 @@ static void bad_car_is_rejected(void **state)
     tt_terrain_library_free(&lib);
 }
 
+/* RK4's stages start their circles from their own extrapolated history:
+ * on the default scenario that takes fewer passes than the chain from the
+ * stage before (the history cleared before every step), and the two runs
+ * end within the circle's tolerance of each other. */
+static void rk4_stages_start_from_their_own_history(void **state)
+{
+    (void)state;
+    tt_scenario sc;
+    assert_int_equal(tt_scenario_default(&sc, NULL), TT_OK);
+    tt_quarter_car qc;
+    tt_scenario_quarter_car(&sc, &qc);
+    tt_qc_state a, b;
+    tt_qc_init(&a, sc.speed0, sc.omega0);
+    b = a;
+    const double dt = 1e-3;
+    const long steps = lround(sc.end_time / dt);
+    for (long k = 1; k <= steps; ++k) {
+        assert_int_equal(tt_qc_step(&qc, &a, dt, NULL), TT_OK);
+        b.stages.count = 0; /* no history: each stage from the one before */
+        assert_int_equal(tt_qc_step(&qc, &b, dt, NULL), TT_OK);
+        a.t = b.t = k * dt;
+    }
+    const double per_a = (double)a.counters.passes / a.evaluations, per_b = (double)b.counters.passes / b.evaluations;
+    printf("  RK4 1 ms, %g s: %.3f passes per evaluation from the stage history, %.3f from the chain\n", sc.end_time, per_a,
+           per_b);
+    assert_true(per_a < 1.35 && per_a < 0.8 * per_b);
+    const int idx[] = {TT_QC_V, TT_QC_OMEGA, TT_QC_XW};
+    for (int i = 0; i < 3; ++i)
+        assert_true(rel_diff(a.y[idx[i]], b.y[idx[i]], 1e-12) < 1e-8);
+}
+
 /* The step limit over a path, against its definition: a quarter of the
  * feature's scale on it (the reach widening it), the distance to it added
  * away from it; a soil boundary counts as a feature of the reach's scale. */
@@ -259,6 +290,7 @@ int main(void)
         cmocka_unit_test(weak_terrain_immobilises_within_a_second),
         cmocka_unit_test(bad_car_is_rejected),
         cmocka_unit_test(path_features_bound_the_travel_per_step),
+        cmocka_unit_test(rk4_stages_start_from_their_own_history),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

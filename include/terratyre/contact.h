@@ -47,6 +47,10 @@ typedef struct tt_contact {
     double r_star_slope;   /* F'(r*) [-] of the circle's residual F = G(r*) - r* at the
                             * answer (< 0; 0 when rigid or not measured): a warm start's
                             * second half, with r_star */
+    double r_star_root;    /* the fixed point r* as the last pass estimates it [m]: r_star
+                            * less its residual over r_star_slope; within the tolerance of
+                            * r_star and closer to the converged circle, so the best warm
+                            * start for a nearby call (r when rigid) */
 } tt_contact;
 
 /* One point of the stress distribution along the contact. */

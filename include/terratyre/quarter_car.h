@@ -126,6 +126,7 @@ enum {
 typedef struct tt_qc_counters {
     long contact_not_converged; /* contact evaluations that returned TT_NOT_CONVERGED */
     long pass_limit;            /* ... that used the model's pneumatic_max_passes */
+    long passes;                /* pneumatic passes of all contact evaluations (the work) */
 } tt_qc_counters;
 
 /* Work of the error-controlled integrators, for reports. */
@@ -136,6 +137,17 @@ typedef struct tt_qc_work {
     long jacobians;                /* finite-difference Jacobians (a force evaluation per column) */
     long to_implicit, to_explicit; /* regime switches of the adaptive integrator */
 } tt_qc_work;
+
+/* r* at each of the four RK4 stages of the last steps, newest first: each
+ * stage's next warm start is extrapolated from its own history, which
+ * lies on a smooth curve in time where the chain from the stage before
+ * does not (kept by tt_qc_step; cleared by tt_qc_init). */
+#define TT_QC_STAGE_HISTORY 4
+typedef struct tt_qc_stage_history {
+    double r_star[4][TT_QC_STAGE_HISTORY]; /* [stage][0: the last step] [m] */
+    int count;                             /* steps held, up to TT_QC_STAGE_HISTORY */
+    double dt, t_end;                      /* their step [s] and the last one's end [s] */
+} tt_qc_stage_history;
 
 typedef struct tt_qc_state {
     double t;                 /* time [s] */
@@ -152,6 +164,7 @@ typedef struct tt_qc_state {
     tt_qc_counters counters;
     int stiff;                /* adaptive integrator's regime: 1 while the implicit method runs */
     tt_qc_work work;
+    tt_qc_stage_history stages;
 } tt_qc_state;
 
 /* Forces and derived values at a state. */

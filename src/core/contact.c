@@ -224,11 +224,9 @@ static tt_status evaluate(const tt_terrain *soil, const tt_tyre *tyre, const tt_
     if (st != TT_OK)
         return st;
     tt_resultants res;
-    int passes = 0, converged = 1;
-    double r_star_slope = 0.0;
+    tt_pneumatic_answer answer = {0, 1, 0.0, s->r};
     if (model->pneumatic)
-        st = tt_pneumatic_solve(s, tyre->stiffness, r_star_guess, kin->r_star_slope, &res, &passes,
-                                &converged, &r_star_slope);
+        st = tt_pneumatic_solve(s, tyre->stiffness, r_star_guess, kin->r_star_slope, &res, &answer);
     else
         tt_shape_integrate(s, &res);
     if (st < 0) {
@@ -253,14 +251,16 @@ static tt_status evaluate(const tt_terrain *soil, const tt_tyre *tyre, const tt_
     c.theta_r = s->theta_r;
     c.theta_m = s->theta_m;
     c.r_star = s->r_star;
-    c.r_star_slope = r_star_slope;
-    c.passes = passes;
-    c.converged = converged;
+    c.r_star_slope = answer.slope;
+    c.r_star_root = answer.root;
+    c.passes = answer.passes;
+    c.converged = answer.converged;
     c.exit_capped = s->exit_capped;
     c.deflection = model->pneumatic ? fmax(c.W, 0.0) / tyre->stiffness : 0.0;
     tt_shape_profile_metrics(s, &c.soil_sinkage, &c.contact_length);
     const double check[] = {c.W,      c.DP,           c.M,          c.thrust,         c.compaction, c.Fy,
-                            c.Mz,     c.contact_area, c.r_star,     c.soil_sinkage,   c.contact_length};
+                            c.Mz,     c.contact_area, c.r_star,     c.soil_sinkage,   c.contact_length,
+                            c.r_star_root};
     for (size_t i = 0; i < sizeof check / sizeof check[0]; ++i) {
         if (!isfinite(check[i])) {
             tt_error_set(err, "non-finite result at z0 = %g m, slip = %g", z0, slip);

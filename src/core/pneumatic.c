@@ -109,13 +109,17 @@ static double newest_slope(const fixed_point *fp, double given)
     return given;
 }
 
-static tt_status finish(const fixed_point *fp, tt_resultants *out, int *passes, int *converged,
-                        double *slope, int ok)
+static tt_status finish(const fixed_point *fp, tt_resultants *out, tt_pneumatic_answer *answer, int ok)
 {
     *out = fp->last;
-    *passes = fp->passes;
-    *converged = ok;
-    *slope = newest_slope(fp, fp->slope_guess);
+    answer->passes = fp->passes;
+    answer->converged = ok;
+    answer->slope = newest_slope(fp, fp->slope_guess);
+    /* a Newton step from the final pass, when its residual is known: the
+     * answer stands (within the tolerance), the next guess improves */
+    const double x = fp->last_x, f = fp->f[1];
+    const double root = answer->slope < 0.0 ? x - f / answer->slope : x;
+    answer->root = fp->residuals > 0 && fp->x[1] == x && root > fp->s->r ? root : fp->s->r_star;
     return ok ? TT_OK : TT_NOT_CONVERGED;
 }
 
@@ -179,7 +183,7 @@ static int newton_then_secant(fixed_point *fp, double *x0, double *f0, double *x
 }
 
 tt_status tt_pneumatic_solve(tt_shape *s, double stiffness, double guess, double slope_guess,
-                             tt_resultants *out, int *passes, int *converged, double *slope)
+                             tt_resultants *out, tt_pneumatic_answer *answer)
 {
     fixed_point fp = {.s = s, .stiffness = stiffness, .last_x = s->r, .slope_guess = slope_guess};
     const tt_model *m = s->model;
@@ -206,14 +210,14 @@ tt_status tt_pneumatic_solve(tt_shape *s, double stiffness, double guess, double
             pass_at(&fp, x);
             x = substitute_radius(&fp, s->b * fp.last.W);
         }
-        finish(&fp, out, passes, converged, slope, fabs(x - fp.last_x) <= tol);
+        finish(&fp, out, answer, fabs(x - fp.last_x) <= tol);
         return TT_OK; /* a fixed count of passes is the answer asked for, converged or not */
     }
     if (fabs(f0) <= tol) { /* x0 is the answer (on the rigid wheel: too little load to deflect) */
         if (!warm)
             set_circle(s, s->r);
         fp.last = at_x0;
-        return finish(&fp, out, passes, converged, slope, 1);
+        return finish(&fp, out, answer, 1);
     }
     double x1, f1;
     int done;
@@ -229,5 +233,5 @@ tt_status tt_pneumatic_solve(tt_shape *s, double stiffness, double guess, double
         root = bracket_and_solve(&fp, x0, f0, x1, f1, tol);
     if (fp.last_x != root.x)
         pass_at(&fp, root.x);
-    return finish(&fp, out, passes, converged, slope, root.converged);
+    return finish(&fp, out, answer, root.converged);
 }

@@ -164,6 +164,7 @@ static tt_status soil_forces(const tt_quarter_car *qc, double t, const double *y
         if (count) {
             count->contact_not_converged += st == TT_NOT_CONVERGED;
             count->pass_limit += f->contact.passes >= qc->model->pneumatic_max_passes;
+            count->passes += f->contact.passes;
         }
         f->in_contact = 1;
         f->Fz = f->contact.W;
@@ -181,7 +182,7 @@ static tt_status soil_forces(const tt_quarter_car *qc, double t, const double *y
             f->Fz = T * sin_a + N * cos_a;
         }
         if (f->contact.r_star > r)
-            *warm = (tt_qc_warm){f->contact.r_star, f->contact.r_star_slope};
+            *warm = (tt_qc_warm){f->contact.r_star_root, f->contact.r_star_slope};
     }
     return TT_OK;
 }

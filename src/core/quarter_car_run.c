@@ -13,18 +13,64 @@
 
 _Static_assert(TT_QC_STATES <= TT_ODE_MAX_STATES, "the integrators hold every state");
 
-/* The integrators' view of the car: the warm start travels with the calls. */
+/* The integrators' view of the car: the warm start travels with the calls.
+ * In an RK4 step, stage counts its evaluations, each started from
+ * predicted[stage] when that is a radius, and found[stage] keeps the
+ * answer (0: rigid or in the air). */
 typedef struct qc_system {
     const tt_quarter_car *qc;
     tt_qc_state *state;
     tt_qc_warm warm;
     tt_qc_forces f;
+    int rk4, stage;
+    double predicted[4], found[4];
 } qc_system;
 
 static tt_status system_rhs(void *ctx, double t, const double *y, double *dy, tt_error *err)
 {
     qc_system *sys = ctx;
-    return tt_qc_derivatives(sys->qc, t, y, &sys->warm, dy, &sys->f, &sys->state->counters, err);
+    const int stage = sys->rk4 && sys->stage < 4 ? sys->stage++ : -1;
+    if (stage >= 0 && sys->predicted[stage] > 0.0)
+        sys->warm.r_star = sys->predicted[stage];
+    const tt_status st = tt_qc_derivatives(sys->qc, t, y, &sys->warm, dy, &sys->f, &sys->state->counters, err);
+    if (stage >= 0)
+        sys->found[stage] = sys->f.in_contact && sys->f.contact.r_star > sys->qc->tyre->radius ? sys->warm.r_star : 0.0;
+    return st;
+}
+
+/* Whether the history's steps were of dt and the last one ended at t. */
+static int continues(const tt_qc_stage_history *h, double t, double dt)
+{
+    return h->count > 0 && fabs(h->dt - dt) <= 1e-12 * dt && fabs(h->t_end - t) <= 1e-9 * dt;
+}
+
+/* Each stage's r* extrapolated from its last steps (as many as held, up to
+ * a cubic) when they continue into this step; 0 (no prediction) otherwise. */
+static void predict_stages(const tt_qc_stage_history *h, double t, double dt, double *predicted)
+{
+    static const double weights[TT_QC_STAGE_HISTORY][TT_QC_STAGE_HISTORY] = {
+        {1.0}, {2.0, -1.0}, {3.0, -3.0, 1.0}, {4.0, -6.0, 4.0, -1.0}};
+    const int usable = continues(h, t, dt);
+    for (int k = 0; k < 4; ++k) {
+        double p = 0.0;
+        for (int j = 0; usable && j < h->count; ++j)
+            p = h->r_star[k][j] > 0.0 ? p + weights[h->count - 1][j] * h->r_star[k][j] : -INFINITY;
+        predicted[k] = p > 0.0 ? p : 0.0;
+    }
+}
+
+/* The answers of the step of dt from t become the newest of the history. */
+static void remember_stages(tt_qc_stage_history *h, const double *found, double t, double dt)
+{
+    if (!continues(h, t, dt))
+        h->count = 0; /* a different step, or a gap: start again */
+    for (int k = 0; k < 4; ++k) {
+        memmove(&h->r_star[k][1], &h->r_star[k][0], (TT_QC_STAGE_HISTORY - 1) * sizeof h->r_star[k][0]);
+        h->r_star[k][0] = found[k];
+    }
+    h->count = h->count < TT_QC_STAGE_HISTORY ? h->count + 1 : TT_QC_STAGE_HISTORY;
+    h->dt = dt;
+    h->t_end = t + dt;
 }
 
 static tt_status system_accept(void *ctx, double t, const double *y, tt_error *err)
@@ -93,9 +139,10 @@ tt_status tt_qc_step(const tt_quarter_car *qc, tt_qc_state *state, double dt, tt
         tt_error_set(err, "step dt = %g s must be a positive time", dt);
         return TT_ERR_INVALID;
     }
-    qc_system sys = {.qc = qc, .state = state, .warm = {state->r_star, state->r_star_slope}};
+    qc_system sys = {.qc = qc, .state = state, .warm = {state->r_star, state->r_star_slope}, .rk4 = 1};
     const tt_ode_problem p = problem_of(&sys, NULL, NULL);
     const double t = state->t;
+    predict_stages(&state->stages, t, dt, sys.predicted);
     double y[TT_QC_STATES], h_lambda;
     tt_status st = tt_ode_rk4_step(&p, t, state->y, dt, y, &h_lambda, err);
     if (st != TT_OK)
@@ -116,6 +163,7 @@ tt_status tt_qc_step(const tt_quarter_car *qc, tt_qc_state *state, double dt, tt
         return diverged_or(TT_ERR_NONFINITE, &next, dt, t, err);
     }
     next.t = t + dt;
+    remember_stages(&next.stages, sys.found, t, dt);
     next.r_star = sys.warm.r_star;
     next.r_star_slope = sys.warm.slope;
     st = tt_qc_check_immobilised(qc, &next, err);

@@ -63,7 +63,8 @@ TT_API int tt_path_patch(const tt_path *path, double x);
  * a quarter of a feature's scale (its length; a table's segment; a soil
  * boundary's reach) while the contact, reaching reach [m] ahead of and
  * behind the hub, is on it, and no further than that past its near end
- * otherwise.  INFINITY on flat ground of one soil. */
+ * otherwise.  INFINITY on flat ground of one soil (and for a table of
+ * fewer than two points, which tt_path_validate refuses). */
 TT_API double tt_path_travel_limit(const tt_path *path, double x, double reach);
 
 /* Second derivatives of the natural cubic spline through x, h (count >= 2)

@@ -304,12 +304,16 @@ static void print_summary(const tt_quarter_car *qc, const tt_qc_state *fin, cons
     const double slip = tt_qc_slip(qc, fin->y[TT_QC_V], fin->y[TT_QC_OMEGA]);
     if (cli_quiet())
         goto warnings;
+    char passes[48] = "";
+    if (fin->counters.passes > 0 && fin->evaluations > 0)
+        snprintf(passes, sizeof passes, " (%.2f pneumatic passes each)",
+                 (double)fin->counters.passes / (double)fin->evaluations);
     fprintf(stderr,
             "terratyre simulate: %s; t = %.4g s, speed %.4g m/s, wheel %.4g rad/s, slip %.3f%s, hub sinkage "
-            "%.4g m, body %.4g m; %ld force evaluations, wall %.3g s (%.0fx real time)\n",
+            "%.4g m, body %.4g m; %ld force evaluations%s, wall %.3g s (%.0fx real time)\n",
             status, fin->t, fin->y[TT_QC_V], fin->y[TT_QC_OMEGA], slip,
             slip > 0.99 ? " (wheel spinning, car stalled)" : "", fin->y[TT_QC_XW], fin->y[TT_QC_XQ],
-            fin->evaluations, wall, wall > 0 ? fin->t / wall : INFINITY);
+            fin->evaluations, passes, wall, wall > 0 ? fin->t / wall : INFINITY);
     if (fin->steps > 0)
         fprintf(stderr, "terratyre simulate: %ld RK4 steps, step x stiffness up to %.3g (stable below %.3g)\n",
                 fin->steps, fin->max_h_lambda, TT_QC_RK4_STABILITY);

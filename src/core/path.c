@@ -88,7 +88,7 @@ static double table_scale(const tt_path *p, double x)
 double tt_path_travel_limit(const tt_path *p, double x, double reach)
 {
     double limit = INFINITY;
-    if (p->kind == TT_PROFILE_TABLE)
+    if (p->kind == TT_PROFILE_TABLE && p->x && p->count >= 2)
         limit = distance_to(x, p->x[0] - reach, p->x[p->count - 1] + reach) + 0.25 * table_scale(p, x);
     else if (p->kind == TT_PROFILE_SINE)
         limit = distance_to(x, p->start - reach, INFINITY) + 0.25 * p->length;

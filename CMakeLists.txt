@@ -37,7 +37,7 @@ add_custom_command(
 
 set(TT_CORE_SOURCES
   src/core/status.c src/core/error.c src/core/param.c src/core/choice.c src/core/pressure_law.c src/core/terrain.c src/core/tyre.c
-  src/core/model.c src/core/roots.c src/core/shape.c src/core/stress.c src/core/janosi.c src/core/stress_combined.c src/core/side_wall.c src/core/contact_segments.c src/core/contact_quadrature.c src/core/contact.c src/core/pneumatic.c src/core/sinkage.c src/core/vehicle.c src/core/torque_input.c src/core/ode_common.c src/core/ode.c src/core/rosenbrock.c src/core/ode_adaptive.c src/core/quarter_car.c src/core/quarter_car_run.c src/core/single_track.c src/core/single_track_run.c
+  src/core/model.c src/core/roots.c src/core/shape.c src/core/stress.c src/core/janosi.c src/core/stress_combined.c src/core/side_wall.c src/core/contact_segments.c src/core/contact_quadrature.c src/core/contact.c src/core/pneumatic.c src/core/sinkage.c src/core/vehicle.c src/core/torque_input.c src/core/ode_common.c src/core/ode.c src/core/rosenbrock.c src/core/ode_adaptive.c src/core/quarter_car.c src/core/quarter_car_run.c src/core/warm_predictor.c src/core/single_track.c src/core/single_track_run.c
   src/core/symmetric_matrix.c src/core/least_squares.c src/core/fit_rows.c src/core/fit_setup.c src/core/fit.c src/core/fit_resample.c src/core/fit_band.c src/core/gradeability.c src/core/map_cell.c src/core/multipass.c src/core/path.c
   src/core/version.c ${CMAKE_CURRENT_BINARY_DIR}/gauss_table.c
   src/core/vector_math.c src/core/vector_math_scalar.c src/core/vector_math_baseline.c)

@@ -8,6 +8,8 @@ foreach(name test_terrain_library test_contact test_sinkage test_quarter_car tes
   target_link_libraries(${name} PRIVATE terratyre_static ${CMOCKA_LIBRARY} m)
   add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
+# the quarter car's warm-start predictor too (internal header)
+target_include_directories(test_quarter_car PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
 
 # the vector kernels against libm and across paths (reads the core's internal header)
 add_executable(test_vector_math test_vector_math.c)

@@ -7,6 +7,7 @@
 #include "terratyre/path.h"
 #include "terratyre/scenario.h"
 #include "test_support.h"
+#include "warm_predictor.h"
 
 static tt_quarter_car car_on(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model)
 {
@@ -246,6 +247,53 @@ static void rk4_stages_start_from_their_own_history(void **state)
         assert_true(rel_diff(a.y[idx[i]], b.y[idx[i]], 1e-12) < 1e-8);
 }
 
+/* The predicted warm start against functions it must reproduce: a
+ * quadratic in (z, slip) to rounding, the same with the slip held fixed
+ * (the vertical mode: a singular column), nothing from too few points; and
+ * on the default scenario it takes fewer than 2 passes per evaluation where
+ * the last answer alone took 2.77, the end state within 1e-6 of rtol 1e-11. */
+static void the_warm_start_prediction_fits_recent_evaluations(void **state)
+{
+    (void)state;
+    tt_qc_recent held;
+    memset(&held, 0, sizeof held);
+    const double z0 = 0.03, s0 = 0.2;
+#define QUADRATIC(z, s) (0.7 + 3.0 * ((z) - z0) - 0.4 * ((s) - s0) + 50.0 * ((z) - z0) * ((z) - z0) + 2.0 * ((z) - z0) * ((s) - s0) - 0.3 * ((s) - s0) * ((s) - s0))
+    for (int i = 0; i < 20; ++i) {
+        const double z = z0 + 1e-4 * sin(1.3 * i), s = s0 + 1e-3 * cos(0.7 * i + 0.2);
+        if (i == 6)
+            assert_true(tt_warm_predict(&held, z, s) == 0.0); /* 6 of the 8 it needs */
+        tt_warm_record(&held, z, s, QUADRATIC(z, s));
+    }
+    assert_int_equal(held.count, TT_QC_RECENT);
+    const double z = z0 + 3e-5, s = s0 - 2e-4;
+    assert_double_equal(tt_warm_predict(&held, z, s), QUADRATIC(z, s), 1e-12);
+    memset(&held, 0, sizeof held);
+    for (int i = 0; i < 12; ++i) {
+        const double zi = z0 + 1e-4 * sin(1.3 * i);
+        tt_warm_record(&held, zi, s0, QUADRATIC(zi, s0));
+    }
+    assert_double_equal(tt_warm_predict(&held, z, s0), QUADRATIC(z, s0), 1e-12);
+#undef QUADRATIC
+    tt_scenario sc;
+    assert_int_equal(tt_scenario_default(&sc, NULL), TT_OK);
+    tt_quarter_car qc;
+    tt_scenario_quarter_car(&sc, &qc);
+    tt_qc_state a, ref;
+    tt_qc_init(&a, sc.speed0, sc.omega0);
+    ref = a;
+    double ha = 1e-3, href = 1e-3;
+    assert_int_equal(tt_qc_advance(&qc, &a, sc.end_time, 1e-7, 1e-10, &ha, NULL), TT_OK);
+    assert_int_equal(tt_qc_advance(&qc, &ref, sc.end_time, 1e-11, 1e-13, &href, NULL), TT_OK);
+    const double per = (double)a.counters.passes / a.evaluations;
+    printf("  adaptive rtol 1e-7, %g s: %.3f passes per evaluation (2.77 from the last answer alone)\n",
+           sc.end_time, per);
+    assert_true(per < 2.0);
+    const int idx[] = {TT_QC_V, TT_QC_OMEGA, TT_QC_XW};
+    for (int i = 0; i < 3; ++i)
+        assert_true(rel_diff(a.y[idx[i]], ref.y[idx[i]], 1e-12) < 1e-6);
+}
+
 /* The step limit over a path, against its definition: a quarter of the
  * feature's scale on it (the reach widening it), the distance to it added
  * away from it; a soil boundary counts as a feature of the reach's scale. */
@@ -291,6 +339,7 @@ int main(void)
         cmocka_unit_test(bad_car_is_rejected),
         cmocka_unit_test(path_features_bound_the_travel_per_step),
         cmocka_unit_test(rk4_stages_start_from_their_own_history),
+        cmocka_unit_test(the_warm_start_prediction_fits_recent_evaluations),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

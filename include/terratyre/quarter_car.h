@@ -149,6 +149,15 @@ typedef struct tt_qc_stage_history {
     double dt, t_end;                      /* their step [s] and the last one's end [s] */
 } tt_qc_stage_history;
 
+/* The last contact evaluations of the error-controlled integrators: hub
+ * sinkage [m], slip [-] and r* [m], a ring of TT_QC_RECENT, for a warm start
+ * from a local fit (warm_predictor.c; cleared by tt_qc_init). */
+#define TT_QC_RECENT 12
+typedef struct tt_qc_recent {
+    double z[TT_QC_RECENT], slip[TT_QC_RECENT], r_star[TT_QC_RECENT];
+    int count, next;
+} tt_qc_recent;
+
 typedef struct tt_qc_state {
     double t;                 /* time [s] */
     double y[TT_QC_STATES];
@@ -165,6 +174,7 @@ typedef struct tt_qc_state {
     int stiff;                /* adaptive integrator's regime: 1 while the implicit method runs */
     tt_qc_work work;
     tt_qc_stage_history stages;
+    tt_qc_recent recent;
 } tt_qc_state;
 
 /* Forces and derived values at a state. */

@@ -12,6 +12,7 @@
 
 #include "error.h"
 #include "quarter_car_model.h"
+#include "warm_predictor.h"
 #include "torque_input.h"
 
 
@@ -158,6 +159,9 @@ static tt_status soil_forces(const tt_quarter_car *qc, double t, const double *y
             tt_error_set(err, "hub sinkage %g m passed the tyre radius at t = %g s", xw, t);
             return TT_IMMOBILISED;
         }
+        const double predicted = warm->recent ? tt_warm_predict(warm->recent, xw, f->slip) : 0.0;
+        if (predicted > r && fabs(predicted - warm->r_star) < 0.01 * r) /* a wild fit keeps the last answer */
+            warm->r_star = predicted;
         const tt_status st = path_contact(qc, y[TT_QC_X], xw, f->slip, warm, &f->contact, err);
         if (st < 0)
             return st;
@@ -181,8 +185,12 @@ static tt_status soil_forces(const tt_quarter_car *qc, double t, const double *y
             f->Fx = T * cos_a - N * sin_a;
             f->Fz = T * sin_a + N * cos_a;
         }
-        if (f->contact.r_star > r)
-            *warm = (tt_qc_warm){f->contact.r_star_root, f->contact.r_star_slope};
+        if (f->contact.r_star > r) {
+            warm->r_star = f->contact.r_star_root;
+            warm->slope = f->contact.r_star_slope;
+            if (warm->recent)
+                tt_warm_record(warm->recent, xw, f->slip, warm->r_star);
+        }
     }
     return TT_OK;
 }
@@ -273,7 +281,7 @@ tt_status tt_qc_output_at(const tt_quarter_car *qc, const tt_qc_state *state, tt
                           tt_error *err)
 {
     double dy[TT_QC_STATES];
-    tt_qc_warm warm = {state->r_star, state->r_star_slope};
+    tt_qc_warm warm = {state->r_star, state->r_star_slope, NULL};
     tt_qc_forces f;
     const tt_status st = tt_qc_derivatives(qc, state->t, state->y, &warm, dy, &f, NULL, err);
     if (st != TT_OK)

@@ -13,9 +13,12 @@ typedef struct tt_qc_forces {
 } tt_qc_forces;
 
 /* The pneumatic iteration's warm start, carried from one evaluation to the
- * next: r* [m] (0 for none) and its slope F'(r*) [-] (tt_contact). */
+ * next: r* [m] (0 for none) and its slope F'(r*) [-] (tt_contact); with
+ * recent (may be NULL) r* is predicted from those evaluations, and each
+ * evaluation joins them. */
 typedef struct tt_qc_warm {
     double r_star, slope;
+    tt_qc_recent *recent;
 } tt_qc_warm;
 
 /* Right-hand side.  warm is the warm start, updated; count (may be NULL)

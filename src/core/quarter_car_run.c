@@ -139,7 +139,7 @@ tt_status tt_qc_step(const tt_quarter_car *qc, tt_qc_state *state, double dt, tt
         tt_error_set(err, "step dt = %g s must be a positive time", dt);
         return TT_ERR_INVALID;
     }
-    qc_system sys = {.qc = qc, .state = state, .warm = {state->r_star, state->r_star_slope}, .rk4 = 1};
+    qc_system sys = {.qc = qc, .state = state, .warm = {state->r_star, state->r_star_slope, NULL}, .rk4 = 1};
     const tt_ode_problem p = problem_of(&sys, NULL, NULL);
     const double t = state->t;
     predict_stages(&state->stages, t, dt, sys.predicted);
@@ -206,7 +206,7 @@ static tt_status advance_with(const tt_quarter_car *qc, tt_qc_state *state, tt_i
                      rtol, atol, *h);
         return TT_ERR_INVALID;
     }
-    qc_system sys = {.qc = qc, .state = state, .warm = {state->r_star, state->r_star_slope}};
+    qc_system sys = {.qc = qc, .state = state, .warm = {state->r_star, state->r_star_slope, &state->recent}};
     tt_ode_stats stats = {0, 0, 0, 0, 0, 0};
     row_sink sink = {&sys, on_row, ctx};
     tt_ode_samples rows;

@@ -275,6 +275,11 @@ static void the_warm_start_prediction_fits_recent_evaluations(void **state)
     }
     assert_double_equal(tt_warm_predict(&held, z, s0), QUADRATIC(z, s0), 1e-12);
 #undef QUADRATIC
+    held.count = 1000; /* a state not made by tt_qc_init: no prediction, no write outside the ring */
+    held.next = -7;
+    assert_true(tt_warm_predict(&held, z, s0) == 0.0);
+    tt_warm_record(&held, z, s0, 0.7);
+    assert_true(held.count == TT_QC_RECENT && held.next == 1);
     tt_scenario sc;
     assert_int_equal(tt_scenario_default(&sc, NULL), TT_OK);
     tt_quarter_car qc;

@@ -41,7 +41,8 @@ static tt_status system_rhs(void *ctx, double t, const double *y, double *dy, tt
 /* Whether the history's steps were of dt and the last one ended at t. */
 static int continues(const tt_qc_stage_history *h, double t, double dt)
 {
-    return h->count > 0 && fabs(h->dt - dt) <= 1e-12 * dt && fabs(h->t_end - t) <= 1e-9 * dt;
+    return h->count > 0 && h->count <= TT_QC_STAGE_HISTORY && fabs(h->dt - dt) <= 1e-12 * dt &&
+           fabs(h->t_end - t) <= 1e-9 * dt;
 }
 
 /* Each stage's r* extrapolated from its last steps (as many as held, up to

@@ -12,7 +12,7 @@
 double tt_warm_predict(const tt_qc_recent *recent, double z, double slip)
 {
     const int n = recent->count;
-    if (n < TT_QC_RECENT / 2 + 2)
+    if (n < TT_QC_RECENT / 2 + 2 || n > TT_QC_RECENT) /* too few, or not a ring tt_qc_init made */
         return 0.0;
     /* scales that make the columns O(1): the spread of the held points */
     double sz = 0.0, ss = 0.0;
@@ -43,11 +43,10 @@ double tt_warm_predict(const tt_qc_recent *recent, double z, double slip)
 
 void tt_warm_record(tt_qc_recent *recent, double z, double slip, double r_star)
 {
-    const int at = recent->next;
+    const int at = recent->next >= 0 && recent->next < TT_QC_RECENT ? recent->next : 0;
     recent->z[at] = z;
     recent->slip[at] = slip;
     recent->r_star[at] = r_star;
     recent->next = (at + 1) % TT_QC_RECENT;
-    if (recent->count < TT_QC_RECENT)
-        recent->count++;
+    recent->count = recent->count >= 0 && recent->count < TT_QC_RECENT ? recent->count + 1 : TT_QC_RECENT;
 }

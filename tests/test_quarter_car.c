@@ -216,6 +216,30 @@ static void bad_car_is_rejected(void **state)
     tt_terrain_library_free(&lib);
 }
 
+/* The default scenario's car (its soil, tyre and model live in *sc), and
+ * its initial state. */
+static void default_car(tt_scenario *sc, tt_quarter_car *qc, tt_qc_state *s)
+{
+    assert_int_equal(tt_scenario_default(sc, NULL), TT_OK);
+    tt_scenario_quarter_car(sc, qc);
+    tt_qc_init(s, sc->speed0, sc->omega0);
+}
+
+static double passes_per_evaluation(const tt_qc_state *s)
+{
+    return (double)s->counters.passes / (double)s->evaluations;
+}
+
+/* The largest relative difference of speed, wheel speed and hub sinkage. */
+static double end_state_difference(const tt_qc_state *a, const tt_qc_state *b)
+{
+    const int idx[] = {TT_QC_V, TT_QC_OMEGA, TT_QC_XW};
+    double worst = 0.0;
+    for (int i = 0; i < 3; ++i)
+        worst = fmax(worst, rel_diff(a->y[idx[i]], b->y[idx[i]], 1e-12));
+    return worst;
+}
+
 /* RK4's stages start their circles from their own extrapolated history:
  * on the default scenario that takes fewer passes than the chain from the
  * stage before (the history cleared before every step), and the two runs
@@ -224,11 +248,9 @@ static void rk4_stages_start_from_their_own_history(void **state)
 {
     (void)state;
     tt_scenario sc;
-    assert_int_equal(tt_scenario_default(&sc, NULL), TT_OK);
     tt_quarter_car qc;
-    tt_scenario_quarter_car(&sc, &qc);
     tt_qc_state a, b;
-    tt_qc_init(&a, sc.speed0, sc.omega0);
+    default_car(&sc, &qc, &a);
     b = a;
     const double dt = 1e-3;
     const long steps = lround(sc.end_time / dt);
@@ -238,27 +260,26 @@ static void rk4_stages_start_from_their_own_history(void **state)
         assert_int_equal(tt_qc_step(&qc, &b, dt, NULL), TT_OK);
         a.t = b.t = k * dt;
     }
-    const double per_a = (double)a.counters.passes / a.evaluations, per_b = (double)b.counters.passes / b.evaluations;
-    printf("  RK4 1 ms, %g s: %.3f passes per evaluation from the stage history, %.3f from the chain\n", sc.end_time, per_a,
-           per_b);
+    const double per_a = passes_per_evaluation(&a), per_b = passes_per_evaluation(&b);
+    printf("  RK4 1 ms, %g s: %.3f passes per evaluation from the stage history, %.3f from the chain\n",
+           sc.end_time, per_a, per_b);
     assert_true(per_a < 1.35 && per_a < 0.8 * per_b);
-    const int idx[] = {TT_QC_V, TT_QC_OMEGA, TT_QC_XW};
-    for (int i = 0; i < 3; ++i)
-        assert_true(rel_diff(a.y[idx[i]], b.y[idx[i]], 1e-12) < 1e-8);
+    assert_true(end_state_difference(&a, &b) < 1e-8);
 }
 
 /* The predicted warm start against functions it must reproduce: a
  * quadratic in (z, slip) to rounding, the same with the slip held fixed
- * (the vertical mode: a singular column), nothing from too few points; and
- * on the default scenario it takes fewer than 2 passes per evaluation where
- * the last answer alone took 2.77, the end state within 1e-6 of rtol 1e-11. */
+ * (the vertical mode: a singular column), nothing from too few points or
+ * from a ring tt_qc_init did not make. */
 static void the_warm_start_prediction_fits_recent_evaluations(void **state)
 {
     (void)state;
     tt_qc_recent held;
     memset(&held, 0, sizeof held);
     const double z0 = 0.03, s0 = 0.2;
-#define QUADRATIC(z, s) (0.7 + 3.0 * ((z) - z0) - 0.4 * ((s) - s0) + 50.0 * ((z) - z0) * ((z) - z0) + 2.0 * ((z) - z0) * ((s) - s0) - 0.3 * ((s) - s0) * ((s) - s0))
+#define QUADRATIC(z, s)                                                                               \
+    (0.7 + 3.0 * ((z) - z0) - 0.4 * ((s) - s0) + 50.0 * ((z) - z0) * ((z) - z0) +                     \
+     2.0 * ((z) - z0) * ((s) - s0) - 0.3 * ((s) - s0) * ((s) - s0))
     for (int i = 0; i < 20; ++i) {
         const double z = z0 + 1e-4 * sin(1.3 * i), s = s0 + 1e-3 * cos(0.7 * i + 0.2);
         if (i == 6)
@@ -280,23 +301,26 @@ static void the_warm_start_prediction_fits_recent_evaluations(void **state)
     assert_true(tt_warm_predict(&held, z, s0) == 0.0);
     tt_warm_record(&held, z, s0, 0.7);
     assert_true(held.count == TT_QC_RECENT && held.next == 1);
+}
+
+/* With the prediction the default scenario takes fewer than 2 passes per
+ * evaluation where the last answer alone took 2.77, and ends within 1e-6
+ * of rtol 1e-11. */
+static void the_adaptive_run_starts_from_predicted_circles(void **state)
+{
+    (void)state;
     tt_scenario sc;
-    assert_int_equal(tt_scenario_default(&sc, NULL), TT_OK);
     tt_quarter_car qc;
-    tt_scenario_quarter_car(&sc, &qc);
     tt_qc_state a, ref;
-    tt_qc_init(&a, sc.speed0, sc.omega0);
+    default_car(&sc, &qc, &a);
     ref = a;
     double ha = 1e-3, href = 1e-3;
     assert_int_equal(tt_qc_advance(&qc, &a, sc.end_time, 1e-7, 1e-10, &ha, NULL), TT_OK);
     assert_int_equal(tt_qc_advance(&qc, &ref, sc.end_time, 1e-11, 1e-13, &href, NULL), TT_OK);
-    const double per = (double)a.counters.passes / a.evaluations;
     printf("  adaptive rtol 1e-7, %g s: %.3f passes per evaluation (2.77 from the last answer alone)\n",
-           sc.end_time, per);
-    assert_true(per < 2.0);
-    const int idx[] = {TT_QC_V, TT_QC_OMEGA, TT_QC_XW};
-    for (int i = 0; i < 3; ++i)
-        assert_true(rel_diff(a.y[idx[i]], ref.y[idx[i]], 1e-12) < 1e-6);
+           sc.end_time, passes_per_evaluation(&a));
+    assert_true(passes_per_evaluation(&a) < 2.0);
+    assert_true(end_state_difference(&a, &ref) < 1e-6);
 }
 
 /* The step limit over a path, against its definition: a quarter of the
@@ -345,6 +369,7 @@ int main(void)
         cmocka_unit_test(path_features_bound_the_travel_per_step),
         cmocka_unit_test(rk4_stages_start_from_their_own_history),
         cmocka_unit_test(the_warm_start_prediction_fits_recent_evaluations),
+        cmocka_unit_test(the_adaptive_run_starts_from_predicted_circles),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

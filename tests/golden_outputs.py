@@ -15,7 +15,8 @@ My, 3x closer to an rtol 1e-11 run), and when warm starts began from the
 last pass's root estimate (r_star_root) and RK4's stages from their own
 history (within the circle's tolerance), and again when the adaptive
 integrators' warm starts came from a local fit of r* on the hub sinkage and
-the slip (within rtol).  A printed value carries only its
+the slip (within rtol), and when cold circles began from a model of the
+load (within the circle's tolerance).  A printed value carries only its
 digits: where 1e-12 is finer than one unit in the golden text's last digit,
 that unit is the tolerance (a result moved by 1e-15 can round to the
 neighbouring printed value).  A change meant to alter results regenerates

@@ -409,6 +409,37 @@ static void warm_start_slope_converges_in_fewer_passes(void **state)
     tt_terrain_library_free(&lib);
 }
 
+/* A cold solve against the circle converged to 1e-14: r* within the
+ * tolerance 1e-9 min(r, 100 z0) on every terrain and slip, in fewer passes
+ * than Brent alone took from the same bracket (4.77 on average). */
+static void cold_solves_meet_the_tolerance_in_few_passes(void **state)
+{
+    (void)state;
+    tt_terrain_library lib = test_library();
+    const tt_tyre tyre = tt_tyre_default();
+    const tt_model model = tt_model_default();
+    tt_model tight = model;
+    tight.pneumatic_tol = 1e-14;
+    long passes = 0, cases = 0;
+    double worst = 0.0; /* |r* - converged| over the tolerance */
+    for (size_t i = 0; i < lib.count; ++i)
+        for (int k = 0; k < 10; ++k) {
+            const double z = 0.05, slip = 0.1 * k;
+            tt_contact c, ref;
+            assert_int_equal(tt_contact_eval(&lib.entries[i].soil, &tyre, &model, z, slip, &c, NULL), TT_OK);
+            assert_int_equal(tt_contact_eval(&lib.entries[i].soil, &tyre, &tight, z, slip, &ref, NULL), TT_OK);
+            const double tol = model.pneumatic_tol * fmin(tyre.radius, 100.0 * z);
+            worst = fmax(worst, fabs(c.r_star - ref.r_star) / tol);
+            passes += c.passes;
+            cases++;
+        }
+    printf("  %ld cold solves: %.2f passes each, r* within %.2f of the tolerance\n", cases,
+           (double)passes / cases, worst);
+    assert_true(worst <= 1.0);
+    assert_true((double)passes / cases < 4.3);
+    tt_terrain_library_free(&lib);
+}
+
 /* r_star_root, the Newton step from the final pass, against the circle
  * converged to 1e-14: it stays within the tolerance of r_star and lies
  * closer to the converged circle, cold and warm. */
@@ -587,6 +618,7 @@ int main(void)
         cmocka_unit_test(pneumatic_warm_start_agrees),
         cmocka_unit_test(warm_start_slope_converges_in_fewer_passes),
         cmocka_unit_test(the_root_estimate_improves_on_the_last_pass),
+        cmocka_unit_test(cold_solves_meet_the_tolerance_in_few_passes),
         cmocka_unit_test(rejects_bad_input_with_a_message),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

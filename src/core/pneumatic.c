@@ -5,9 +5,11 @@
  * (S 19); the load follows from r*.  G(r*) = r (sqrt(1+q) + sqrt(q))^2 with
  * q = W(r*) / (k_t z0) is decreasing in r* (a flatter profile sinks less),
  * so F(x) = G(x) - x has exactly one root, bracketed by [r, G(r)]:
- * F(r) >= 0 and F(G(r)) = G(G(r)) - G(r) <= 0.  Brent's method on that
- * bracket converges in a handful of passes where plain substitution (the
- * report's loop) converges linearly.
+ * F(r) >= 0 and F(G(r)) = G(G(r)) - G(r) <= 0.  A cold solve then steps
+ * to the circles a model of W(x) through the passes so far predicts
+ * (log W polynomial in log x), inside that bracket, and falls back to
+ * Brent's method on it: ~4 passes where plain substitution (the report's
+ * loop) converges linearly and Brent alone takes ~4.8.
  *
  * A warm start (the quarter car, the load balance) also carries the slope
  * F'(r*) of the previous answer: a Newton step with it and a secant or two
@@ -54,6 +56,8 @@ typedef struct fixed_point {
     int passes;
     int residuals;     /* residuals evaluated, and the last two: x[1], f[1] the newest */
     double x[2], f[2];
+    int logs;          /* the newest three passes' log x and log W, [2] the newest */
+    double log_x[3], log_w[3];
     double slope_guess; /* F' of the warm start's answer [-], 0 for none */
 } fixed_point;
 
@@ -78,22 +82,91 @@ static void pass_at(fixed_point *fp, double x)
     fp->passes++;
 }
 
-static void remember(fixed_point *fp, double x, double f)
+static void remember(fixed_point *fp, double x, double f, double W)
 {
     fp->x[0] = fp->x[1];
     fp->f[0] = fp->f[1];
     fp->x[1] = x;
     fp->f[1] = f;
     fp->residuals++;
+    for (int i = 0; i < 2; ++i) {
+        fp->log_x[i] = fp->log_x[i + 1];
+        fp->log_w[i] = fp->log_w[i + 1];
+    }
+    fp->log_x[2] = log(x);
+    fp->log_w[2] = W > 0.0 ? log(W) : NAN;
+    fp->logs++;
 }
 
 static double residual(double x, void *ctx)
 {
     fixed_point *fp = ctx;
     pass_at(fp, x);
-    const double f = substitute_radius(fp, fp->s->b * fp->last.W) - x;
-    remember(fp, x, f);
+    const double W = fp->s->b * fp->last.W;
+    const double f = substitute_radius(fp, W) - x;
+    remember(fp, x, f, W);
     return f;
+}
+
+/* The circle a model of the load predicts: log W as a polynomial in
+ * log x through the newest passes (a power law through two, a parabola
+ * through three), and the root of h(x) = G(W(x)) - x by Newton.  W falls
+ * as the circle flattens, nearly as a power of x (exponents 0.1-0.5 over
+ * the library), so the first such step lands ~3x closer than the secant
+ * of F through the same two passes.  NaN when the passes give no model
+ * with W falling, or Newton leaves the tyre. */
+static double load_model_root(const fixed_point *fp)
+{
+    const int n = fp->logs >= 3 ? 3 : 2;
+    const double *L = fp->log_x + 3 - n, *Y = fp->log_w + 3 - n;
+    if (fp->logs < 2 || L[n - 1] == L[n - 2] || (n == 3 && (L[0] == L[1] || L[0] == L[2])))
+        return NAN;
+    /* Newton's divided differences about the newest point */
+    const double d1 = (Y[n - 1] - Y[n - 2]) / (L[n - 1] - L[n - 2]);
+    const double d2 = n == 3 ? (d1 - (Y[1] - Y[0]) / (L[1] - L[0])) / (L[2] - L[0]) : 0.0;
+    const double r = fp->s->r, kz = fp->stiffness * fp->s->z0;
+    if (!(d1 < 0.0) || !isfinite(d2))
+        return NAN;
+    double x = exp(L[n - 1]);
+    for (int k = 0; k < 8; ++k) {
+        const double lx = log(x), dl = lx - L[n - 1];
+        const double slope = d1 + d2 * (2.0 * lx - L[n - 1] - L[n - 2]); /* d log W / d log x */
+        const double q = exp(Y[n - 1] + dl * (d1 + d2 * (lx - L[n - 2]))) / kz;
+        const double sq = sqrt(q), s1 = sqrt(1.0 + q), G = r * (s1 + sq) * (s1 + sq);
+        const double dh = G / (sq * s1) * q * slope / x - 1.0; /* dG/dq = G / sqrt(q (1 + q)) */
+        const double step = (G - x) / dh;
+        x -= step;
+        if (!(x > r) || !isfinite(x) || !(dh < 0.0))
+            return NAN;
+        if (fabs(step) <= 1e-15 * x)
+            break;
+    }
+    return x;
+}
+
+/* A cold solve's steps after the rigid pass and G(r): load-model roots
+ * while they fall inside the bracket [lo, hi] the residuals' signs keep.  1 when
+ * |F| <= tol; 0, the bracket left for Brent, when a step leaves it or after
+ * MODEL_STEPS. */
+#define MODEL_STEPS 6
+static int load_model_steps(fixed_point *fp, double *lo, double *f_lo, double *hi, double *f_hi, double tol)
+{
+    for (int k = 0; k < MODEL_STEPS; ++k) {
+        const double x = load_model_root(fp);
+        if (!(x > *lo && x < *hi))
+            return 0;
+        const double f = residual(x, fp);
+        if (fabs(f) <= tol)
+            return 1;
+        if (f > 0.0) {
+            *lo = x;
+            *f_lo = f;
+        } else {
+            *hi = x;
+            *f_hi = f;
+        }
+    }
+    return 0;
 }
 
 /* F' from the last two residuals (secant), else the slope the call was given:
@@ -200,7 +273,7 @@ tt_status tt_pneumatic_solve(tt_shape *s, double stiffness, double guess, double
         tt_shape_integrate(s, &fp.last); /* the rigid pass */
         x0 = s->r;
         f0 = substitute_radius(&fp, s->b * fp.last.W) - s->r;
-        remember(&fp, x0, f0);
+        remember(&fp, x0, f0, s->b * fp.last.W);
     }
     const tt_resultants at_x0 = fp.last;
 
@@ -227,6 +300,19 @@ tt_status tt_pneumatic_solve(tt_shape *s, double stiffness, double guess, double
         x1 = fmax(s->r, x0 + f0);
         f1 = residual(x1, &fp);
         done = fabs(f1) <= tol;
+        if (!done && !warm && f0 > 0.0 && f1 < 0.0) {
+            double lo = x0, f_lo = f0, hi = x1, f_hi = f1;
+            done = load_model_steps(&fp, &lo, &f_lo, &hi, &f_hi, tol);
+            if (done) {
+                x1 = fp.x[1];
+                f1 = fp.f[1];
+            } else {
+                x0 = lo;
+                f0 = f_lo;
+                x1 = hi;
+                f1 = f_hi;
+            }
+        }
     }
     tt_root_result root = {x1, f1, 0, 1};
     if (!done)

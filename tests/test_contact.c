@@ -362,6 +362,15 @@ static void pneumatic_warm_start_agrees(void **state)
     tt_terrain_library_free(&lib);
 }
 
+/* The default model with its circle converged to 1e-14: the reference the
+ * pneumatic iteration's answers are measured against. */
+static tt_model converged_model(void)
+{
+    tt_model m = tt_model_default();
+    m.pneumatic_tol = 1e-14;
+    return m;
+}
+
 /* Along a chain of sinkages and slips (as a quarter car moves), the warm
  * start with its slope lands as close to the converged circle as a cold
  * start (against pneumatic_tol 1e-14), in fewer passes than without it. */
@@ -370,9 +379,7 @@ static void warm_start_slope_converges_in_fewer_passes(void **state)
     (void)state;
     tt_terrain_library lib = test_library();
     const tt_tyre tyre = tt_tyre_default();
-    const tt_model model = tt_model_default();
-    tt_model tight = model;
-    tight.pneumatic_tol = 1e-14;
+    const tt_model model = tt_model_default(), tight = converged_model();
     long with_slope = 0, without = 0;
     double worst = 0.0;
     for (size_t i = 0; i < lib.count; ++i) {
@@ -417,9 +424,7 @@ static void cold_solves_meet_the_tolerance_in_few_passes(void **state)
     (void)state;
     tt_terrain_library lib = test_library();
     const tt_tyre tyre = tt_tyre_default();
-    const tt_model model = tt_model_default();
-    tt_model tight = model;
-    tight.pneumatic_tol = 1e-14;
+    const tt_model model = tt_model_default(), tight = converged_model();
     long passes = 0, cases = 0;
     double worst = 0.0; /* |r* - converged| over the tolerance */
     for (size_t i = 0; i < lib.count; ++i)
@@ -448,9 +453,7 @@ static void the_root_estimate_improves_on_the_last_pass(void **state)
     (void)state;
     tt_terrain_library lib = test_library();
     const tt_tyre tyre = tt_tyre_default();
-    const tt_model model = tt_model_default();
-    tt_model tight = model;
-    tight.pneumatic_tol = 1e-14;
+    const tt_model model = tt_model_default(), tight = converged_model();
     double err_pass = 0.0, err_root = 0.0;
     int cases = 0;
     for (size_t i = 0; i < lib.count; ++i) {

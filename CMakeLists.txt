@@ -35,32 +35,47 @@ add_custom_command(
   DEPENDS tt_gen_gauss
   COMMENT "Generating Gauss-Legendre tables")
 
-set(TT_CORE_SOURCES
-  src/core/status.c src/core/error.c src/core/param.c src/core/choice.c src/core/pressure_law.c src/core/terrain.c src/core/tyre.c
-  src/core/model.c src/core/roots.c src/core/shape.c src/core/stress.c src/core/janosi.c src/core/stress_combined.c src/core/side_wall.c src/core/contact_segments.c src/core/contact_quadrature.c src/core/contact.c src/core/pneumatic.c src/core/sinkage.c src/core/vehicle.c src/core/torque_input.c src/core/ode_common.c src/core/ode.c src/core/rosenbrock.c src/core/ode_adaptive.c src/core/quarter_car.c src/core/quarter_car_run.c src/core/warm_predictor.c src/core/single_track.c src/core/single_track_run.c
-  src/core/symmetric_matrix.c src/core/least_squares.c src/core/fit_rows.c src/core/fit_setup.c src/core/fit.c src/core/fit_resample.c src/core/fit_band.c src/core/gradeability.c src/core/map_cell.c src/core/multipass.c src/core/path.c
-  src/core/version.c ${CMAKE_CURRENT_BINARY_DIR}/gauss_table.c
-  src/core/vector_math.c src/core/vector_math_scalar.c src/core/vector_math_baseline.c)
+# The core, one folder per layer (docs/architecture.md): each uses only the
+# folders listed before it (tests/layers.py checks it)
+set(TT_CORE_BASE status.c error.c param.c choice.c version.c)
+set(TT_CORE_NUMERICS roots.c ode_common.c ode.c rosenbrock.c ode_adaptive.c symmetric_matrix.c least_squares.c
+  vector_math.c vector_math_scalar.c vector_math_baseline.c)
+set(TT_CORE_SOIL pressure_law.c terrain.c)
+set(TT_CORE_CONTACT tyre.c model.c shape.c stress.c janosi.c stress_combined.c side_wall.c contact_segments.c
+  contact_quadrature.c contact.c pneumatic.c sinkage.c)
+set(TT_CORE_STUDIES gradeability.c map_cell.c multipass.c)
+set(TT_CORE_VEHICLE vehicle.c torque_input.c path.c quarter_car.c quarter_car_run.c warm_predictor.c
+  single_track.c single_track_run.c)
+set(TT_CORE_FIT fit_rows.c fit_setup.c fit.c fit_resample.c fit_band.c)
+set(TT_CORE_CATALOGUE)
+set(TT_CORE_SOURCES)
+foreach(layer base numerics soil contact studies vehicle fit catalogue)
+  string(TOUPPER ${layer} upper)
+  foreach(f ${TT_CORE_${upper}})
+    list(APPEND TT_CORE_SOURCES src/core/${layer}/${f})
+  endforeach()
+endforeach()
+list(APPEND TT_CORE_SOURCES ${CMAKE_CURRENT_BINARY_DIR}/gauss_table.c)
 
-# The kernels of src/core/vector_math_kernels.inc, once per instruction set.
+# The kernels of src/core/numerics/vector_math_kernels.inc, once per instruction set.
 # No -mfma and no contraction: every set does the same roundings, so results
 # are bit-identical across them.  AVX2 and AVX-512 sets only on x86-64; the
 # CPU decides at run time which one runs.
 set(TT_KERNEL_FLAGS -O3 -ffp-contract=off -fno-trapping-math)
-set_source_files_properties(src/core/vector_math_scalar.c PROPERTIES
+set_source_files_properties(src/core/numerics/vector_math_scalar.c PROPERTIES
   COMPILE_OPTIONS "${TT_KERNEL_FLAGS};-fno-tree-vectorize;-fno-tree-slp-vectorize")
-set_source_files_properties(src/core/vector_math_baseline.c PROPERTIES COMPILE_OPTIONS "${TT_KERNEL_FLAGS}")
+set_source_files_properties(src/core/numerics/vector_math_baseline.c PROPERTIES COMPILE_OPTIONS "${TT_KERNEL_FLAGS}")
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  list(APPEND TT_CORE_SOURCES src/core/vector_math_avx2.c src/core/vector_math_avx512.c)
-  set_source_files_properties(src/core/vector_math_avx2.c PROPERTIES
+  list(APPEND TT_CORE_SOURCES src/core/numerics/vector_math_avx2.c src/core/numerics/vector_math_avx512.c)
+  set_source_files_properties(src/core/numerics/vector_math_avx2.c PROPERTIES
     COMPILE_OPTIONS "${TT_KERNEL_FLAGS};-mavx2")
-  set_source_files_properties(src/core/vector_math_avx512.c PROPERTIES
+  set_source_files_properties(src/core/numerics/vector_math_avx512.c PROPERTIES
     COMPILE_OPTIONS "${TT_KERNEL_FLAGS};-mavx512f;-mavx512dq;-mprefer-vector-width=512")
 else()
   add_compile_definitions(TT_PORTABLE_ONLY)
 endif()
 if(TT_SCALAR_MATH)
-  set_property(SOURCE src/core/vector_math.c APPEND PROPERTY COMPILE_DEFINITIONS TT_SCALAR_MATH=1)
+  set_property(SOURCE src/core/numerics/vector_math.c APPEND PROPERTY COMPILE_DEFINITIONS TT_SCALAR_MATH=1)
 endif()
 
 # terratyre/version.h from project(VERSION)
@@ -85,7 +100,7 @@ set_target_properties(tt_objects PROPERTIES POSITION_INDEPENDENT_CODE ON C_VISIB
 # the libm symbol versions of glibc 2.17 on x86-64, so the FMUs load on older systems
 set(TT_GLIBC_FLOOR_OPTION "")
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  set(TT_GLIBC_FLOOR_OPTION -include ${CMAKE_CURRENT_SOURCE_DIR}/src/core/glibc_floor.h)
+  set(TT_GLIBC_FLOOR_OPTION -include ${CMAKE_CURRENT_SOURCE_DIR}/src/core/base/glibc_floor.h)
   target_compile_options(tt_objects PRIVATE ${TT_GLIBC_FLOOR_OPTION})
 endif()
 target_include_directories(tt_objects PUBLIC

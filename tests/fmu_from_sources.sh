@@ -16,7 +16,7 @@ mkdir "$work/fmu"
 id=$(basename "$fmu" .fmu)
 count=$(grep -c '<File name=' "$work/fmu/modelDescription.xml")
 listed=$(sed -n 's/.*<File name="\([^"]*\)".*/\1/p' "$work/fmu/modelDescription.xml" | sort)
-present=$(cd "$work/fmu/sources" && ls *.c | sort)
+present=$(cd "$work/fmu/sources" && find . -name "*.c" | sed "s|^\./||" | sort)
 [ "$listed" = "$present" ] || { echo "FAIL: <SourceFiles> and sources/*.c differ"; exit 1; }
 echo "ok: <SourceFiles> lists the $count C files of sources/"
 cmake -S "$work/fmu/sources" -B "$work/build" -DCMAKE_BUILD_TYPE=Release >/dev/null

@@ -5,7 +5,7 @@
 #include <stdio.h>
 
 #include "test_support.h"
-#include "ode.h"
+#include "numerics/ode.h"
 
 typedef struct stiff_problem {
     double lambda;

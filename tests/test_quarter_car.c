@@ -7,7 +7,7 @@
 #include "terratyre/path.h"
 #include "terratyre/scenario.h"
 #include "test_support.h"
-#include "warm_predictor.h"
+#include "vehicle/warm_predictor.h"
 
 static tt_quarter_car car_on(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model)
 {

@@ -7,7 +7,7 @@
 #include <stdlib.h>
 
 #include "test_support.h"
-#include "vector_math.h"
+#include "numerics/vector_math.h"
 
 /* distance in units of the last place of ref */
 static double ulps(double got, double ref)

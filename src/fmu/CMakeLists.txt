@@ -18,19 +18,25 @@ foreach(model tyre quarter_car)
   target_include_directories(${id}_describe PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${id}_describe PRIVATE terratyre_static)
   set(stage ${PROJECT_BINARY_DIR}/fmu/${id})
-  # sources/: every C file and header the binary is built from, flat, the
-  # public headers under terratyre/, and a CMakeLists.txt that builds it
+  # sources/: the core's folders as they are (its includes name them), the
+  # io and FMU files beside them, the public headers under terratyre/, and a
+  # CMakeLists.txt that builds it
   set(fmu_c ${TT_CORE_SOURCES} ${TT_IO_SOURCES} src/fmu/fmu_instance.c src/fmu/fmu_${model}.c)
   set(fmu_c_abs "")
   set(fmu_c_names "")
+  set(fmu_flat "")
   foreach(f ${fmu_c})
     get_filename_component(abs ${f} ABSOLUTE BASE_DIR ${PROJECT_SOURCE_DIR})
-    get_filename_component(name ${f} NAME)
+    file(RELATIVE_PATH name ${PROJECT_SOURCE_DIR}/src/core ${abs})
+    if(name MATCHES "^\\.\\.")
+      get_filename_component(name ${f} NAME)
+      list(APPEND fmu_flat ${abs})
+    endif()
     list(APPEND fmu_c_abs ${abs})
     list(APPEND fmu_c_names ${name})
   endforeach()
-  file(GLOB fmu_h ${PROJECT_SOURCE_DIR}/src/core/*.h ${PROJECT_SOURCE_DIR}/src/core/*.inc
-       ${PROJECT_SOURCE_DIR}/src/io/*.h ${PROJECT_SOURCE_DIR}/src/fmu/*.h)
+  file(GLOB_RECURSE fmu_core_h ${PROJECT_SOURCE_DIR}/src/core/*.h ${PROJECT_SOURCE_DIR}/src/core/*.inc)
+  file(GLOB fmu_h ${PROJECT_SOURCE_DIR}/src/io/*.h ${PROJECT_SOURCE_DIR}/src/fmu/*.h)
   file(GLOB fmu_public ${PROJECT_SOURCE_DIR}/include/terratyre/*.h)
   set(FMU_ID ${id})
   configure_file(sources_CMakeLists.txt ${PROJECT_BINARY_DIR}/fmu/${id}_sources_CMakeLists.txt @ONLY)
@@ -38,7 +44,8 @@ foreach(model tyre quarter_car)
     OUTPUT ${PROJECT_BINARY_DIR}/${id}.fmu
     COMMAND ${CMAKE_COMMAND} -E rm -rf ${stage}/sources
     COMMAND ${CMAKE_COMMAND} -E make_directory ${stage}/sources/terratyre
-    COMMAND ${CMAKE_COMMAND} -E copy ${fmu_c_abs} ${fmu_h} ${CMAKE_CURRENT_SOURCE_DIR}/exports.map ${stage}/sources
+    COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/src/core ${stage}/sources
+    COMMAND ${CMAKE_COMMAND} -E copy ${fmu_flat} ${fmu_h} ${CMAKE_CURRENT_SOURCE_DIR}/exports.map ${stage}/sources
     COMMAND ${CMAKE_COMMAND} -E copy ${fmu_public} ${PROJECT_BINARY_DIR}/include/terratyre/version.h
             ${stage}/sources/terratyre
     COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_BINARY_DIR}/fmu/${id}_sources_CMakeLists.txt
@@ -49,7 +56,7 @@ foreach(model tyre quarter_car)
     COMMAND ${CMAKE_COMMAND} -E remove -f ${PROJECT_BINARY_DIR}/${id}.fmu
     COMMAND ${CMAKE_COMMAND} -E chdir ${stage} ${CMAKE_COMMAND} -E tar cf ${PROJECT_BINARY_DIR}/${id}.fmu
             --format=zip modelDescription.xml binaries documentation sources
-    DEPENDS ${id} ${id}_describe ${PROJECT_SOURCE_DIR}/LICENSE ${fmu_c_abs} ${fmu_h} ${fmu_public}
+    DEPENDS ${id} ${id}_describe ${PROJECT_SOURCE_DIR}/LICENSE ${fmu_c_abs} ${fmu_core_h} ${fmu_h} ${fmu_public}
             ${CMAKE_CURRENT_SOURCE_DIR}/sources_CMakeLists.txt
     COMMENT "Packing ${id}.fmu")
   add_custom_target(${id}_fmu ALL DEPENDS ${PROJECT_BINARY_DIR}/${id}.fmu)

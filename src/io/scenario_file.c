@@ -1,7 +1,7 @@
 #include "terratyre/scenario.h"
 
 #include "scenario_path.h"
-#include "error.h"
+#include "base/error.h"
 
 #include <math.h>
 #include <stdio.h>

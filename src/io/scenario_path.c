@@ -9,7 +9,7 @@
 
 #include "terratyre/terrain_library.h"
 
-#include "error.h"
+#include "base/error.h"
 
 #define PFIELD(name) offsetof(tt_scenario, name)
 #define MAX_SLOPE 1.0 /* a profile no steeper than 45 degrees: the wheel meets it as a local slope */

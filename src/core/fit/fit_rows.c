@@ -1,0 +1,189 @@
+/* The measured rows of a fit: their checks and the model's prediction of
+ * each (terratyre/fit.h). */
+#include "terratyre/fit.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "terratyre/choice.h"
+#include "terratyre/contact.h"
+#include "terratyre/sinkage.h"
+
+#include "base/error.h"
+
+const char *tt_fit_kind_name(tt_fit_kind kind)
+{
+    return tt_choice_name(tt_choice(TT_CHOICE_FIT_KIND), (int)kind);
+}
+
+const char *tt_fit_loss_name(tt_fit_loss loss)
+{
+    return tt_choice_name(tt_choice(TT_CHOICE_FIT_LOSS), (int)loss);
+}
+
+const char *tt_fit_target_name(tt_fit_target target)
+{
+    return tt_choice_name(tt_choice(TT_CHOICE_FIT_TARGET), (int)target);
+}
+
+tt_fit_row tt_fit_row_empty(tt_fit_kind kind)
+{
+    tt_fit_row row;
+    memset(&row, 0, sizeof row);
+    row.kind = kind;
+    row.slip = row.load = row.sinkage = row.width = row.unload_from = NAN;
+    row.normal = row.displacement = NAN;
+    for (int t = 0; t < TT_TARGET_COUNT; ++t) {
+        row.measured[t] = NAN;
+        row.sigma[t] = 1.0;
+    }
+    return row;
+}
+
+int tt_fit_row_has_target(const tt_fit_row *row, tt_fit_target t)
+{
+    switch (row->kind) {
+    case TT_FIT_WHEEL:
+        return t == TT_TARGET_DP || t == TT_TARGET_TORQUE ||
+               (t == TT_TARGET_SINKAGE && isfinite(row->load)) ||
+               (t == TT_TARGET_LOAD && !isfinite(row->load));
+    case TT_FIT_PLATE:
+        return t == TT_TARGET_PRESSURE;
+    case TT_FIT_SHEAR:
+        return t == TT_TARGET_SHEAR;
+    }
+    return 0;
+}
+
+static tt_status row_error(tt_error *err, const char *what)
+{
+    tt_error_set(err, "%s", what);
+    return TT_ERR_INVALID;
+}
+
+tt_status tt_fit_row_check(const tt_fit_row *row, tt_error *err)
+{
+    char what[256];
+    if ((unsigned)row->kind >= TT_FIT_KIND_COUNT)
+        return row_error(err, "unknown kind of row");
+    if (row->group < 0)
+        return row_error(err, "the group must be >= 0");
+    switch (row->kind) {
+    case TT_FIT_WHEEL:
+        if (!(row->slip >= -1.0 && row->slip <= 1.0)) {
+            snprintf(what, sizeof what, "slip = %g is outside [-1, 1]", row->slip);
+            return row_error(err, what);
+        }
+        if (isfinite(row->load) == isfinite(row->sinkage))
+            return row_error(err, "a wheel row needs either a load or a hub sinkage as its input, not both");
+        if (isfinite(row->load) ? !(row->load > 0.0) : !(row->sinkage > 0.0)) {
+            snprintf(what, sizeof what, "%s = %g must be positive", isfinite(row->load) ? "load" : "sinkage",
+                     isfinite(row->load) ? row->load : row->sinkage);
+            return row_error(err, what);
+        }
+        break;
+    case TT_FIT_PLATE:
+        if (!(row->width > 0.0 && isfinite(row->width))) {
+            snprintf(what, sizeof what, "plate width = %g m must be positive", row->width);
+            return row_error(err, what);
+        }
+        if (!(row->sinkage >= 0.0 && isfinite(row->sinkage))) {
+            snprintf(what, sizeof what, "sinkage = %g m must be >= 0", row->sinkage);
+            return row_error(err, what);
+        }
+        if (!isnan(row->unload_from) && !(row->unload_from >= row->sinkage && isfinite(row->unload_from))) {
+            snprintf(what, sizeof what, "unloading from z_u = %g m, below the sinkage %g m", row->unload_from,
+                     row->sinkage);
+            return row_error(err, what);
+        }
+        break;
+    case TT_FIT_SHEAR:
+        if (!(row->normal >= 0.0 && isfinite(row->normal)) ||
+            !(row->displacement >= 0.0 && isfinite(row->displacement))) {
+            snprintf(what, sizeof what, "normal stress %g Pa and displacement %g m must be finite and >= 0",
+                     row->normal, row->displacement);
+            return row_error(err, what);
+        }
+        break;
+    }
+    for (int t = 0; t < TT_TARGET_COUNT; ++t) {
+        if (isnan(row->measured[t]))
+            continue;
+        if (!tt_fit_row_has_target(row, (tt_fit_target)t)) {
+            snprintf(what, sizeof what, "a %s row cannot be fitted to %s", tt_fit_kind_name(row->kind),
+                     tt_fit_target_name((tt_fit_target)t));
+            return row_error(err, what);
+        }
+        if (!isfinite(row->measured[t]) || !(row->sigma[t] > 0.0 && isfinite(row->sigma[t]))) {
+            snprintf(what, sizeof what, "%s = %g with sigma %g: the value must be finite and sigma positive",
+                     tt_fit_target_name((tt_fit_target)t), row->measured[t], row->sigma[t]);
+            return row_error(err, what);
+        }
+    }
+    return TT_OK;
+}
+
+tt_status tt_fit_predict(const tt_fit_problem *problem, const tt_terrain *soil, const tt_fit_row *row,
+                         double prediction[TT_TARGET_COUNT], tt_error *err)
+{
+    for (int t = 0; t < TT_TARGET_COUNT; ++t)
+        prediction[t] = NAN;
+    tt_status st = TT_OK;
+    switch (row->kind) {
+    case TT_FIT_WHEEL: {
+        tt_contact contact;
+        if (isfinite(row->load)) {
+            tt_sinkage sink;
+            st = tt_sinkage_solve(soil, &problem->tyre, &problem->model, row->load, row->slip, 0.0, &sink,
+                                  err);
+            if (st == TT_IMMOBILISED) {
+                tt_error_set(err, "the wheel is immobilised: %.4g N is more than the %.4g N the soil carries "
+                                  "within the sinkage limit",
+                             row->load, sink.max_load);
+                return TT_ERR_DOMAIN;
+            }
+            contact = sink.contact;
+            prediction[TT_TARGET_SINKAGE] = sink.z0;
+        } else {
+            st = tt_contact_eval(soil, &problem->tyre, &problem->model, row->sinkage, row->slip, &contact,
+                                 err);
+            prediction[TT_TARGET_LOAD] = contact.W;
+        }
+        if (st < 0)
+            return st;
+        prediction[TT_TARGET_DP] = contact.DP;
+        prediction[TT_TARGET_TORQUE] = contact.M;
+        break;
+    }
+    case TT_FIT_PLATE: {
+        double k;
+        st = tt_terrain_pressure_coefficient(soil, row->width, &k, err);
+        if (st != TT_OK)
+            return st;
+        const double n = tt_terrain_exponent(soil, 0.0);
+        if (isnan(row->unload_from)) {
+            prediction[TT_TARGET_PRESSURE] = k * pow(row->sinkage, n);
+        } else { /* Wong's unloading line from the loaded state (z_u, p_u) */
+            if (!isfinite(soil->k0) || !isfinite(soil->Au)) {
+                tt_error_set(err, "unloading rows need k0 and Au; the terrain has none (fit them or give them)");
+                return TT_ERR_INVALID;
+            }
+            const double zu = row->unload_from;
+            const double p = k * pow(zu, n) - (soil->k0 + soil->Au * zu) * (zu - row->sinkage);
+            prediction[TT_TARGET_PRESSURE] = fmax(p, 0.0);
+        }
+        break;
+    }
+    case TT_FIT_SHEAR:
+        prediction[TT_TARGET_SHEAR] = tt_terrain_shear_strength(soil, row->normal) *
+                                      -expm1(-row->displacement / soil->K);
+        break;
+    }
+    for (int t = 0; t < TT_TARGET_COUNT; ++t)
+        if (!isnan(prediction[t]) && !isfinite(prediction[t])) {
+            tt_error_set(err, "the model gives a non-finite %s", tt_fit_target_name((tt_fit_target)t));
+            return TT_ERR_NONFINITE;
+        }
+    return TT_OK;
+}

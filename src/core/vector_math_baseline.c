@@ -1,3 +1,0 @@
-/* The baseline kernel set (flags from CMakeLists.txt). */
-#define TT_VM_PATH baseline
-#include "vector_math_kernels.inc"

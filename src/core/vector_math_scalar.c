@@ -1,3 +1,0 @@
-/* The scalar kernel set (flags from CMakeLists.txt). */
-#define TT_VM_PATH scalar
-#include "vector_math_kernels.inc"

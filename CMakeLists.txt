@@ -47,7 +47,7 @@ set(TT_CORE_STUDIES gradeability.c map_cell.c multipass.c)
 set(TT_CORE_VEHICLE vehicle.c torque_input.c path.c quarter_car.c quarter_car_run.c warm_predictor.c
   single_track.c single_track_run.c)
 set(TT_CORE_FIT fit_rows.c fit_setup.c fit.c fit_resample.c fit_band.c)
-set(TT_CORE_CATALOGUE)
+set(TT_CORE_CATALOGUE choices.c)
 set(TT_CORE_SOURCES)
 foreach(layer base numerics soil contact studies vehicle fit catalogue)
   string(TOUPPER ${layer} upper)
@@ -91,7 +91,7 @@ add_custom_command(
   DEPENDS ${PROJECT_SOURCE_DIR}/data/terrains.toml ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
   COMMENT "Embedding data/terrains.toml")
 
-set(TT_IO_SOURCES src/io/config_file.c src/io/terrain_library.c src/io/scenario_file.c src/io/scenario_path.c ${TT_EMBEDDED_TERRAINS})
+set(TT_IO_SOURCES src/io/config_file.c src/io/terrain_library.c src/io/referenced_file.c src/io/torque_series.c src/io/scenario_file.c src/io/scenario_path.c ${TT_EMBEDDED_TERRAINS})
 
 # The library: core + io, as one object set for the shared and static builds
 # (hidden visibility: the shared library exports only what TT_API marks)

@@ -6,6 +6,8 @@
 
 #include "test_support.h"
 #include "numerics/ode.h"
+#include "numerics/rosenbrock.h"
+#include "numerics/ode_adaptive.h"
 
 typedef struct stiff_problem {
     double lambda;

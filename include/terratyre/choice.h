@@ -51,8 +51,8 @@ typedef struct tt_choice_info {
     const char *const *descriptions; /* by value */
 } tt_choice_info;
 
-/* The table of every choice, in tt_choice_id order. */
-TT_API const tt_choice_info *tt_choices(size_t *count);
+/* Every choice, in tt_choice_id order (tt_choices(&n)[id] is tt_choice(id)). */
+TT_API const tt_choice_info *const *tt_choices(size_t *count);
 
 /* One choice; NULL for an id out of range. */
 TT_API const tt_choice_info *tt_choice(tt_choice_id id);

@@ -8,6 +8,7 @@
 
 #include <stddef.h>
 
+#include "terratyre/math_path.h"
 #include "terratyre/param.h"
 #include "terratyre/status.h"
 
@@ -54,15 +55,6 @@ extern "C" {
     X(TT_BULLDOZING_FULL, "full", "Hegedus on the side wall in full at any beta != 0 (Ishigami et al. 2007)") \
     X(TT_BULLDOZING_NONE, "none", "no side-wall bulldozing")
 
-/* The kernels of exp, log, expm1 and sincos over the quadrature nodes.
- * Every path gives bit-identical results; they differ only in speed. */
-#define TT_MATH_LIST(X)                                                                      \
-    X(TT_MATH_AUTO, "auto", "the widest vectors this CPU runs (AVX-512, else AVX2, else SSE2)")  \
-    X(TT_MATH_SCALAR, "scalar", "one value at a time")                                       \
-    X(TT_MATH_BASELINE, "baseline", "the architecture's baseline vectors (SSE2 on x86-64)")  \
-    X(TT_MATH_AVX2, "avx2", "4 doubles per instruction (x86-64 with AVX2)")                  \
-    X(TT_MATH_AVX512, "avx512", "8 doubles per instruction (x86-64 with AVX-512F/DQ)")
-
 /* The report's stages, cumulative. */
 #define TT_STAGE_LIST(X)                                                                     \
     X(TT_STAGE_FRONT, "front", "Bekker, front only")                                         \
@@ -81,8 +73,6 @@ typedef enum tt_base_shear { TT_BASE_SHEAR_LIST(TT_CHOICE_ENUM) } tt_base_shear;
 typedef enum tt_braking { TT_BRAKING_LIST(TT_CHOICE_ENUM) } tt_braking;
 #define TT_BRAKING_COUNT TT_CHOICE_COUNT_OF(TT_BRAKING_LIST)
 #define TT_BASE_SHEAR_COUNT TT_CHOICE_COUNT_OF(TT_BASE_SHEAR_LIST)
-typedef enum tt_math { TT_MATH_LIST(TT_CHOICE_ENUM) } tt_math;
-#define TT_MATH_COUNT TT_CHOICE_COUNT_OF(TT_MATH_LIST)
 typedef enum tt_stage { TT_STAGE_LIST(TT_CHOICE_ENUM) } tt_stage;
 typedef enum tt_lateral_shear { TT_LATERAL_SHEAR_LIST(TT_CHOICE_ENUM) } tt_lateral_shear;
 #define TT_LATERAL_SHEAR_COUNT TT_CHOICE_COUNT_OF(TT_LATERAL_SHEAR_LIST)
@@ -143,9 +133,6 @@ TT_API void tt_model_settle_implied(tt_model *model, int exit_given, int theta_m
  * would not read (lambda without exit = lambda, an exit angle with
  * pressure = bekker-front, ...) is an error that names the conflict. */
 TT_API tt_status tt_model_validate(const tt_model *model, tt_error *err);
-
-/* 1 if this build and CPU run the math path (TT_MATH_AUTO always). */
-TT_API int tt_math_supported(tt_math math);
 
 /* Most quadrature nodes per segment the library supports. */
 #define TT_MAX_NODES 64

@@ -929,13 +929,13 @@ static PyObject *tables(PyObject *self, PyObject *noargs)
     (void)noargs;
     size_t nt, ny, nm, nc;
     const tt_param_info *pt = tt_terrain_params(&nt), *py = tt_tyre_params(&ny), *pm = tt_model_params(&nm);
-    const tt_choice_info *c = tt_choices(&nc);
+    const tt_choice_info *const *c = tt_choices(&nc);
     PyObject *choices = PyDict_New();
     for (size_t i = 0; choices && i < nc; ++i) {
-        PyObject *names = PyTuple_New(c[i].count);
-        for (int k = 0; names && k < c[i].count; ++k)
-            PyTuple_SET_ITEM(names, k, PyUnicode_FromString(c[i].names[k]));
-        if (!names || PyDict_SetItemString(choices, c[i].key, names) != 0)
+        PyObject *names = PyTuple_New(c[i]->count);
+        for (int k = 0; names && k < c[i]->count; ++k)
+            PyTuple_SET_ITEM(names, k, PyUnicode_FromString(c[i]->names[k]));
+        if (!names || PyDict_SetItemString(choices, c[i]->key, names) != 0)
             Py_CLEAR(choices);
         Py_XDECREF(names);
     }

@@ -1,5 +1,6 @@
+/* The shared options: reading them, choosing terrains and stages, and
+ * resolving them into the models a command runs. */
 #include "cli.h"
-#include "escape.h"
 #include "options.h"
 
 #include <errno.h>
@@ -11,98 +12,12 @@
 
 #define DEFAULT_TERRAIN "LETE sand"
 
-void cli_error(const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    fputs("terratyre: ", stderr);
-    vfprintf(stderr, fmt, ap);
-    fputc('\n', stderr);
-    va_end(ap);
-}
-
-int cli_number(const char *option, const char *text, double lo, double hi, double *out)
-{
-    double v;
-    const char *why;
-    if (tt_parse_number(text, &v, &why) != 0) {
-        cli_error("%s '%s' is %s", option, text, why);
-        return -1;
-    }
-    if (!(v >= lo && v <= hi)) {
-        cli_error("%s %s is outside the allowed range [%g, %g]", option, text, lo, hi);
-        return -1;
-    }
-    *out = v;
-    return 0;
-}
-
-typedef struct number_list {
-    const char *option;
-    double lo, hi, *out;
-    int max, count;
-} number_list;
-
-static int take_number(void *ctx, const char *item)
-{
-    number_list *l = ctx;
-    if (l->count >= l->max) {
-        cli_error("%s: at most %d values", l->option, l->max);
-        return -1;
-    }
-    return cli_number(l->option, item, l->lo, l->hi, &l->out[l->count++]);
-}
-
-static int for_each_item(const char *option, const char *list, int split, int (*fn)(void *, const char *),
-                         void *ctx);
-
-int cli_number_list(const char *option, const char *text, double lo, double hi, double *out,
-                    int max)
-{
-    number_list l = {option, lo, hi, out, max, 0};
-    return for_each_item(option, text, 1, take_number, &l) == 0 ? l.count : -1;
-}
-
-int cli_rut(const char *text, tt_terrain_state *state)
-{
-    double v[2];
-    const int count = cli_number_list("--rut", text, 0.0, 1e12, v, 2);
-    if (count < 0)
-        return -1; /* said */
-    if (count != 2) {
-        cli_error("--rut %s must be ZU,PU: the loaded depth [m] and its pressure [Pa]", text);
-        return -1;
-    }
-    if (!(v[0] < 10.0)) {
-        cli_error("--rut %s: the loaded depth %g m is beyond 10 m", text, v[0]);
-        return -1;
-    }
-    state->loaded_depth = v[0];
-    state->loaded_pressure = v[1];
-    return 0;
-}
-
 int cli_check_work(const cli *c, double work, const char *what)
 {
     if (work <= (double)CLI_MAX_WORK || c->allow_large)
         return 0;
     cli_error("%s: %.4g %s is more than the %ld this command runs without --allow-large "
               "(add it to run anyway)", c->command, work, what, CLI_MAX_WORK);
-    return -1;
-}
-
-/* v must name a value of the choice; *out gets it */
-int cli_choice(const char *option, const char *v, tt_choice_id id, int *out)
-{
-    const tt_choice_info *c = tt_choice(id);
-    const int value = tt_choice_lookup(c, v);
-    if (value >= 0) {
-        *out = value;
-        return 0;
-    }
-    char names[256];
-    tt_choice_names(c, ", ", names, sizeof names);
-    cli_error("%s '%s' is not one of: %s", option, v, names);
     return -1;
 }
 
@@ -148,7 +63,6 @@ static int assign_param(const char *option, const char *text, const tt_param_inf
     }
     return assign_value(option, info, eq + 1, object);
 }
-
 
 enum {
     OPT_TERRAIN = 1, OPT_TERRAIN_FILE, OPT_SET, OPT_TYRE, OPT_MODEL, OPT_STAGE, OPT_PRESSURE, OPT_EXIT,
@@ -283,29 +197,6 @@ static int add_terrain(cli *c, const tt_terrain_entry *e)
     return 0;
 }
 
-/* Each comma-separated item of list (or list whole when !split), in turn;
- * an empty item is an error. */
-static int for_each_item(const char *option, const char *list, int split, int (*fn)(void *, const char *),
-                         void *ctx)
-{
-    for (const char *p = list;; ++p) {
-        const char *comma = split ? strchr(p, ',') : NULL;
-        const size_t len = comma ? (size_t)(comma - p) : strlen(p);
-        if (len == 0) {
-            cli_error("%s '%s' names nothing%s", option, list, split ? " between commas" : "");
-            return -1;
-        }
-        char *item = strndup(p, len);
-        const int rc = item ? fn(ctx, item) : (cli_error("out of memory"), -1);
-        free(item);
-        if (rc != 0)
-            return -1;
-        if (!comma)
-            return 0;
-        p = comma;
-    }
-}
-
 typedef struct terrain_choice {
     cli *c;
     const cli_raw *r;
@@ -342,7 +233,7 @@ static int select_terrains(cli *c, const cli_raw *r, const cli_spec *spec, const
                 return -1;
     } else {
         terrain_choice tc = {c, r};
-        if (for_each_item("--terrain", names, spec->multi_terrain, choose_terrain, &tc) != 0)
+        if (cli_for_each_item("--terrain", names, spec->multi_terrain, choose_terrain, &tc) != 0)
             return -1;
     }
     /* overrides apply to every selected terrain, whatever the order given:
@@ -384,7 +275,7 @@ static int build_models(cli *c, const cli_raw *r, const cli_spec *spec, const cl
     if (base && !r->stage) {
         c->model_labels[0] = base->stage;
         c->models[c->model_count++] = base->model;
-    } else if (for_each_item("--stage", r->stage ? r->stage : "full", spec->multi_stage, choose_stage, c) != 0) {
+    } else if (cli_for_each_item("--stage", r->stage ? r->stage : "full", spec->multi_stage, choose_stage, c) != 0) {
         return -1;
     }
     size_t count;
@@ -515,102 +406,3 @@ void cli_free(cli *c)
     c->terrain_count = 0;
 }
 
-/* The model as computed: a setting appears only where the model reads it
- * (tt_model_validate rejects the others). */
-void cli_model_summary(const tt_model *m, char *buf, size_t size)
-{
-    char exit_text[64] = "", theta_m_text[80] = "", shear_text[40] = "", pneumatic_text[48];
-    if (m->pressure != TT_PRESSURE_BEKKER_FRONT) {
-        if (m->exit == TT_EXIT_LAMBDA)
-            snprintf(exit_text, sizeof exit_text, " exit=lambda (%g)", m->lambda);
-        else if (m->exit == TT_EXIT_ANGLE)
-            snprintf(exit_text, sizeof exit_text, " exit=angle (%g deg)", m->exit_angle * 180.0 / M_PI);
-        else
-            snprintf(exit_text, sizeof exit_text, " exit=%s", tt_exit_angle_name(m->exit));
-    }
-    if (m->pressure == TT_PRESSURE_WONG_REECE) {
-        if (m->theta_m == TT_THETA_M_FIXED)
-            snprintf(theta_m_text, sizeof theta_m_text, " theta_m=fixed (%g deg)",
-                     m->max_stress_angle * 180.0 / M_PI);
-        else
-            snprintf(theta_m_text, sizeof theta_m_text, " theta_m=%s braking=%s",
-                     tt_theta_m_reference_name(m->theta_m), tt_braking_name(m->braking));
-    }
-    if (m->tread)
-        snprintf(shear_text, sizeof shear_text, " base_shear=%s", tt_base_shear_name(m->base_shear));
-    if (!m->pneumatic)
-        snprintf(pneumatic_text, sizeof pneumatic_text, "off");
-    else if (m->pneumatic_passes > 0)
-        snprintf(pneumatic_text, sizeof pneumatic_text, "on (%d fixed passes)", m->pneumatic_passes);
-    else
-        snprintf(pneumatic_text, sizeof pneumatic_text, "on (converged to %g r)", m->pneumatic_tol);
-    snprintf(buf, size, "pressure=%s%s%s tread=%s%s pneumatic=%s nodes=%d sinkage_limit=%g r",
-             tt_pressure_distribution_name(m->pressure), exit_text, theta_m_text,
-             m->tread ? "on" : "off", shear_text, pneumatic_text, m->nodes, m->sinkage_limit);
-}
-
-void cli_write_terrain(FILE *f, const tt_terrain_entry *e)
-{
-    size_t count;
-    const tt_param_info *tp = tt_terrain_params(&count);
-    fputs("# terrain: ", f);
-    escape_comment(f, e->name);
-    fprintf(f, " (law %s;", tt_pressure_law_name(e->soil.law));
-    for (size_t i = 0; i < count; ++i) {
-        if (e->provenance[i] == TT_PROVENANCE_UNUSED)
-            continue;
-        if (e->provenance[i] == TT_PROVENANCE_MISSING) {
-            fprintf(f, " %s=(not given)", tp[i].key);
-            continue;
-        }
-        fprintf(f, " %s=%.6g%s%s", tp[i].key, tt_param_to_shown(&tp[i], tt_param_get(&tp[i], &e->soil)),
-                tp[i].shown_unit ? " " : "", tp[i].shown_unit ? tp[i].shown_unit : "");
-        if (e->provenance[i] != TT_PROVENANCE_MEASURED)
-            fprintf(f, "(%s)", tt_provenance_name(e->provenance[i]));
-    }
-    fprintf(f, "; SI units)\n");
-}
-
-void cli_write_header(FILE *f, const cli *c, const char *what)
-{
-    if (what)
-        fprintf(f, "# terratyre %s %s: %s\n", TERRATYRE_VERSION, c->command, what);
-    for (int k = 0; k < c->terrain_count; ++k)
-        cli_write_terrain(f, &c->terrains[k]);
-    fprintf(f, "# tyre: radius=%g m width=%g m lug_height=%g m lug_fraction=%g lug_friction=%g "
-               "stiffness=%g N/m\n",
-            c->tyre.radius, c->tyre.width, c->tyre.lug_height, c->tyre.lug_fraction,
-            c->tyre.lug_friction, c->tyre.stiffness);
-    for (int k = 0; k < c->model_count; ++k) {
-        char buf[512];
-        cli_model_summary(&c->models[k], buf, sizeof buf);
-        fprintf(f, "# model %s: %s\n", c->model_labels[k], buf);
-        if (c->lateral)
-            fprintf(f, "# model %s under a slip angle: lateral_shear=%s bulldozing=%s\n", c->model_labels[k],
-                    tt_lateral_shear_name(c->models[k].lateral_shear), tt_bulldozing_name(c->models[k].bulldozing));
-    }
-}
-
-/* --quiet: the command line's one setting outside the option tables (it is
- * taken before dispatch, so every command has it). */
-static int quiet_flag;
-
-void cli_set_quiet(int quiet)
-{
-    quiet_flag = quiet;
-}
-
-int cli_quiet(void)
-{
-    return quiet_flag;
-}
-
-void cli_progress(const char *label, long done, long total)
-{
-    if (quiet_flag || !isatty(STDERR_FILENO))
-        return;
-    fprintf(stderr, "\r%s %ld/%ld", label, done, total);
-    if (done == total)
-        fputc('\n', stderr);
-    fflush(stderr);
-}

@@ -7,8 +7,10 @@
 #include "terratyre/terratyre.h"
 #include "terratyre/terrain_library.h"
 
+#include "messages.h"
 #include "options.h"
 #include "output_file.h"
+#include "values.h"
 
 enum { EXIT_OK = 0, EXIT_MODEL = 1, EXIT_USAGE = 2 };
 
@@ -91,45 +93,8 @@ int cli_parse(cli *c, int argc, char **argv, const cli_spec *spec);
 void cli_print_help(FILE *f, const cli_spec *spec);
 void cli_free(cli *c);
 
-/* v must name a value of choice id: *out gets it, or the names are said. */
-int cli_choice(const char *option, const char *v, tt_choice_id id, int *out);
-
-/* Strict number from an option value; prints the error. */
-int cli_number(const char *option, const char *text, double lo, double hi, double *out);
-
-/* Comma-separated numbers ("100,500,1e3"); returns the count or -1. */
-int cli_number_list(const char *option, const char *text, double lo, double hi, double *out,
-                    int max);
-
 /* Refuses work above CLI_MAX_WORK (unless --allow-large), naming its size. */
 int cli_check_work(const cli *c, double work, const char *what);
-
-/* The commented CSV header: tool, command, units, terrain, tyre, model. */
-void cli_write_header(FILE *f, const cli *c, const char *what);
-
-/* "terratyre: " + message on stderr. */
-void cli_error(const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 1, 2)))
-#endif
-    ;
-
-/* One-line description of a model's settings. */
-void cli_model_summary(const tt_model *m, char *buf, size_t size);
-
-/* Progress on stderr only when it is a terminal. */
-void cli_progress(const char *label, long done, long total);
-
-/* One terrain as a '#' line: law, values (SI, phi in deg) and provenance. */
-void cli_write_terrain(FILE *f, const tt_terrain_entry *e);
-
-/* A scenario's settings as '#' lines: terrain, tyre, model, vehicle, torque, run. */
-struct tt_scenario;
-void cli_write_scenario(FILE *f, const struct tt_scenario *sc);
-
-/* --quiet: no progress and no run summary on stderr (errors and warnings stay). */
-void cli_set_quiet(int quiet);
-int cli_quiet(void);
 
 /* The commands; dry_run: parse and check the arguments, compute nothing. */
 int cmd_terrains(int argc, char **argv, int dry_run);
@@ -178,11 +143,6 @@ typedef struct cli_row {
 /* The lateral columns of a contact at slip angle beta [deg]. */
 void cli_lateral_values(double beta_deg, const tt_contact *contact, double *values);
 
-/* --rut ZU,PU: a soil a wheel has passed over (terratyre/contact.h). */
-#define CLI_RUT_HELP                                                                          \
-    "a rutted soil: loaded to depth ZU [m] below the original surface at pressure PU\n"    \
-    "[Pa] by a wheel before (terratyre multipass gives both), reloading along Wong's line"
-int cli_rut(const char *text, tt_terrain_state *state);
 
 /* The four slope columns of a row at weight [N], slope [deg] and drawbar pull [N]. */
 void cli_slope_values(double weight, double slope_deg, double pull, double *values);

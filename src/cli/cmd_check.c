@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "run_header.h"
 #include "terratyre/config_file.h"
 #include "terratyre/scenario.h"
 

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "run_header.h"
 #include "escape.h"
 #include "plot.h"
 

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "run_header.h"
 #include "escape.h"
 #include "parallel.h"
 #include "plot.h"

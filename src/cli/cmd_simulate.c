@@ -5,6 +5,7 @@
 #include <time.h>
 
 #include "cli.h"
+#include "run_header.h"
 #include "escape.h"
 #include "plot.h"
 #include "simulate_single_track.h"
@@ -177,72 +178,6 @@ static int parse_args(int argc, char **argv, tt_scenario *sc, run_options *ro)
         rc = -1;
     }
     return rc;
-}
-
-/* The [single_track] vehicle and its run, in place of the quarter car's. */
-static void write_single_track(FILE *f, const tt_scenario *sc)
-{
-    const tt_single_track *v = &sc->single_track;
-    const double deg = 180.0 / M_PI;
-    fprintf(f, "# single_track: mass=%g kg yaw_inertia=%g kg m^2 cg_to_front=%g m cg_to_rear=%g m wheel_inertia=%g "
-               "kg m^2 tyres_per_axle=%d gravity=%g m/s^2 slip_speed=%g m/s; torque_front=%g N m torque_rear=%g "
-               "N m; steer=%g deg, lane change %g deg over %g s from %g s\n",
-            v->mass, v->yaw_inertia, v->cg_to_front, v->cg_to_rear, v->wheel_inertia, v->tyres_per_axle,
-            v->gravity, v->slip_speed, v->torque_front, v->torque_rear, v->steer * deg, v->steer_amplitude * deg,
-            v->steer_period, v->steer_start);
-    fprintf(f, "# model under a slip angle: lateral_shear=%s bulldozing=%s\n",
-            tt_lateral_shear_name(sc->model.lateral_shear), tt_bulldozing_name(sc->model.bulldozing));
-    fprintf(f, "# run: u0=%g m/s omega0=%g rad/s end_time=%g s output_interval=%g s integrator=adaptive rtol=%g\n",
-            sc->speed0, sc->omega0, sc->end_time, sc->output_interval, sc->rtol);
-}
-
-void cli_write_scenario(FILE *f, const tt_scenario *sc)
-{
-    fputs("# scenario: ", f);
-    escape_comment(f, sc->source);
-    if (sc->has_single_track)
-        fputs("; the single-track vehicle ([single_track])\n", f);
-    else
-        fprintf(f, "; mode %s (%s)\n", tt_choice_name(tt_choice(TT_CHOICE_QC_MODE), (int)sc->mode),
-                tt_choice(TT_CHOICE_QC_MODE)->descriptions[sc->mode]);
-    cli c;
-    memset(&c, 0, sizeof c);
-    c.command = "simulate";
-    tt_terrain_entry terrain = sc->terrain;
-    c.terrains = &terrain;
-    c.terrain_count = 1;
-    c.tyre = sc->tyre;
-    c.models[0] = sc->model;
-    c.model_labels[0] = sc->stage;
-    c.model_count = 1;
-    cli_write_header(f, &c, NULL);
-    if (sc->has_single_track) {
-        write_single_track(f, sc);
-        return;
-    }
-    const tt_vehicle *v = &sc->vehicle;
-    fprintf(f, "# vehicle: body_mass=%g kg wheel_mass=%g kg spring=%g N/m damper=%g N s/m inertia=%g kg m^2 "
-               "air_density=%g kg/m^3 frontal_area=%g m^2 drag_coefficient=%g gravity=%g m/s^2; "
-               "wheel torque %s\n",
-            v->body_mass, v->wheel_mass, v->spring, v->damper, v->inertia, v->air_density,
-            v->frontal_area, v->drag_coefficient, v->gravity,
-            sc->wheel_torque == TT_WHEEL_TORQUE_SHEAR ? "M (shear torque)" : "F_x r (report eq. 33)");
-    fprintf(f, "# torque: %s value=%g N m rate=%g N m/s limit=%g N m",
-            tt_choice_name(tt_choice(TT_CHOICE_TORQUE_KIND), (int)sc->torque.kind),
-            sc->torque.value, sc->torque.rate, sc->torque.limit);
-    if (sc->torque.kind == TT_TORQUE_SERIES)
-        fprintf(f, " (%zu points)", sc->torque.count);
-    if (sc->torque.kind == TT_TORQUE_TRACTION)
-        fprintf(f, " target_slip=%g kp=%g ki=%g", sc->torque.target_slip, sc->torque.kp, sc->torque.ki);
-    fprintf(f, "\n# run: v0=%g m/s omega0=%g rad/s end_time=%g s output_interval=%g s integrator=%s",
-            sc->speed0, sc->omega0, sc->end_time, sc->output_interval,
-            tt_choice_name(tt_choice(TT_CHOICE_INTEGRATOR), sc->adaptive));
-    if (sc->adaptive)
-        fprintf(f, " rtol=%g atol=%g\n", sc->rtol, sc->atol);
-    else
-        fprintf(f, " step=%g s\n", sc->step);
-    if (sc->slope != 0.0)
-        fprintf(f, "# path: slope=%.10g deg (uphill positive; x along the ground)\n", sc->slope * 180.0 / M_PI);
 }
 
 static void write_header(FILE *f, const tt_scenario *sc)

@@ -4,7 +4,8 @@
 #include <string.h>
 
 #include "escape.h"
-#include "fit_report.h"
+#include "fit_record.h"
+#include "run_header.h"
 
 static void key_list(FILE *f, const char *key, const char *const *items, int count)
 {

@@ -1,6 +1,7 @@
 /* terratyre fit: run the fit and give back the report, the record, the
  * residual table and the figure. */
 #include "fit_report.h"
+#include "run_header.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -8,6 +9,8 @@
 #include <time.h>
 
 #include "escape.h"
+#include "fit_record.h"
+#include "plot_fit.h"
 #include "plot.h"
 
 #define CURVE_POINTS 121

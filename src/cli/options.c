@@ -3,7 +3,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli.h"
+#include "messages.h"
+#include "values.h"
 #include "terratyre/terratyre.h"
 
 static const cli_option *find(const cli_option_set *sets, int set_count, const char *name, int *set)

@@ -10,7 +10,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "cli.h"
+#include "messages.h"
 #include "escape.h"
 
 /* The temporaries to remove when a signal ends the run.  The CLI holds at

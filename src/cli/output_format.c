@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli.h"
+#include "messages.h"
 
 static cli_table_format table_format = {CLI_FORMAT_CSV, CLI_HEADER_COMMENT};
 

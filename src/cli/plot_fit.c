@@ -4,7 +4,7 @@
 #include <string.h>
 
 #include "escape.h"
-#include "fit_report.h"
+#include "plot_fit.h"
 #include "plot.h"
 
 typedef struct axis {

@@ -2,6 +2,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "run_header.h"
 #include "escape.h"
 #include "output_format.h"
 

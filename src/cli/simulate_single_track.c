@@ -5,6 +5,7 @@
 #include <time.h>
 
 #include "cli.h"
+#include "run_header.h"
 #include "escape.h"
 #include "plot.h"
 #include "simulate_single_track.h"

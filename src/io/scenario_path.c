@@ -2,6 +2,8 @@
  * soil patches along it (terratyre/path.h). */
 #include "scenario_path.h"
 
+#include "referenced_file.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

@@ -9,11 +9,4 @@
  * relative to base_dir), interpolation, soils and soil_starts. */
 tt_status tt_scenario_read_path(const tt_config *config, tt_config_table *table, tt_scenario *sc,
                                 const char *base_dir, tt_error *err);
-
-/* A file = "..." entry's path, relative to base_dir (scenario_file.c):
- * malloc'd, or NULL with the reason (not a path, a scenario given as text,
- * out of memory) at file:line. */
-char *tt_scenario_file_path(const tt_config *config, const tt_config_entry *file, const char *base_dir,
-                            tt_error *err);
-
 #endif

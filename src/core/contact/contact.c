@@ -6,6 +6,7 @@
 
 #include "base/error.h"
 #include "contact/pneumatic.h"
+#include "contact/side_wall.h"
 #include "contact/stress.h"
 #include "numerics/vector_math.h"
 

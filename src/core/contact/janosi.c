@@ -2,7 +2,8 @@
  * straight-ahead and the combined-slip shear. */
 #include <math.h>
 
-#include "contact/stress.h"
+#include "contact/janosi.h"
+#include "contact/nodes.h"
 #include "numerics/vector_math.h"
 
 void tt_janosi_factors(const tt_shape *s, const double *arc, double modulus, double *rim, double *lug, int n)

@@ -5,8 +5,20 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "base/choice_table.h"
 #include "base/error.h"
+#include "contact/model_choices.h"
 #include "numerics/vector_math.h"
+
+TT_CHOICE_TABLE(tt_choice_pressure, TT_PRESSURE_LIST, "pressure", "pressure distribution around the wheel")
+TT_CHOICE_TABLE(tt_choice_exit, TT_EXIT_LIST, "exit", "exit (rear contact) angle")
+TT_CHOICE_TABLE(tt_choice_theta_m, TT_THETA_M_LIST, "theta_m", "reference of the angle of maximum stress")
+TT_CHOICE_TABLE(tt_choice_base_shear, TT_BASE_SHEAR_LIST, "base_shear", "shear on the tread base")
+TT_CHOICE_TABLE(tt_choice_stage, TT_STAGE_LIST, "stage", "the report's model stage")
+TT_CHOICE_TABLE(tt_choice_braking, TT_BRAKING_LIST, "braking", "negative slip with the Wong-Reece distribution")
+TT_CHOICE_TABLE(tt_choice_lateral_shear, TT_LATERAL_SHEAR_LIST, "lateral_shear",
+                "shear under combined slip (slip angle)")
+TT_CHOICE_TABLE(tt_choice_bulldozing, TT_BULLDOZING_LIST, "bulldozing", "side-wall bulldozing under a slip angle")
 
 #define FIELD(name) offsetof(tt_model, name)
 #define DEG (180.0 / M_PI)
@@ -94,49 +106,49 @@ tt_model tt_model_default(void)
 
 const char *tt_stage_name(tt_stage stage)
 {
-    return tt_choice_name(tt_choice(TT_CHOICE_STAGE), (int)stage);
+    return tt_choice_name(&tt_choice_stage, (int)stage);
 }
 
 int tt_stage_from_name(const char *name)
 {
     if (strcmp(name, "pneumatic") == 0) /* an alias of full */
         return TT_STAGE_PNEUMATIC;
-    return tt_choice_lookup(tt_choice(TT_CHOICE_STAGE), name);
+    return tt_choice_lookup(&tt_choice_stage, name);
 }
 
 const char *tt_pressure_distribution_name(tt_pressure_distribution d)
 {
-    return tt_choice_name(tt_choice(TT_CHOICE_PRESSURE), (int)d);
+    return tt_choice_name(&tt_choice_pressure, (int)d);
 }
 
 const char *tt_exit_angle_name(tt_exit_angle e)
 {
-    return tt_choice_name(tt_choice(TT_CHOICE_EXIT), (int)e);
+    return tt_choice_name(&tt_choice_exit, (int)e);
 }
 
 const char *tt_theta_m_reference_name(tt_theta_m_reference m)
 {
-    return tt_choice_name(tt_choice(TT_CHOICE_THETA_M), (int)m);
+    return tt_choice_name(&tt_choice_theta_m, (int)m);
 }
 
 const char *tt_base_shear_name(tt_base_shear s)
 {
-    return tt_choice_name(tt_choice(TT_CHOICE_BASE_SHEAR), (int)s);
+    return tt_choice_name(&tt_choice_base_shear, (int)s);
 }
 
 const char *tt_braking_name(tt_braking b)
 {
-    return tt_choice_name(tt_choice(TT_CHOICE_BRAKING), (int)b);
+    return tt_choice_name(&tt_choice_braking, (int)b);
 }
 
 const char *tt_lateral_shear_name(tt_lateral_shear s)
 {
-    return tt_choice_name(tt_choice(TT_CHOICE_LATERAL_SHEAR), (int)s);
+    return tt_choice_name(&tt_choice_lateral_shear, (int)s);
 }
 
 const char *tt_bulldozing_name(tt_bulldozing b)
 {
-    return tt_choice_name(tt_choice(TT_CHOICE_BULLDOZING), (int)b);
+    return tt_choice_name(&tt_choice_bulldozing, (int)b);
 }
 
 void tt_model_settle_implied(tt_model *m, int exit_given, int theta_m_given)
@@ -206,7 +218,7 @@ static tt_status check_combination(const tt_model *m, tt_error *err)
 
 static void available_paths(char *buf, size_t size)
 {
-    const tt_choice_info *c = tt_choice(TT_CHOICE_MATH);
+    const tt_choice_info *c = &tt_choice_math;
     size_t used = 0;
     buf[0] = '\0';
     for (int i = 0; i < c->count; ++i)
@@ -228,7 +240,7 @@ tt_status tt_model_validate(const tt_model *m, tt_error *err)
         char paths[128];
         available_paths(paths, sizeof paths);
         tt_error_set(err, "math = %s is not available with this CPU and build (available: %s)",
-                     tt_choice_name(tt_choice(TT_CHOICE_MATH), (int)m->math), paths);
+                     tt_choice_name(&tt_choice_math, (int)m->math), paths);
         return TT_ERR_INVALID;
     }
     if ((m->tread != 0 && m->tread != 1) || (m->pneumatic != 0 && m->pneumatic != 1)) {
@@ -238,9 +250,4 @@ tt_status tt_model_validate(const tt_model *m, tt_error *err)
     }
     const tt_status st = tt_param_check_all(params, sizeof params / sizeof params[0], m, err);
     return st == TT_OK ? check_combination(m, err) : st;
-}
-
-int tt_math_supported(tt_math math)
-{
-    return (unsigned)math < TT_MATH_COUNT && tt_vm_for(math) != NULL;
 }

@@ -17,7 +17,8 @@
 #include <math.h>
 
 #include "base/error.h"
-#include "contact/stress.h"
+#include "contact/side_wall.h"
+#include "contact/janosi.h"
 
 tt_status tt_side_wall_setup(tt_shape *s, const tt_terrain *soil, tt_error *err)
 {

@@ -1,6 +1,9 @@
 /* The integrand over the nodes (MODEL.md sections 5-7), one array pass per
  * step so that the transcendentals go through the vector kernels. */
 #include "contact/stress.h"
+#include "contact/janosi.h"
+#include "contact/side_wall.h"
+#include "contact/stress_combined.h"
 
 #include "numerics/vector_math.h"
 

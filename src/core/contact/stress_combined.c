@@ -18,7 +18,8 @@
  * of it, fully developed. */
 #include <math.h>
 
-#include "contact/stress.h"
+#include "contact/stress_combined.h"
+#include "contact/janosi.h"
 
 /* The sliding per unit R_e, along (a_x) and across (a_y) the wheel. */
 static void slip_arcs(const tt_shape *s, int n, const tt_nodes *q, double *ax, double *ay)

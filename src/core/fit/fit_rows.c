@@ -6,25 +6,30 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "terratyre/choice.h"
 #include "terratyre/contact.h"
 #include "terratyre/sinkage.h"
 
+#include "base/choice_table.h"
 #include "base/error.h"
+#include "fit/fit_choices.h"
+
+TT_CHOICE_TABLE(tt_choice_fit_kind, TT_FIT_KIND_LIST, "data_kind", "kind of measured data a fit reads")
+TT_CHOICE_TABLE(tt_choice_fit_loss, TT_FIT_LOSS_LIST, "loss", "loss of a fit on the standardised residuals")
+TT_CHOICE_TABLE(tt_choice_fit_target, TT_FIT_TARGET_LIST, "target", "measured quantity a fit matches")
 
 const char *tt_fit_kind_name(tt_fit_kind kind)
 {
-    return tt_choice_name(tt_choice(TT_CHOICE_FIT_KIND), (int)kind);
+    return tt_choice_name(&tt_choice_fit_kind, (int)kind);
 }
 
 const char *tt_fit_loss_name(tt_fit_loss loss)
 {
-    return tt_choice_name(tt_choice(TT_CHOICE_FIT_LOSS), (int)loss);
+    return tt_choice_name(&tt_choice_fit_loss, (int)loss);
 }
 
 const char *tt_fit_target_name(tt_fit_target target)
 {
-    return tt_choice_name(tt_choice(TT_CHOICE_FIT_TARGET), (int)target);
+    return tt_choice_name(&tt_choice_fit_target, (int)target);
 }
 
 tt_fit_row tt_fit_row_empty(tt_fit_kind kind)

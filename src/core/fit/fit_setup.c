@@ -149,11 +149,18 @@ void tt_fit_release(fit_setup *s)
     s->pair_row = s->pair_target = NULL;
 }
 
+/* The fit's losses are the solver's, in the same order. */
+_Static_assert((int)TT_FIT_LOSS_LINEAR == (int)TT_LS_LINEAR && (int)TT_FIT_LOSS_HUBER == (int)TT_LS_HUBER &&
+                   (int)TT_FIT_LOSS_SOFT_L1 == (int)TT_LS_SOFT_L1 && (int)TT_FIT_LOSS_CAUCHY == (int)TT_LS_CAUCHY &&
+                   TT_FIT_LOSS_COUNT == 4,
+               "tt_fit_loss and tt_ls_loss differ");
+_Static_assert(TT_FIT_MAX_PARAMS <= TT_LS_MAX_PARAMS, "the solver takes fewer parameters than a fit");
+
 tt_ls_problem tt_fit_ls_problem(const fit_setup *s)
 {
     const tt_fit_problem *p = s->problem;
     tt_ls_problem ls = {p->param_count, s->m, s->lo, s->hi, s->typical, residuals, (void *)s,
-                        p->max_iterations, p->loss, p->loss_scale};
+                        p->max_iterations, (tt_ls_loss)p->loss, p->loss_scale};
     return ls;
 }
 

@@ -8,21 +8,21 @@
 
 #include "numerics/symmetric_matrix.h"
 
-#define N_MAX TT_FIT_MAX_PARAMS
+#define N_MAX TT_LS_MAX_PARAMS
 #define STEP_REL 1e-6   /* forward-difference step, relative to max(|x|, typical) */
 #define FTOL 1e-10      /* relative change of the cost that ends an LM run */
 #define XTOL 1e-9       /* relative step that ends an LM run */
 #define REWEIGHTS 30    /* IRLS passes of a robust loss at most */
 
-static double rho(tt_fit_loss loss, double s, double r)
+static double rho(tt_ls_loss loss, double s, double r)
 {
     const double z = (r / s) * (r / s);
     switch (loss) {
-    case TT_FIT_LOSS_HUBER:
+    case TT_LS_HUBER:
         return fabs(r) <= s ? r * r : 2.0 * s * fabs(r) - s * s;
-    case TT_FIT_LOSS_SOFT_L1:
+    case TT_LS_SOFT_L1:
         return 2.0 * s * s * (sqrt(1.0 + z) - 1.0);
-    case TT_FIT_LOSS_CAUCHY:
+    case TT_LS_CAUCHY:
         return s * s * log1p(z);
     default:
         return r * r;
@@ -30,15 +30,15 @@ static double rho(tt_fit_loss loss, double s, double r)
 }
 
 /* IRLS weight rho'(r) / (2 r): the quadratic that touches rho at r. */
-static double irls_weight(tt_fit_loss loss, double s, double r)
+static double irls_weight(tt_ls_loss loss, double s, double r)
 {
     const double z = (r / s) * (r / s);
     switch (loss) {
-    case TT_FIT_LOSS_HUBER:
+    case TT_LS_HUBER:
         return fabs(r) <= s ? 1.0 : s / fabs(r);
-    case TT_FIT_LOSS_SOFT_L1:
+    case TT_LS_SOFT_L1:
         return 1.0 / sqrt(1.0 + z);
-    case TT_FIT_LOSS_CAUCHY:
+    case TT_LS_CAUCHY:
         return 1.0 / (1.0 + z);
     default:
         return 1.0;
@@ -266,7 +266,7 @@ int tt_ls_solve(const tt_ls_problem *p, const double *x0, tt_ls_state *s)
     for (int i = 0; i < p->m; ++i)
         s->weight[i] = irls_weight(p->loss, p->loss_scale, s->r[i]);
     int left = p->max_iterations, rc = 0;
-    for (int pass = 0; pass < (p->loss == TT_FIT_LOSS_LINEAR ? 1 : REWEIGHTS); ++pass) {
+    for (int pass = 0; pass < (p->loss == TT_LS_LINEAR ? 1 : REWEIGHTS); ++pass) {
         rc = lm_run(p, s, &left);
         if (rc != 0)
             break;

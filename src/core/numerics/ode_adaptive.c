@@ -2,7 +2,9 @@
  * is the cheaper method there), ROS34PW2 from the moment Dormand-Prince's
  * stages show it is held at its stability boundary, and back when the
  * implicit steps would be stable for the explicit method again. */
+#include "numerics/ode_adaptive.h"
 #include "numerics/ode.h"
+#include "numerics/rosenbrock.h"
 
 tt_status tt_ode_auto_advance(const tt_ode_problem *p, double *t, double *y, double t_end, double rtol,
                               double atol, double *h, int *stiff, tt_error *err)

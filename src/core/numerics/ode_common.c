@@ -5,7 +5,7 @@
 #include <string.h>
 
 #include "base/error.h"
-#include "numerics/ode.h"
+#include "numerics/ode_common.h"
 
 #define N_MAX TT_ODE_MAX_STATES
 

@@ -9,7 +9,7 @@
 #include <string.h>
 
 #include "base/error.h"
-#include "numerics/ode.h"
+#include "numerics/rosenbrock.h"
 
 #define N_MAX TT_ODE_MAX_STATES
 #define STAGES 4

@@ -4,9 +4,8 @@
 #include <math.h>
 #include <string.h>
 
-#include "terratyre/fit.h"
 
-#define N_MAX TT_FIT_MAX_PARAMS
+#define N_MAX TT_SYM_MAX
 
 int tt_sym_solve(int n, const double *a, const double *b, double *x)
 {

@@ -1,7 +1,10 @@
 /* Internal: small dense symmetric matrices (the normal equations of a
- * fit), row-major n x n with n <= TT_FIT_MAX_PARAMS. */
+ * fit), row-major n x n with n <= TT_SYM_MAX. */
 #ifndef TT_CORE_SYMMETRIC_MATRIX_H
 #define TT_CORE_SYMMETRIC_MATRIX_H
+
+/* Largest order the solvers take (their scratch is on the stack). */
+#define TT_SYM_MAX 16
 
 /* Solves A x = b by Cholesky; -1 if A is not positive definite. */
 int tt_sym_solve(int n, const double *a, const double *b, double *x);

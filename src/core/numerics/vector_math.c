@@ -5,6 +5,10 @@
  * mean scalar. */
 #include "numerics/vector_math.h"
 
+#include "base/choice_table.h"
+
+TT_CHOICE_TABLE(tt_choice_math, TT_MATH_LIST, "math", "kernels of exp, log, expm1, sincos over the nodes")
+
 static const tt_vm scalar = {TT_MATH_SCALAR, tt_vm_exp_scalar, tt_vm_log_scalar,
                              tt_vm_expm1_scalar, tt_vm_sincos_scalar};
 static const tt_vm baseline = {TT_MATH_BASELINE, tt_vm_exp_baseline, tt_vm_log_baseline,
@@ -55,4 +59,9 @@ const tt_vm *tt_vm_for(tt_math math)
 #endif
     }
     return NULL;
+}
+
+int tt_math_supported(tt_math math)
+{
+    return (unsigned)math < TT_MATH_COUNT && tt_vm_for(math) != NULL;
 }

@@ -16,7 +16,7 @@
 #include <stdint.h>
 #include <string.h>
 
-#include "numerics/vector_math.h"
+#include "numerics/vector_kernels.h"
 
 #define TT_VM_CAT2(a, b) a##_##b
 #define TT_VM_CAT(a, b) TT_VM_CAT2(a, b)

@@ -4,6 +4,10 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "base/choice_table.h"
+
+TT_CHOICE_TABLE(tt_choice_law, TT_LAW_LIST, "law", "pressure-sinkage law")
+
 static double bekker(const tt_terrain *soil, double width)
 {
     return soil->kc / width + soil->kphi;

@@ -7,6 +7,9 @@
 
 #include "terratyre/terrain.h"
 
+/* The names of the laws (pressure_law.c). */
+extern const tt_choice_info tt_choice_law;
+
 typedef struct tt_law_row {
     size_t reads[5]; /* offsets in tt_terrain of the law's own fields, 0-terminated */
     double (*coefficient)(const tt_terrain *soil, double width); /* k [N/m^(n+2)] */

@@ -60,12 +60,12 @@ int tt_terrain_param_applies(tt_pressure_law law, const tt_param_info *info)
 
 const char *tt_pressure_law_name(tt_pressure_law law)
 {
-    return tt_choice_name(tt_choice(TT_CHOICE_LAW), (int)law);
+    return tt_choice_name(&tt_choice_law, (int)law);
 }
 
 int tt_pressure_law_from_name(const char *name)
 {
-    return tt_choice_lookup(tt_choice(TT_CHOICE_LAW), name);
+    return tt_choice_lookup(&tt_choice_law, name);
 }
 
 double tt_terrain_exponent(const tt_terrain *soil, double slip)
@@ -78,7 +78,7 @@ tt_status tt_terrain_validate(const tt_terrain *soil, tt_error *err)
 {
     if ((unsigned)soil->law >= TT_LAW_COUNT) {
         char names[256];
-        tt_choice_names(tt_choice(TT_CHOICE_LAW), ", ", names, sizeof names);
+        tt_choice_names(&tt_choice_law, ", ", names, sizeof names);
         tt_error_set(err, "pressure law %d is not one of %s", (int)soil->law, names);
         return TT_ERR_INVALID;
     }

@@ -4,11 +4,15 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "base/choice_table.h"
 #include "base/error.h"
+#include "vehicle/vehicle_choices.h"
+
+TT_CHOICE_TABLE(tt_choice_profile, TT_PROFILE_LIST, "profile", "ground profile along the path")
 
 const char *tt_profile_kind_name(tt_profile_kind kind)
 {
-    return tt_choice_name(tt_choice(TT_CHOICE_PROFILE), (int)kind);
+    return tt_choice_name(&tt_choice_profile, (int)kind);
 }
 
 void tt_path_spline(const double *x, const double *h, size_t count, double *m, double *work)

@@ -9,6 +9,8 @@
 
 #include "base/error.h"
 #include "numerics/ode.h"
+#include "numerics/rosenbrock.h"
+#include "numerics/ode_adaptive.h"
 #include "vehicle/quarter_car_model.h"
 
 _Static_assert(TT_QC_STATES <= TT_ODE_MAX_STATES, "the integrators hold every state");

@@ -4,7 +4,7 @@
 #include <string.h>
 
 #include "base/error.h"
-#include "numerics/ode.h"
+#include "numerics/ode_adaptive.h"
 #include "vehicle/single_track_model.h"
 
 _Static_assert(offsetof(tt_st_state, dissipated) - offsetof(tt_st_state, x) == (TT_ST_STATES - 1) * sizeof(double),

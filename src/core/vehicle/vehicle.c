@@ -3,6 +3,14 @@
 
 #include "terratyre/quarter_car.h"
 
+#include "base/choice_table.h"
+#include "vehicle/vehicle_choices.h"
+
+TT_CHOICE_TABLE(tt_choice_qc_mode, TT_QC_MODE_LIST, "mode", "quarter-car run mode")
+TT_CHOICE_TABLE(tt_choice_torque_kind, TT_TORQUE_KIND_LIST, "kind", "torque input")
+TT_CHOICE_TABLE(tt_choice_wheel_torque, TT_WHEEL_TORQUE_LIST, "wheel_torque", "resisting torque on the wheel")
+TT_CHOICE_TABLE(tt_choice_integrator, TT_INTEGRATOR_LIST, "integrator", "quarter-car integrator")
+
 #define FIELD(name) offsetof(tt_vehicle, name)
 
 static const tt_param_info params[] = {

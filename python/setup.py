@@ -18,8 +18,10 @@ if not os.path.exists(library):
 
 native = Extension(
     "terratyre._native",
-    sources=[os.path.join("terratyre", "_native.c"), os.path.join("terratyre", "_native_map.c")],
-    depends=[os.path.join("terratyre", "_native.h")],
+    sources=[os.path.join("terratyre", f"_native{part}.c")
+             for part in ("", "_common", "_objects", "_contact", "_simulate", "_fit", "_map")],
+    depends=[os.path.join("terratyre", f"_native_{part}.h")
+             for part in ("common", "objects", "contact", "simulate", "fit", "map")],
     include_dirs=[os.path.join(here, "..", "include"), os.path.join(build, "include"), numpy.get_include()],
     extra_compile_args=["-std=c11", "-Wall", "-Wextra", "-Werror", "-Wno-missing-field-initializers"],
     # the library's symbols stay inside the module

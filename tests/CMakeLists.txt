@@ -63,8 +63,11 @@ add_executable(core_alone core_alone.c)
 target_link_libraries(core_alone PRIVATE terratyre_core)
 add_test(NAME core_alone COMMAND core_alone)
 add_test(NAME code_shape COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/code_shape.py ${PROJECT_SOURCE_DIR})
-add_test(NAME core_call_graph
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/core_call_graph.py $<TARGET_OBJECTS:terratyre_core>
+# dependencies point down the layers and no two files use each other (docs/architecture.md)
+add_test(NAME layers
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+          $<TARGET_OBJECTS:tt_objects> $<TARGET_OBJECTS:tt_cli_objects> $<TARGET_OBJECTS:terratyre_tyre>
+          $<TARGET_OBJECTS:terratyre_quarter_car>
   COMMAND_EXPAND_LISTS)
 add_test(NAME exported_symbols
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/exported_symbols.sh $<TARGET_FILE:terratyre>

@@ -1,5 +1,6 @@
 """The layout stays easy to read: no function in src/ or python/ of 80 lines or more
-(signature to closing brace), no file in src/core over 400 lines.
+(signature to closing brace), no C file there over 500 lines, and none in the
+core's layer folders (src/core/*/) over 400.
 
 Usage: code_shape.py SOURCE_DIR
 """
@@ -33,9 +34,12 @@ def main():
             if not name.endswith(".c"):
                 continue
             count = open(path).read().count("\n")
-            if "/src/core/" in path + "/" and root.endswith("core") and count > 400:
-                print(f"FAIL {os.path.relpath(path, src)}: {count} lines (a core file holds at most 400)")
+            limit = 400 if os.path.relpath(root, src).startswith("src/core/") else 500
+            if count > limit:
+                print(f"FAIL {os.path.relpath(path, src)}: {count} lines (at most {limit} here)")
                 failed += 1
+            else:
+                passed += 1
             for size, line, head in functions(path):
                 if size >= 80:
                     print(f"FAIL {os.path.relpath(path, src)}:{line}: {head[:60]} is {size} lines (under 80)")

@@ -2,17 +2,11 @@
  * arrays in, band values out, looped in C with the GIL released.  Each
  * cell's soil is a base terrain with the values of the given keys
  * replaced by that cell's. */
-#define PY_SSIZE_T_CLEAN
-#include <Python.h>
-#define NPY_NO_DEPRECATED_API NPY_1_7_API_VERSION
-#define PY_ARRAY_UNIQUE_SYMBOL terratyre_ARRAY_API
-#define NO_IMPORT_ARRAY
-#include <numpy/arrayobject.h>
+#include "_native_map.h"
 
 #include <stdint.h>
 #include <stdlib.h>
 
-#include "_native.h"
 
 /* The terrain table's entries for keys; -1 with an error for an unknown key
  * or one the base terrain's law does not read. */

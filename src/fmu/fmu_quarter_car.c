@@ -5,7 +5,7 @@
 #include <string.h>
 
 #include "fmu_common_variables.h"
-#include "fmu_model.h"
+#include "fmu_support.h"
 
 enum {
     TORQUE_IN, SPEED0, OMEGA0, STEP,

@@ -4,7 +4,7 @@
 #include <math.h>
 
 #include "fmu_common_variables.h"
-#include "fmu_model.h"
+#include "fmu_support.h"
 
 enum {
     HUB_SINKAGE, HUB_HEIGHT, SPEED, OMEGA, FZ, FX, MY, SLIP, SOIL_SINKAGE, THETA_F, THETA_R, R_STAR, THRUST,

@@ -75,10 +75,7 @@ void tt_scenario_free(tt_scenario *sc)
     free(sc->profile_h);
     free(sc->profile_m);
     sc->profile_x = sc->profile_h = sc->profile_m = NULL;
-    free((void *)sc->torque.times);
-    free((void *)sc->torque.torques);
-    sc->torque.times = sc->torque.torques = NULL;
-    sc->torque.count = 0;
+    tt_scenario_free_series(sc);
 }
 
 /* every numeric key of table that a description names */

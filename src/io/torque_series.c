@@ -19,6 +19,14 @@ static const tt_param_info torque_params[] = {
     {"ki", "N m/s", TFIELD(ki), 0.0, 1e9, 0, "controller integral gain per unit slip", NULL, 0},
 };
 
+void tt_scenario_free_series(tt_scenario *sc)
+{
+    free((void *)sc->torque.times);
+    free((void *)sc->torque.torques);
+    sc->torque.times = sc->torque.torques = NULL;
+    sc->torque.count = 0;
+}
+
 const tt_param_info *tt_scenario_torque_params(size_t *count)
 {
     *count = sizeof torque_params / sizeof torque_params[0];
@@ -164,7 +172,7 @@ tt_status tt_scenario_parse_series(tt_scenario *sc, const char *series, const ch
         free(vs);
         return st;
     }
-    tt_scenario_free(sc);
+    tt_scenario_free_series(sc); /* the old series only: a [path] read before stays */
     sc->torque.times = ts;
     sc->torque.torques = vs;
     sc->torque.count = n;

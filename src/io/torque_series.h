@@ -8,5 +8,7 @@
 /* The [torque] keys: value, rate, limit, target_slip, kp, ki (the first's
  * range bounds a series' torques too). */
 const tt_param_info *tt_scenario_torque_params(size_t *count);
+/* Frees the torque series of sc (the rest of sc stays). */
+void tt_scenario_free_series(tt_scenario *sc);
 
 #endif

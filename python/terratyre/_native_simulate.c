@@ -1,0 +1,258 @@
+/* The quarter car: a scenario run to its time series, and QuarterCar,
+ * stepped from Python for co-simulation. */
+#include "_native_simulate.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "terratyre/scenario.h"
+
+
+enum { SIM_COLUMNS = 22 };
+static const char *const sim_names[SIM_COLUMNS] = {
+    "t_s", "x_m", "v_mps", "omega_radps", "slip", "hub_sinkage_m", "soil_sinkage_m", "body_position_m",
+    "Fz_N", "Fx_N", "My_Nm", "torque_Nm", "theta_f_deg", "theta_r_deg", "efficiency", "W_torque_J",
+    "W_gravity_J", "kinetic_J", "spring_J", "E_drag_J", "E_damper_J", "E_soil_J"};
+
+typedef struct sim_rows {
+    const tt_quarter_car *qc;
+    double *data;
+    size_t count, capacity;
+    tt_status failed;
+    tt_error err;
+} sim_rows;
+
+static int add_sim_row(sim_rows *r, const tt_qc_state *s)
+{
+    tt_qc_output o;
+    r->failed = tt_qc_output_at(r->qc, s, &o, &r->err);
+    if (r->failed != TT_OK)
+        return 1;
+    if (r->count == r->capacity) {
+        const size_t cap = r->capacity ? 2 * r->capacity : 1024;
+        double *p = realloc(r->data, sizeof(double) * SIM_COLUMNS * cap);
+        if (!p) {
+            r->failed = TT_ERR_CAPACITY;
+            snprintf(r->err.message, sizeof r->err.message, "out of memory for the rows");
+            return 1;
+        }
+        r->data = p;
+        r->capacity = cap;
+    }
+    const double v[SIM_COLUMNS] = {o.t, o.x, o.v, o.omega, o.slip, o.hub_sinkage, o.soil_sinkage, o.body_position,
+                                   o.Fz, o.Fx, o.My, o.torque, o.theta_f * DEG, o.theta_r * DEG, o.efficiency,
+                                   s->y[TT_QC_W_TORQUE], s->y[TT_QC_W_GRAVITY], o.kinetic, o.spring,
+                                   s->y[TT_QC_E_DRAG], s->y[TT_QC_E_DAMPER], s->y[TT_QC_E_SOIL]};
+    memcpy(r->data + r->count++ * SIM_COLUMNS, v, sizeof v);
+    return 0;
+}
+
+static int on_sim_row(void *ctx, const tt_qc_state *row)
+{
+    return add_sim_row(ctx, row);
+}
+
+/* A scenario from its text (empty: the built-in default), validated; -1
+ * with InputError raised.  sc is safe to pass to tt_scenario_free either way. */
+static int read_scenario(const char *text, const char *name, const char *base_dir, tt_scenario *sc)
+{
+    tt_error err;
+    tt_status st = text[0] ? tt_scenario_parse(text, name, base_dir, sc, &err) : tt_scenario_default(sc, &err);
+    if (st == TT_OK)
+        st = tt_scenario_validate(sc, &err);
+    if (st != TT_OK) {
+        raise_input("%s", err.message);
+        return -1;
+    }
+    return 0;
+}
+
+/* simulate(text, name, base_dir) -> (columns, status, message, evaluations):
+ * the scenario (empty text: the built-in default) run to its end time. */
+PyObject *simulate(PyObject *self, PyObject *args)
+{
+    (void)self;
+    const char *text, *name, *base_dir;
+    if (!PyArg_ParseTuple(args, "ssz", &text, &name, &base_dir))
+        return NULL;
+    tt_scenario sc;
+    if (read_scenario(text, name, base_dir, &sc) != 0) {
+        tt_scenario_free(&sc);
+        return NULL;
+    }
+    tt_error err;
+    tt_status st;
+    tt_quarter_car qc;
+    tt_scenario_quarter_car(&sc, &qc);
+    tt_qc_state state;
+    tt_qc_init(&state, sc.speed0, sc.omega0);
+    sim_rows rows = {&qc, NULL, 0, 0, TT_OK, {""}};
+    const tt_qc_integrator integrator = {sc.adaptive, sc.step, sc.rtol, sc.atol};
+    double h = sc.step;
+    Py_BEGIN_ALLOW_THREADS
+    st = add_sim_row(&rows, &state) ? rows.failed
+                                    : tt_qc_run_rows(&qc, &state, sc.end_time, sc.output_interval, &integrator, &h,
+                                                     on_sim_row, &rows, &err);
+    if (rows.failed != TT_OK) {
+        st = rows.failed;
+        err = rows.err;
+    } else if (st == TT_IMMOBILISED || st == TT_NOT_CONVERGED) {
+        add_sim_row(&rows, &state);
+    }
+    Py_END_ALLOW_THREADS
+    tt_scenario_free(&sc);
+    if (st < 0) {
+        free(rows.data);
+        raise_model(err.message);
+        return NULL;
+    }
+    PyObject *cols = PyDict_New();
+    npy_intp dims[1] = {(npy_intp)rows.count};
+    for (int k = 0; cols && k < SIM_COLUMNS; ++k) {
+        PyArrayObject *col = (PyArrayObject *)PyArray_SimpleNew(1, dims, NPY_DOUBLE);
+        if (!col) {
+            Py_CLEAR(cols);
+            break;
+        }
+        double *d = PyArray_DATA(col);
+        for (size_t i = 0; i < rows.count; ++i)
+            d[i] = rows.data[i * SIM_COLUMNS + (size_t)k];
+        if (PyDict_SetItemString(cols, sim_names[k], (PyObject *)col) != 0)
+            Py_CLEAR(cols);
+        Py_DECREF(col);
+    }
+    free(rows.data);
+    if (!cols)
+        return NULL;
+    const char *word = st == TT_OK ? "ok" : st == TT_IMMOBILISED ? "immobilised" : "not-converged";
+    return Py_BuildValue("NssL", cols, word, st == TT_OK ? "end time reached" : err.message,
+                         (long long)state.evaluations);
+}
+
+/* QuarterCar(text, name, base_dir): the scenario's quarter car, advanced
+ * step by step for co-simulation.  step(dt) integrates with the scenario's
+ * integrator; set_torque(T) replaces the torque input by a constant T. */
+typedef struct {
+    PyObject_HEAD
+    tt_scenario sc;
+    tt_quarter_car qc;
+    tt_qc_state state;
+    tt_qc_integrator integrator;
+    double h;
+    int ended; /* an immobilised or failed run does not step on */
+} qc_object;
+
+static void qc_dealloc(qc_object *self)
+{
+    tt_scenario_free(&self->sc);
+    Py_TYPE(self)->tp_free((PyObject *)self);
+}
+
+static int qc_init(qc_object *self, PyObject *args, PyObject *kwargs)
+{
+    (void)kwargs;
+    const char *text, *name, *base_dir;
+    if (!PyArg_ParseTuple(args, "ssz", &text, &name, &base_dir))
+        return -1;
+    tt_scenario_free(&self->sc);
+    if (read_scenario(text, name, base_dir, &self->sc) != 0)
+        return -1; /* sc stays safe to free */
+    tt_scenario_quarter_car(&self->sc, &self->qc);
+    tt_qc_init(&self->state, self->sc.speed0, self->sc.omega0);
+    self->integrator = (tt_qc_integrator){self->sc.adaptive, self->sc.step, self->sc.rtol, self->sc.atol};
+    self->h = self->sc.step;
+    self->ended = 0;
+    return 0;
+}
+
+static PyObject *qc_outputs(qc_object *self, PyObject *noargs)
+{
+    (void)noargs;
+    sim_rows rows = {&self->qc, NULL, 0, 0, TT_OK, {""}};
+    if (add_sim_row(&rows, &self->state) != 0) {
+        free(rows.data);
+        raise_model(rows.err.message);
+        return NULL;
+    }
+    PyObject *d = PyDict_New();
+    for (int k = 0; d && k < SIM_COLUMNS; ++k) {
+        PyObject *v = PyFloat_FromDouble(rows.data[k]);
+        if (!v || PyDict_SetItemString(d, sim_names[k], v) != 0)
+            Py_CLEAR(d);
+        Py_XDECREF(v);
+    }
+    free(rows.data);
+    return d;
+}
+
+static PyObject *qc_step(qc_object *self, PyObject *args)
+{
+    double dt;
+    if (!PyArg_ParseTuple(args, "d", &dt))
+        return NULL;
+    if (!(dt > 0.0) || !isfinite(dt) || dt > 1e6)
+        return raise_input("dt = %g s must be in (0, 1e6]", dt);
+    if (self->ended)
+        return raise_input("the run has ended (immobilised or failed) at t = %g s", self->state.t);
+    tt_error err;
+    tt_status st;
+    const double t_end = self->state.t + dt;
+    Py_BEGIN_ALLOW_THREADS
+    st = tt_qc_run(&self->qc, &self->state, t_end, &self->integrator, &self->h, &err);
+    Py_END_ALLOW_THREADS
+    if (st < 0) {
+        self->ended = 1;
+        raise_model(err.message);
+        return NULL;
+    }
+    self->ended = st == TT_IMMOBILISED;
+    return Py_BuildValue("ss", st == TT_OK ? "ok" : st == TT_IMMOBILISED ? "immobilised" : "not-converged",
+                         st == TT_OK ? "" : err.message);
+}
+
+static PyObject *qc_set_torque(qc_object *self, PyObject *args)
+{
+    double torque;
+    if (!PyArg_ParseTuple(args, "d", &torque))
+        return NULL;
+    if (!isfinite(torque) || fabs(torque) > 1e9)
+        return raise_input("torque = %g N m must be finite, |T| <= 1e9", torque);
+    self->qc.torque = (tt_torque_input){.kind = TT_TORQUE_CONSTANT, .value = torque};
+    Py_RETURN_NONE;
+}
+
+static PyObject *qc_time(qc_object *self, void *closure)
+{
+    (void)closure;
+    return PyFloat_FromDouble(self->state.t);
+}
+
+static PyMethodDef qc_methods[] = {
+    {"step", (PyCFunction)qc_step, METH_VARARGS, "step(dt) -> (status, message): advance dt seconds"},
+    {"outputs", (PyCFunction)qc_outputs, METH_NOARGS, "outputs() -> the simulate columns at the current state"},
+    {"set_torque", (PyCFunction)qc_set_torque, METH_VARARGS, "set_torque(T): a constant drive torque [N m] from now"},
+    {NULL, NULL, 0, NULL},
+};
+
+static PyGetSetDef qc_getset[] = {
+    {"t", (getter)qc_time, NULL, "time [s]", NULL},
+    {NULL, NULL, NULL, NULL, NULL},
+};
+
+static PyTypeObject qc_type = {
+    PyVarObject_HEAD_INIT(NULL, 0).tp_name = "terratyre._native.QuarterCar",
+    .tp_basicsize = sizeof(qc_object),
+    .tp_dealloc = (destructor)qc_dealloc,
+    .tp_flags = Py_TPFLAGS_DEFAULT | Py_TPFLAGS_BASETYPE,
+    .tp_doc = "QuarterCar(text, name, base_dir): a scenario's quarter car, stepped for co-simulation",
+    .tp_methods = qc_methods,
+    .tp_getset = qc_getset,
+    .tp_init = (initproc)qc_init,
+    .tp_new = PyType_GenericNew,
+};
+
+PyTypeObject *native_quarter_car_type(void)
+{
+    return PyType_Ready(&qc_type) < 0 ? NULL : &qc_type;
+}

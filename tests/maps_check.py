@@ -18,7 +18,7 @@ import rasterio
 import terratyre as tt
 from terratyre import map as tmap
 
-from maps_common import check, cli, failures
+from maps_common import check, cli, finish
 
 
 
@@ -137,8 +137,7 @@ def main():
         check(done.returncode == 2 and "not a regular file" in done.stderr and stat.S_ISFIFO(os.stat(pipe).st_mode),
               f"an output that is not a regular file is refused and left as it was: {done.stderr.strip()}")
 
-    print(f"{len(failures)} failed")
-    return 1 if failures else 0
+    return finish("maps")
 
 
 if __name__ == "__main__":  # Dask's worker processes import this file again

@@ -1,14 +1,8 @@
-"""What the mobility-map checks share: the verdict lines and the command."""
+"""What the mobility-map checks share: the verdict lines (checks.py) and the command."""
 import subprocess
 import sys
 
-failures = []
-
-
-def check(ok, what):
-    print(("ok: " if ok else "FAIL: ") + what, flush=True)
-    if not ok:
-        failures.append(what)
+from checks import check, failures, finish  # noqa: F401 (re-exported for the map checks)
 
 
 def cli(*args):

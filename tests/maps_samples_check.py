@@ -18,7 +18,7 @@ import rasterio
 import terratyre as tt
 from terratyre import map as tmap
 
-from maps_common import check, cli, failures
+from maps_common import check, cli, finish
 
 MASK = (1 << 64) - 1
 GAMMA = 0x9E3779B97F4A7C15
@@ -263,8 +263,7 @@ def main():
         band_map(tmp, region, vehicle_path, vehicle)
         class_samples(tmp, region, vehicle_path, vehicle)
         bad_values(tmp, region)
-    print(f"{len(failures)} failed")
-    return 1 if failures else 0
+    return finish("maps samples")
 
 
 if __name__ == "__main__":  # Dask's worker processes import this file again

@@ -23,14 +23,11 @@ RUNS = {  # command -> arguments; each writes one table
 }
 NUMERIC = {"sweep": "W_N", "contact": "DP_N", "simulate": "hub_sinkage_m", "distribution": "pressure_Pa",
            "terrains": "n"}
-failures, checks = [], 0
+from checks import check as check_printed, finish
 
 
 def check(ok, what):
-    global checks
-    checks += 1
-    if not ok:
-        failures.append(what)
+    check_printed(ok, what, quiet=True)
 
 
 def run(args, path, *extra):
@@ -103,7 +100,4 @@ with tempfile.TemporaryDirectory() as tmp:
                            os.path.join(tmp, "p.png")], capture_output=True, text=True)
     check(done.returncode == 2 and "--plot reads back the CSV" in done.stderr, "--plot with --format refused")
 
-print(f"output formats: {checks - len(failures)} passed, {len(failures)} failed")
-for f in failures:
-    print("FAIL", f)
-sys.exit(1 if failures else 0)
+sys.exit(finish("output formats"))

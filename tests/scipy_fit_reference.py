@@ -15,13 +15,7 @@ import numpy as np
 from scipy.optimize import least_squares
 
 TT = sys.argv[1]
-failures = []
-
-
-def check(ok, what):
-    print(("ok: " if ok else "FAIL: ") + what)
-    if not ok:
-        failures.append(what)
+from checks import check, finish
 
 
 def run(args, cwd):
@@ -162,5 +156,4 @@ with tempfile.TemporaryDirectory() as tmp:
               np.allclose(np.sqrt(np.diag(cov2)), np.sqrt(np.diag(cov)), rtol=1e-4),
               "unit weights give the same values and standard errors (relative sigma)")
 
-print(f"{len(failures)} failed")
-sys.exit(1 if failures else 0)
+sys.exit(finish("scipy fit reference"))

@@ -26,13 +26,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 TT = sys.argv[1]
-failures = []
-
-
-def check(ok, what):
-    print(("ok: " if ok else "FAIL: ") + what)
-    if not ok:
-        failures.append(what)
+from checks import check, finish
 
 
 def simulate(tmp, name, text, *args):
@@ -220,5 +214,4 @@ interpolation = "{interp}"
         run, err = simulate(tmp, "bad_" + name, f'[path]\nfile = "{name}.csv"\n')
         check(run is None and (name + ".csv" + expect[name]) in err, f"a {name} profile is refused: {err.strip()}")
 
-print(f"{len(failures)} failed")
-sys.exit(1 if failures else 0)
+sys.exit(finish("scipy path"))

@@ -33,6 +33,23 @@ else
     bad "a flat [path] profile differs from the level run"
 fi
 
+# the sections in either order: a torque series read after a profile table
+# leaves the table in place (it was freed, and read after free)
+printf '0,0\n1,0\n2,0.05\n3,0\n20,0\n' >"$dir/profile.csv"
+printf '0,300\n10,300\n' >"$dir/series.csv"
+path='[path]\nfile = "profile.csv"\n'
+torque='[torque]\nkind = "series"\nfile = "series.csv"\n'
+printf "$path$torque[run]\nend_time = 3\n" >"$dir/path_first.toml"
+printf "$torque$path[run]\nend_time = 3\n" >"$dir/torque_first.toml"
+"$tt" simulate "$dir/path_first.toml" -q -o "$dir/p1.csv"
+"$tt" simulate "$dir/torque_first.toml" -q -o "$dir/p2.csv"
+if [ -s "$dir/p1.csv" ] && cmp -s <(grep -v '^#' "$dir/p1.csv") <(grep -v '^#' "$dir/p2.csv") &&
+    [ "$(grep -v '^#' "$dir/p1.csv" | awk -F, 'NR > 1 && $23 + 0 > 0' | wc -l)" -gt 0 ]; then
+    ok "a [path] table then a [torque] series runs as the other order does, over the bump"
+else
+    bad "a [path] table followed by a [torque] series loses the table"
+fi
+
 # on a slope: the soil carries W cos(alpha), the net pull is DP - W sin(alpha)
 row=$("$tt" sinkage --load 5000 --slip 0.4 --slope 20 --csv | grep -v '^#' | tail -1)
 if /usr/bin/python3 -c "

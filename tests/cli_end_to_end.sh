@@ -80,7 +80,7 @@ for n in 2 4 7; do
     fi
 done
 check "threads 0" 2 "--threads.*outside|--threads.*must" -- "$tt" sweep --threads 0
-check "threads fraction" 2 "whole number of threads" -- "$tt" sweep --threads 2.5
+check "threads fraction" 2 "--threads 2.5 must be a whole number in \[1, 1024\]" -- "$tt" sweep --threads 2.5
 
 # a sweep to a file is complete: 91 data rows for one terrain, no partial file left
 "$tt" sweep --terrain "LETE sand" -o "$tmp/sweep.csv" 2>/dev/null

@@ -3,6 +3,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "wheel_options.h"
 
 static const char synopsis[] =
     "usage: terratyre contact --sinkage Z [--slip I] [options] [--csv] [-o FILE]\n"
@@ -12,43 +13,34 @@ static const char synopsis[] =
     "resistance, the contact angles and, with the pneumatic stage, the substitute radius.\n"
     "\n";
 
-enum { OPT_SINKAGE = 1, OPT_SLIP, OPT_SKID, OPT_RUT, OPT_SLIP_ANGLE };
+enum { OPT_SINKAGE = 1 };
 static const cli_option own_rows[] = {
     {"--sinkage", "Z", CLI_NUMBER, 1e-12, 100.0, 0, CLI_NO_TABLE, NULL, "hub sinkage [m]", OPT_SINKAGE},
-    {"--slip", "I", CLI_NUMBER, -1.0, 1.0, 0, CLI_NO_TABLE, NULL, CLI_SLIP_HELP, OPT_SLIP},
-    {"--skid", "S", CLI_NUMBER, 0.0, 1e6, 0, CLI_NO_TABLE, NULL, CLI_SKID_HELP, OPT_SKID},
-    {"--rut", "ZU,PU", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL, CLI_RUT_HELP ";\nthe sinkage is then below the rut's surface", OPT_RUT},
-    {"--slip-angle", "DEG", CLI_NUMBER, -CLI_SLIP_ANGLE_MAX, CLI_SLIP_ANGLE_MAX, 0, CLI_NO_TABLE, NULL,
-     CLI_SLIP_ANGLE_HELP, OPT_SLIP_ANGLE},
+    CLI_WHEEL_SLIP_ROWS,
+    CLI_WHEEL_PLACE_ROWS(";\nthe sinkage is then below the rut's surface"),
 };
 
 typedef struct options {
-    double sinkage, slip, slip_angle;
-    int has_sinkage, has_rut, has_slip_angle;
-    tt_terrain_state rut;
+    double sinkage;
+    int has_sinkage;
+    cli_wheel wheel;
 } options;
 
 static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
 {
     options *o = ctx;
-    if (opt->id == OPT_SINKAGE) {
-        o->has_sinkage = 1;
-        o->sinkage = v->number;
-    } else if (opt->id == OPT_RUT) {
-        o->has_rut = 1;
-        return cli_rut(v->text, &o->rut);
-    } else if (opt->id == OPT_SLIP_ANGLE) {
-        o->has_slip_angle = 1;
-        o->slip_angle = v->number;
-    } else {
-        o->slip = opt->id == OPT_SKID ? tt_slip_from_skid(v->number) : v->number;
-    }
+    const int taken = cli_wheel_option(&o->wheel, opt, v);
+    if (taken != 0)
+        return taken > 0 ? 0 : -1;
+    o->has_sinkage = 1;
+    o->sinkage = v->number;
     return 0;
 }
 
 int cmd_contact(int argc, char **argv, int dry_run)
 {
-    options o = {0.0, 0.0, 0.0, 0, 0, 0, {0.0, 0.0}};
+    options o;
+    memset(&o, 0, sizeof o);
     cli c;
     memset(&c, 0, sizeof c);
     c.command = "contact";
@@ -63,16 +55,14 @@ int cmd_contact(int argc, char **argv, int dry_run)
         cli_free(&c);
         return EXIT_USAGE;
     }
-    c.lateral = o.has_slip_angle;
+    c.lateral = o.wheel.has_slip_angle;
     if (dry_run) {
         cli_free(&c);
         return EXIT_OK;
     }
     tt_contact res;
     tt_error err;
-    tt_kinematics kin = tt_kinematics_at(o.sinkage, o.slip);
-    kin.terrain_state = o.has_rut ? &o.rut : NULL;
-    kin.slip_angle = o.slip_angle * M_PI / 180.0;
+    const tt_kinematics kin = cli_wheel_kinematics(&o.wheel, o.sinkage);
     const tt_status st = tt_contact_evaluate(&c.terrains[0].soil, &c.tyre, &c.models[0], &kin, &res, &err);
     if (st < 0) {
         cli_error("%s", err.message);
@@ -80,11 +70,11 @@ int cmd_contact(int argc, char **argv, int dry_run)
         return st == TT_ERR_NONFINITE ? EXIT_MODEL : EXIT_USAGE;
     }
     double lateral[CLI_LATERAL_VALUES];
-    cli_lateral_values(o.slip_angle, &res, lateral);
+    cli_lateral_values(o.wheel.slip_angle_deg, &res, lateral);
     const cli_row row = {c.terrains[0].name, c.model_labels[0], cli_status_word(st), res.W,
-                         o.slip, o.sinkage, &res, 1, res.W,
-                         o.has_slip_angle ? lateral : NULL, o.has_slip_angle ? CLI_LATERAL_VALUES : 0,
-                         o.has_slip_angle ? CLI_LATERAL_COLUMNS : NULL};
+                         o.wheel.slip, o.sinkage, &res, 1, res.W,
+                         o.wheel.has_slip_angle ? lateral : NULL, o.wheel.has_slip_angle ? CLI_LATERAL_VALUES : 0,
+                         o.wheel.has_slip_angle ? CLI_LATERAL_COLUMNS : NULL};
     rc = cli_emit_result(&c, &row, "forces at a given hub sinkage", st);
     cli_free(&c);
     return rc;

@@ -27,7 +27,7 @@ static const cli_option own_rows[] = {
     {"--load", "W", CLI_NUMBER, 1e-6, 1e9, 0, CLI_NO_TABLE, NULL,
      "vertical load [N] (solve the sinkage at each slip)", OPT_LOAD},
     {"--slip", "I,...", CLI_NUMBERS, -1.0, 1.0, 0, CLI_NO_TABLE, NULL, "slips (default 0)", OPT_SLIP},
-    {"--points", "N", CLI_NUMBER, 2, MAX_POINTS, 0, CLI_NO_TABLE, NULL, "samples per distribution", OPT_POINTS},
+    {"--points", "N", CLI_WHOLE, 2, MAX_POINTS, 0, CLI_NO_TABLE, NULL, "samples per distribution", OPT_POINTS},
     {"--plot", "FIG", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL,
      "draw the stresses around the wheel to FIG (.png/.svg/.pdf): one polar panel per\n"
      "terrain, the slips overlaid, entry, exit and maximum-stress angles marked\n"
@@ -65,10 +65,6 @@ static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
         o->slip_count = cli_number_list(opt->name, v->text, opt->lo, opt->hi, o->slips, MAX_SLIPS);
         return o->slip_count > 0 ? 0 : -1;
     case OPT_POINTS:
-        if (v->number != floor(v->number)) {
-            cli_error("--points %s must be a whole number", v->text);
-            return -1;
-        }
         o->points = v->number;
         return 0;
     case OPT_SLIP_ANGLE:

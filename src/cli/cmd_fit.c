@@ -62,16 +62,16 @@ static const cli_option own_rows[] = {
      "loss on the standardised residuals (default linear)", OPT_LOSS},
     {"--loss-scale", "S", CLI_NUMBER, 1e-6, 1e6, 0, CLI_NO_TABLE, NULL,
      "where a robust loss turns from quadratic, in standard deviations (default 1)", OPT_LOSS_SCALE},
-    {"--starts", "N", CLI_NUMBER, 1, 10000, 0, CLI_NO_TABLE, NULL,
+    {"--starts", "N", CLI_WHOLE, 1, 10000, 0, CLI_NO_TABLE, NULL,
      "starting points: the start terrain and N - 1 scattered ones (default 8)", OPT_STARTS},
-    {"--seed", "N", CLI_NUMBER, 0, 4294967295.0, 0, CLI_NO_TABLE, NULL,
+    {"--seed", "N", CLI_WHOLE, 0, 4294967295.0, 0, CLI_NO_TABLE, NULL,
      "seed of the scattered starts and the bootstrap (default 1)", OPT_SEED},
-    {"--max-iterations", "N", CLI_NUMBER, 1, 1000000, 0, CLI_NO_TABLE, NULL,
+    {"--max-iterations", "N", CLI_WHOLE, 1, 1000000, 0, CLI_NO_TABLE, NULL,
      "Levenberg-Marquardt iterations per start (default 200)", OPT_ITERATIONS},
     {"--absolute-sigma", NULL, CLI_FLAG, 0, 0, 0, CLI_NO_TABLE, NULL,
      "the sigmas are true standard deviations: do not scale the covariance by the reduced\n"
      "chi-square", OPT_ABSOLUTE},
-    {"--bootstrap", "N", CLI_NUMBER, 2, 100000, 0, CLI_NO_TABLE, NULL,
+    {"--bootstrap", "N", CLI_WHOLE, 2, 100000, 0, CLI_NO_TABLE, NULL,
      "also N bootstrap refits over the rows for the standard errors", OPT_BOOTSTRAP},
     {"--cross-validate", NULL, CLI_FLAG, 0, 0, 0, CLI_NO_TABLE, NULL,
      "also leave each condition (group) out, refit and predict it", OPT_CROSS},
@@ -197,18 +197,10 @@ static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
     case OPT_STARTS:
     case OPT_ITERATIONS:
     case OPT_BOOTSTRAP:
-        if (v->number != floor(v->number)) {
-            cli_error("%s %s must be a whole number", opt->name, v->text);
-            return -1;
-        }
         *(opt->id == OPT_STARTS ? &o->starts : opt->id == OPT_ITERATIONS ? &o->max_iterations : &o->bootstrap) =
             (int)v->number;
         return 0;
     case OPT_SEED:
-        if (v->number != floor(v->number)) {
-            cli_error("--seed %s must be a whole number", v->text);
-            return -1;
-        }
         o->seed = (unsigned long long)v->number;
         return 0;
     case OPT_ABSOLUTE:

@@ -34,7 +34,7 @@ static const cli_option own_rows[] = {
     {"--load", "W,...", CLI_NUMBERS, 1e-6, 1e9, 0, CLI_NO_TABLE, NULL, "weights on the wheel [N]", OPT_LOAD},
     {"--slip-max", "I", CLI_NUMBER, 0.05, 0.99, 0, CLI_NO_TABLE, NULL,
      "largest slip the wheel may run at (default 0.9)", OPT_SLIP_MAX},
-    {"--threads", "N", CLI_NUMBER, 1, 1024, 0, CLI_NO_TABLE, NULL,
+    {"--threads", "N", CLI_WHOLE, 1, 1024, 0, CLI_NO_TABLE, NULL,
      "threads (default: every core); the output is the same for any N", OPT_THREADS},
     {"--plot", "FIG", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL,
      "also draw the slopes as bars, one per terrain (.png, .svg or .pdf); the data goes to\n"
@@ -61,10 +61,6 @@ static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
         return 0;
     }
     if (opt->id == OPT_THREADS) {
-        if (v->number != floor(v->number)) {
-            cli_error("--threads %s must be a whole number of threads", v->text);
-            return -1;
-        }
         o->threads = (int)v->number;
         return 0;
     }

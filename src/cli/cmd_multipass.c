@@ -29,7 +29,7 @@ static const char synopsis[] =
 
 enum { OPT_PASSES = 1, OPT_LOAD, OPT_SLIP, OPT_COMPARE, OPT_PLOT };
 static const cli_option own_rows[] = {
-    {"--passes", "N", CLI_NUMBER, 1, MAX_PASSES, 0, CLI_NO_TABLE, NULL, "wheels in the rut (default 6)", OPT_PASSES},
+    {"--passes", "N", CLI_WHOLE, 1, MAX_PASSES, 0, CLI_NO_TABLE, NULL, "wheels in the rut (default 6)", OPT_PASSES},
     {"--load", "W", CLI_NUMBER, 1e-6, 1e9, 0, CLI_NO_TABLE, NULL, "load on each wheel [N]", OPT_LOAD},
     {"--slip", "I", CLI_NUMBER, -1.0, 1.0, 0, CLI_NO_TABLE, NULL, "slip of every wheel [-] (default 0.2)", OPT_SLIP},
     {"--compare", NULL, CLI_FLAG, 0, 0, 0, CLI_NO_TABLE, NULL,
@@ -48,10 +48,6 @@ static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
 {
     options *o = ctx;
     if (opt->id == OPT_PASSES) {
-        if (v->number != floor(v->number)) {
-            cli_error("--passes %s must be a whole number", v->text);
-            return -1;
-        }
         o->passes = (int)v->number;
     } else if (opt->id == OPT_LOAD) {
         o->load = v->number;

@@ -3,6 +3,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "wheel_options.h"
 
 static const char synopsis[] =
     "usage: terratyre sinkage --load W [--slip I] [options] [--csv] [-o FILE]\n"
@@ -13,47 +14,40 @@ static const char synopsis[] =
     "limit, and the exit status is 1.\n"
     "\n";
 
-enum { OPT_LOAD = 1, OPT_SLIP, OPT_SKID, OPT_SLOPE, OPT_RUT, OPT_SLIP_ANGLE };
+enum { OPT_LOAD = 1, OPT_SLOPE };
 static const cli_option own_rows[] = {
     {"--load", "W", CLI_NUMBER, 1e-6, 1e9, 0, CLI_NO_TABLE, NULL, "vertical load [N]", OPT_LOAD},
-    {"--slip", "I", CLI_NUMBER, -1.0, 1.0, 0, CLI_NO_TABLE, NULL, CLI_SLIP_HELP, OPT_SLIP},
-    {"--skid", "S", CLI_NUMBER, 0.0, 1e6, 0, CLI_NO_TABLE, NULL, CLI_SKID_HELP, OPT_SKID},
+    CLI_WHEEL_SLIP_ROWS,
     {"--slope", "DEG", CLI_NUMBER, -89.9, 89.9, 0, CLI_NO_TABLE, NULL, CLI_SLOPE_HELP, OPT_SLOPE},
-    {"--rut", "ZU,PU", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL, CLI_RUT_HELP ";\nthe hub sinkage is then below the rut's surface", OPT_RUT},
-    {"--slip-angle", "DEG", CLI_NUMBER, -CLI_SLIP_ANGLE_MAX, CLI_SLIP_ANGLE_MAX, 0, CLI_NO_TABLE, NULL,
-     CLI_SLIP_ANGLE_HELP, OPT_SLIP_ANGLE},
+    CLI_WHEEL_PLACE_ROWS(";\nthe hub sinkage is then below the rut's surface"),
 };
 
 typedef struct options {
-    double load, slip, slope, slip_angle;
-    int has_load, has_slope, has_rut, has_slip_angle;
-    tt_terrain_state rut;
+    double load, slope;
+    int has_load, has_slope;
+    cli_wheel wheel;
 } options;
 
 static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
 {
     options *o = ctx;
+    const int taken = cli_wheel_option(&o->wheel, opt, v);
+    if (taken != 0)
+        return taken > 0 ? 0 : -1;
     if (opt->id == OPT_LOAD) {
         o->has_load = 1;
         o->load = v->number;
-    } else if (opt->id == OPT_RUT) {
-        o->has_rut = 1;
-        return cli_rut(v->text, &o->rut);
-    } else if (opt->id == OPT_SLOPE) {
+    } else {
         o->has_slope = 1;
         o->slope = v->number;
-    } else if (opt->id == OPT_SLIP_ANGLE) {
-        o->has_slip_angle = 1;
-        o->slip_angle = v->number;
-    } else {
-        o->slip = opt->id == OPT_SKID ? tt_slip_from_skid(v->number) : v->number;
     }
     return 0;
 }
 
 int cmd_sinkage(int argc, char **argv, int dry_run)
 {
-    options o = {0.0, 0.0, 0.0, 0.0, 0, 0, 0, 0, {0.0, 0.0}};
+    options o;
+    memset(&o, 0, sizeof o);
     cli c;
     memset(&c, 0, sizeof c);
     c.command = "sinkage";
@@ -68,7 +62,7 @@ int cmd_sinkage(int argc, char **argv, int dry_run)
         cli_free(&c);
         return EXIT_USAGE;
     }
-    c.lateral = o.has_slip_angle;
+    c.lateral = o.wheel.has_slip_angle;
     if (dry_run) {
         cli_free(&c);
         return EXIT_OK;
@@ -76,9 +70,7 @@ int cmd_sinkage(int argc, char **argv, int dry_run)
     tt_sinkage res;
     tt_error err;
     const double normal = o.has_slope ? o.load * cos(o.slope * M_PI / 180.0) : o.load;
-    tt_kinematics kin = tt_kinematics_at(0.0, o.slip);
-    kin.terrain_state = o.has_rut ? &o.rut : NULL;
-    kin.slip_angle = o.slip_angle * M_PI / 180.0;
+    const tt_kinematics kin = cli_wheel_kinematics(&o.wheel, 0.0);
     const tt_status st = tt_sinkage_solve_kin(&c.terrains[0].soil, &c.tyre, &c.models[0], &kin, normal, 0.0,
                                               &res, &err);
     if (st < 0) {
@@ -88,8 +80,8 @@ int cmd_sinkage(int argc, char **argv, int dry_run)
     }
     double extra[CLI_LATERAL_VALUES + CLI_SLOPE_VALUES];
     int extras = 0;
-    if (o.has_slip_angle) {
-        cli_lateral_values(o.slip_angle, &res.contact, extra);
+    if (o.wheel.has_slip_angle) {
+        cli_lateral_values(o.wheel.slip_angle_deg, &res.contact, extra);
         extras += CLI_LATERAL_VALUES;
     }
     if (o.has_slope) {
@@ -97,10 +89,10 @@ int cmd_sinkage(int argc, char **argv, int dry_run)
         extras += CLI_SLOPE_VALUES;
     }
     char names[128];
-    snprintf(names, sizeof names, "%s%s", o.has_slip_angle ? CLI_LATERAL_COLUMNS : "",
+    snprintf(names, sizeof names, "%s%s", o.wheel.has_slip_angle ? CLI_LATERAL_COLUMNS : "",
              o.has_slope ? CLI_SLOPE_COLUMNS : "");
     const cli_row row = {c.terrains[0].name, c.model_labels[0], cli_status_word(st), o.load,
-                         o.slip, res.z0, &res.contact, res.evaluations, res.max_load,
+                         o.wheel.slip, res.z0, &res.contact, res.evaluations, res.max_load,
                          extra, extras, extras ? names : NULL};
     if (st != TT_OK)
         cli_error("%s", err.message);

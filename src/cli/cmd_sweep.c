@@ -31,7 +31,7 @@ static const cli_option own_rows[] = {
      OPT_SINKAGE},
     {"--slip", "FROM:TO:STEP", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL,
      "slip range (default 0:0.9:0.01, 91 slips), or a list I,I,...", OPT_SLIP},
-    {"--threads", "N", CLI_NUMBER, 1, 1024, 0, CLI_NO_TABLE, NULL,
+    {"--threads", "N", CLI_WHOLE, 1, 1024, 0, CLI_NO_TABLE, NULL,
      "threads for the independent chains (default: every core); the output is the same\n"
      "for any N", OPT_THREADS},
     {"--plot", "FIG", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL,
@@ -149,10 +149,6 @@ static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
         return -1;
     }
     if (opt->id == OPT_THREADS) {
-        if (v->number != floor(v->number)) {
-            cli_error("--threads %s must be a whole number of threads", v->text);
-            return -1;
-        }
         o->threads = (int)v->number;
         return 0;
     }

@@ -1,5 +1,6 @@
 #include "options.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -25,6 +26,12 @@ static int check(const cli_option *o, const char *text, cli_value *v)
     switch (o->kind) {
     case CLI_NUMBER:
         return cli_number(o->name, text, o->lo, o->hi, &v->number);
+    case CLI_WHOLE:
+        if (cli_number(o->name, text, o->lo, o->hi, &v->number) != 0)
+            return -1;
+        if (v->number != floor(v->number))
+            return cli_error("%s %s must be a whole number in [%g, %g]", o->name, text, o->lo, o->hi), -1;
+        return 0;
     case CLI_CHOICE:
         return cli_choice(o->name, text, o->choice, &v->choice);
     case CLI_SWITCH:
@@ -132,7 +139,7 @@ static void print_row(FILE *f, const cli_option *o)
         fputs("\n                       ", f);
     for (const char *p = o->help; *p; ++p)
         fputs(*p == '\n' ? "\n                       " : (char[]){*p, 0}, f);
-    if ((o->kind == CLI_NUMBER || o->kind == CLI_NUMBERS) && o->hi > o->lo)
+    if ((o->kind == CLI_NUMBER || o->kind == CLI_WHOLE || o->kind == CLI_NUMBERS) && o->hi > o->lo)
         fprintf(f, " [%g, %g]", o->lo, o->hi);
     if (o->default_key) {
         size_t n;

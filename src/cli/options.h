@@ -14,6 +14,7 @@ typedef enum cli_kind {
     CLI_FLAG,    /* no value */
     CLI_TEXT,    /* any text (a name, a path) */
     CLI_NUMBER,  /* a number in [lo, hi] */
+    CLI_WHOLE,   /* a whole number in [lo, hi] (a count, a seed) */
     CLI_NUMBERS, /* comma-separated numbers in [lo, hi] */
     CLI_CHOICE,  /* one of a choice table's names */
     CLI_CHOICES, /* comma-separated names of a choice table (checked by the command) */
@@ -28,7 +29,7 @@ typedef struct cli_option {
     const char *name;     /* "--load" (or the heading's text) */
     const char *metavar;  /* "W,..."; NULL for a choice: its names */
     cli_kind kind;
-    double lo, hi;        /* CLI_NUMBER, CLI_NUMBERS */
+    double lo, hi;        /* CLI_NUMBER, CLI_WHOLE, CLI_NUMBERS */
     tt_choice_id choice;  /* CLI_CHOICE */
     cli_table table;      /* CLI_ASSIGN: its keys; or the default of default_key */
     const char *default_key; /* a model setting whose default the help shows */
@@ -39,7 +40,7 @@ typedef struct cli_option {
 /* The value of one option as the handler gets it: checked by its kind. */
 typedef struct cli_value {
     const char *text;
-    double number; /* CLI_NUMBER */
+    double number; /* CLI_NUMBER, CLI_WHOLE */
     int choice;    /* CLI_CHOICE, CLI_SWITCH (1 on, 0 off) */
 } cli_value;
 

@@ -5,12 +5,7 @@
 set -u
 tt=$1
 docs=$2
-pass=0
-fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-ok() { pass=$((pass + 1)); }
-bad() { fail=$((fail + 1)); echo "FAIL: $1"; }
+source "$(dirname "$0")/checks.sh"
 for c in terrains contact sinkage sweep distribution simulate check; do
     grep -q "^\.SS terratyre $c$" "$docs/terratyre.1" && ok || bad "man page section for $c"
     for opt in $("$tt" "$c" --help | sed -n 's/^  \(--[a-z-]*\).*/\1/p'); do
@@ -34,5 +29,4 @@ grep -q "^#compdef terratyre" "$docs/_terratyre" && grep -q "contact) compadd" "
     bad "--quiet leaves stderr empty"
 "$tt" -q >"$tmp/out" 2>&1
 [ $? -eq 2 ] && ok || bad "-q alone is a usage error"
-echo "cli docs: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish "cli docs"

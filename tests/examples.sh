@@ -4,10 +4,8 @@
 set -u
 tt=$1
 dir=$2
-pass=0
-fail=0
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
+source "$(dirname "$0")/checks.sh"
+out=$tmp
 for f in "$dir"/*.toml; do
     if "$tt" simulate "$f" -o "$out/run.csv" 2>"$out/err" && grep -q "^# status: end time reached" "$out/run.csv" &&
        ! grep -qi nan "$out/run.csv" && ! grep -q "warning" "$out/err"; then
@@ -18,5 +16,4 @@ for f in "$dir"/*.toml; do
         echo "FAIL: $(basename "$f")"; cat "$out/err"
     fi
 done
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ] && [ "$pass" -gt 0 ]
+finish "examples"

@@ -3,13 +3,9 @@
 # Usage: hostile_input.sh PATH/TO/terratyre
 set -u
 tt=$(realpath "$1")
-pass=0
-fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+source "$(dirname "$(realpath "$0")")/checks.sh"
 cd "$tmp"
-
-ok() { pass=$((pass + 1)); }
+# a failure shows the command's stderr too
 bad() { fail=$((fail + 1)); echo "FAIL: $*"; sed 's/^/    /' err 2>/dev/null | head -5; }
 
 # expect NAME EXIT PATTERN -- command: the exit status and a pattern in stdout/stderr,
@@ -167,5 +163,4 @@ printf '[torque]\nkind = "series"\nfile = "series.csv"\n' >series.toml
 expect "torque-series values range-checked" 2 "series.csv:3: .*1e\+09 N m.*outside" -- "$tt" simulate series.toml
 expect "an absurd tyre stiffness" 2 "stiffness = 1e-300 N/m is outside" -- "$tt" contact --sinkage 0.05 --tyre stiffness=1e-300
 
-echo "hostile input: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish "hostile input"

@@ -5,12 +5,8 @@
 # whole load, and bad input is refused.  Usage: multipass_cli.sh TERRATYRE
 set -u
 tt=$1
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-pass=0
-fail=0
-ok() { pass=$((pass + 1)); echo "ok: $1"; }
-bad() { fail=$((fail + 1)); echo "FAIL: $1"; }
+source "$(dirname "$0")/checks.sh"
+dir=$tmp
 py() { /usr/bin/python3 -c "$@"; }
 
 "$tt" multipass --terrain "LETE sand" --stage wong-reece --exit none --passes 12 --compare -o "$dir/m.csv" --plot "$dir/m.png"
@@ -75,5 +71,4 @@ elif grep -q "give k0 and Au" "$dir/err"; then
 else
     bad "multipass without k0/Au: $(cat "$dir/err")"
 fi
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish "multipass cli"

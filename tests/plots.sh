@@ -5,12 +5,7 @@
 # Usage: plots.sh PATH/TO/terratyre
 set -u
 tt=$(realpath "$1")
-pass=0
-fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-ok() { pass=$((pass + 1)); }
-bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
+source "$(dirname "$(realpath "$0")")/checks.sh"
 
 is_png() { [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] && [ "$(stat -c %s "$1")" -gt 20000 ]; }
 is_pdf() { [ "$(head -c 5 "$1")" = "%PDF-" ] && [ "$(stat -c %s "$1")" -gt 10000 ]; }
@@ -65,5 +60,4 @@ rc=$?
 "$tt" sweep --plot fig.jpg 2>err
 [ $? -eq 2 ] && grep -q "must end in .png, .svg or .pdf" err && ok || bad "bad extension"
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish "plots"

@@ -5,12 +5,8 @@
 # above); bad slopes are refused.  Usage: slope_cli.sh TERRATYRE
 set -u
 tt=$1
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-pass=0
-fail=0
-ok() { pass=$((pass + 1)); echo "ok: $1"; }
-bad() { fail=$((fail + 1)); echo "FAIL: $1"; }
+source "$(dirname "$0")/checks.sh"
+dir=$tmp
 
 # level ground: the same bytes
 "$tt" sweep --terrain "LETE sand,Dry sand" --load 4000 --slip 0:0.9:0.3 -o "$dir/a.csv"
@@ -117,5 +113,4 @@ elif grep -q "steep.toml:2:" "$dir/err"; then
 else
     bad "[path] slope = 90: $(cat "$dir/err")"
 fi
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish "slope cli"

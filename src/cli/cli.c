@@ -398,6 +398,20 @@ int cli_resolve(cli *c, const cli_raw *rr, const cli_spec *spec, const cli_base 
     return 0;
 }
 
+void *cli_new_command(size_t size, cli **c)
+{
+    void *options = calloc(1, size);
+    *c = calloc(1, sizeof **c);
+    if (!options || !*c) {
+        free(options);
+        free(*c);
+        *c = NULL;
+        cli_error("out of memory");
+        return NULL;
+    }
+    return options;
+}
+
 void cli_free(cli *c)
 {
     tt_terrain_library_free(&c->lib);

@@ -93,6 +93,11 @@ int cli_parse(cli *c, int argc, char **argv, const cli_spec *spec);
 void cli_print_help(FILE *f, const cli_spec *spec);
 void cli_free(cli *c);
 
+/* A command's options (size bytes) and its cli, zeroed on the heap (the
+ * larger commands' are too big for the stack); NULL, said, when out of
+ * memory.  The caller frees both. */
+void *cli_new_command(size_t size, cli **c);
+
 /* Refuses work above CLI_MAX_WORK (unless --allow-large), naming its size. */
 int cli_check_work(const cli *c, double work, const char *what);
 

@@ -315,14 +315,10 @@ static int check_request(fit_options *o, const cli *c)
 
 int cmd_fit(int argc, char **argv, int dry_run)
 {
-    fit_options *o = calloc(1, sizeof *o);
-    cli *c = calloc(1, sizeof *c);
-    if (!o || !c) {
-        free(o);
-        free(c);
-        cli_error("out of memory");
+    cli *c;
+    fit_options *o = cli_new_command(sizeof *o, &c);
+    if (!o)
         return EXIT_MODEL;
-    }
     o->request = fit_data_request_default();
     const tt_fit_problem defaults = tt_fit_problem_default();
     o->loss_scale = defaults.loss_scale;

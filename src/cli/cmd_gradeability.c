@@ -113,14 +113,10 @@ static void plot_script(FILE *f, const cli *c, const options *o)
 
 int cmd_gradeability(int argc, char **argv, int dry_run)
 {
-    options *o = calloc(1, sizeof *o);
-    cli *c = calloc(1, sizeof *c);
-    if (!o || !c) {
-        free(o);
-        free(c);
-        cli_error("out of memory");
+    cli *c;
+    options *o = cli_new_command(sizeof *o, &c);
+    if (!o)
         return EXIT_MODEL;
-    }
     o->slip_max = 0.9;
     c->command = "gradeability";
     const cli_spec spec = {synopsis, 1, 1, own_rows, sizeof own_rows / sizeof own_rows[0], own_option, o};

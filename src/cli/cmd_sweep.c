@@ -333,14 +333,10 @@ static int check_request(options *o, cli *c, plot_request *plot)
 
 int cmd_sweep(int argc, char **argv, int dry_run)
 {
-    options *o = calloc(1, sizeof *o);
-    cli *c = calloc(1, sizeof *c);
-    if (!o || !c) {
-        free(o);
-        free(c);
-        cli_error("out of memory");
+    cli *c;
+    options *o = cli_new_command(sizeof *o, &c);
+    if (!o)
         return EXIT_MODEL;
-    }
     c->command = "sweep";
     const cli_spec spec = {synopsis, 1, 1, own_rows, sizeof own_rows / sizeof own_rows[0], own_option, o};
     int rc = cli_parse(c, argc, argv, &spec);

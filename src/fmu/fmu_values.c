@@ -60,10 +60,6 @@ static fmi2Status refresh(fmu_instance *inst)
     return fmi2OK;
 }
 
-/* ---- common functions ---- */
-
-/* ---- getting and setting ---- */
-
 fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Real value[])
 {
     fmu_instance *inst = as_instance(c);

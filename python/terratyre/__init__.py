@@ -62,9 +62,9 @@ class Terrain:
     """
 
     def __init__(self, law="bekker", name="custom", source="keyword arguments", **values):
-        self._packed = _native.pack_terrain(law, {k: float(v) for k, v in values.items()})
+        self.values = {k: _real(k, v) for k, v in values.items()}
+        self._packed = _native.pack_terrain(law, self.values)
         self.name, self.law, self.source = name, law, source
-        self.values = {k: float(v) for k, v in values.items()}
         self.provenance = {k: "override" for k in values}
 
     @classmethod
@@ -124,7 +124,7 @@ class Tyre:
     (radius, width, lug_height, lug_fraction, lug_friction, stiffness)."""
 
     def __init__(self, **values):
-        self.values = {k: float(v) for k, v in values.items()}
+        self.values = {k: _real(k, v) for k, v in values.items()}
         self._packed = _native.pack_tyre(self.values)
         self.radius = float(np.frombuffer(self._packed[:8], dtype=np.float64)[0])
 
@@ -210,6 +210,10 @@ def _slip_of(slip, skid):
         return slip
     if slip is not None and np.any(np.asarray(slip) != 0):
         raise InputError("give slip or skid, not both")
+    skid = _number(skid, "skid")
+    if np.any(np.asarray(skid) < 0) or np.any(np.isnan(skid)):
+        raise InputError(f"skid {skid!r:.60} must be >= 0 (S = v/(r omega) - 1 of a towed wheel; a driven wheel "
+                         "takes slip)")
     return slip_from_skid(skid) if np.ndim(skid) else float(slip_from_skid(skid))
 
 
@@ -227,7 +231,8 @@ def contact(terrain, tyre=None, model=None, *, sinkage, slip=0.0, skid=None, sli
         return _native.contact(terrain._packed, tyre._packed, model._packed, sinkage, slip, slip_angle)  # fast path
     slip = _slip_of(slip, skid)
     return _over_terrains(lambda t, y, m, a, s, b: _native.contact(t._packed, y._packed, m._packed, a, s, b),
-                          terrain, tyre, model, _number(sinkage), _number(slip), _number(slip_angle), dataframe)
+                          terrain, tyre, model, _number(sinkage, "sinkage"), _number(slip, "slip"),
+                          _number(slip_angle, "slip_angle"), dataframe)
 
 
 def sinkage(terrain, tyre=None, model=None, *, load, slip=0.0, skid=None, slip_angle=0.0, dataframe=False):
@@ -239,21 +244,34 @@ def sinkage(terrain, tyre=None, model=None, *, load, slip=0.0, skid=None, slip_a
     """
     slip = _slip_of(slip, skid)
     return _over_terrains(lambda t, y, m, a, s, b: _native.sinkage(t._packed, y._packed, m._packed, a, s, b),
-                          terrain, tyre, model, _number(load), _number(slip), _number(slip_angle), dataframe)
+                          terrain, tyre, model, _number(load, "load"), _number(slip, "slip"),
+                          _number(slip_angle, "slip_angle"), dataframe)
 
 
-def _number(x):
-    """Python numbers pass as they are (the C scalar fast path); the rest as float arrays."""
-    if isinstance(x, (float, int)) and not isinstance(x, bool):
-        return float(x)
-    if isinstance(x, np.generic):
-        return float(x)
-    if x is None:
-        raise InputError("expected numbers, got None")
+def _real(name, x):
+    """One number as a float: Python and NumPy ints and floats only (a
+    bool, a string or None is refused, as is a value beyond a double)."""
+    if isinstance(x, (bool, np.bool_)) or not isinstance(x, (int, float, np.integer, np.floating)):
+        raise InputError(f"{name} must be a number, not {type(x).__name__} {x!r:.60}")
     try:
-        return np.asarray(x, dtype=float)
-    except (TypeError, ValueError):
-        raise InputError(f"expected numbers, got {x!r}") from None
+        return float(x)
+    except OverflowError:
+        raise InputError(f"{name} = {x!r:.60} is too large for a double (at most about 1.8e308)") from None
+
+
+def _number(x, name="value"):
+    """Python numbers pass as floats (the C scalar fast path); arrays of
+    ints or floats as float arrays.  Booleans, strings, None, objects and
+    complex numbers are refused by name."""
+    if not isinstance(x, (list, tuple, np.ndarray)):
+        return _real(name, x)
+    try:
+        a = np.asarray(x)
+    except (TypeError, ValueError, OverflowError):
+        raise InputError(f"{name} must be numbers or arrays of numbers, not {x!r:.60}") from None
+    if a.dtype.kind not in "iuf":
+        raise InputError(f"{name} must be an array of numbers, not of {a.dtype} (for example {a.ravel()[:1]!r:.60})")
+    return a.astype(float)
 
 
 def distribution(terrain, tyre=None, model=None, *, sinkage, slip=0.0, points=181):
@@ -266,13 +284,17 @@ def distribution(terrain, tyre=None, model=None, *, sinkage, slip=0.0, points=18
     shape plus a last axis of points, and forces the broadcast shape.
     """
     t, y, m = _resolve(terrain, tyre, model)
-    z, s = _number(sinkage), _number(slip)
+    z, s = _number(sinkage, "sinkage"), _number(slip, "slip")
+    if isinstance(points, bool) or not isinstance(points, (int, np.integer)):
+        raise InputError(f"points must be a whole number, not {type(points).__name__} {points!r:.60}")
     if isinstance(z, float) and isinstance(s, float):
         return _native.distribution(t._packed, y._packed, m._packed, z, s, int(points))
     try:
         z, s = np.broadcast_arrays(z, s)
     except ValueError:
         raise InputError(f"sinkage {np.shape(z)} and slip {np.shape(s)} do not broadcast together") from None
+    if z.size == 0:
+        raise InputError(f"sinkage {np.shape(z)} and slip {np.shape(s)} broadcast to no element")
     parts = [_native.distribution(t._packed, y._packed, m._packed, float(a), float(b), int(points))
              for a, b in zip(z.ravel(), s.ravel())]
     shape = z.shape
@@ -313,6 +335,8 @@ def _scenario_args(scenario, text):
             text = f.read()
     except OSError as e:
         raise InputError(f"cannot read the scenario {path}: {e.strerror}") from None
+    except UnicodeDecodeError as e:
+        raise InputError(f"the scenario {path} is not UTF-8 text (byte {e.start}); a scenario is a TOML file") from None
     return text if text.strip() else "# empty: the defaults\n", path, os.path.dirname(os.path.abspath(path))
 
 
@@ -341,7 +365,7 @@ def gradeability(terrain, tyre=None, model=None, *, weight, slip_max=0.9):
     DP_N, z0_m, level_DP_N, level_slip.  weight [N] is the load on the wheel;
     a wheel that cannot pull on level ground has status "immobilised", slope 0."""
     t, y, m = _resolve(terrain, tyre, model)
-    return _native.gradeability(t._packed, y._packed, m._packed, float(weight), float(slip_max))
+    return _native.gradeability(t._packed, y._packed, m._packed, _real("weight", weight), _real("slip_max", slip_max))
 
 
 def max_drawbar_pull(terrain, tyre=None, model=None, *, load, slip_max=0.9):
@@ -350,7 +374,7 @@ def max_drawbar_pull(terrain, tyre=None, model=None, *, load, slip_max=0.9):
     status ("ok", or "immobilised" when a slip of the grid cannot carry the
     load), DP_N, slip, z0_m, evaluations."""
     t, y, m = _resolve(terrain, tyre, model)
-    return _native.max_drawbar_pull(t._packed, y._packed, m._packed, float(load), float(slip_max))
+    return _native.max_drawbar_pull(t._packed, y._packed, m._packed, _real("load", load), _real("slip_max", slip_max))
 
 
 _FIT_INPUTS = ("slip", "load", "sinkage", "width", "unload_from", "normal", "displacement")

@@ -3,6 +3,7 @@
 #include "_native_common.h"
 
 #include <stdarg.h>
+#include <stdlib.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -44,12 +45,18 @@ PyObject *set_errors(PyObject *self, PyObject *args)
 
 int to_double(PyObject *v, const char *key, double *out)
 {
-    if (!PyFloat_Check(v) && !PyLong_Check(v) && !PyArray_IsScalar(v, Number)) {
+    if (PyBool_Check(v) || PyArray_IsScalar(v, Bool) ||
+        (!PyFloat_Check(v) && !PyLong_Check(v) && !PyArray_IsScalar(v, Integer) && !PyArray_IsScalar(v, Floating))) {
         raise_input("%s must be a number, not %s", key, Py_TYPE(v)->tp_name);
         return -1;
     }
     *out = PyFloat_AsDouble(v);
-    return *out == -1.0 && PyErr_Occurred() ? -1 : 0;
+    if (*out == -1.0 && PyErr_Occurred()) {
+        PyErr_Clear();
+        raise_input("%s is too large for a double (at most about 1.8e308)", key);
+        return -1;
+    }
+    return 0;
 }
 
 /* Sets the fields a dict names from a parameter table, in SI, each checked. */
@@ -123,4 +130,18 @@ int unpack_inputs(PyObject *t, PyObject *y, PyObject *m, inputs *in)
 int native_import_numpy(void)
 {
     return _import_array() < 0 ? -1 : 0;
+}
+
+void *native_alloc(size_t count, size_t each, const char *what)
+{
+    const size_t n = count ? count : 1;
+    if (each == 0 || n > (size_t)PY_SSIZE_T_MAX / each) {
+        PyErr_Format(PyExc_MemoryError, "%s: %zu items of %zu bytes are more than this machine can address", what,
+                     count, each);
+        return NULL;
+    }
+    void *p = malloc(n * each);
+    if (!p)
+        PyErr_Format(PyExc_MemoryError, "%s: out of memory for %zu items of %zu bytes", what, count, each);
+    return p;
 }

@@ -37,6 +37,11 @@ PyObject *raise_input(const char *fmt, ...)
 /* Raises terratyre.ModelError (the model could not answer); returns NULL. */
 PyObject *raise_model(const char *message);
 
+/* malloc of count items of each bytes (at least one item); NULL with
+ * MemoryError naming what and the size when the product overflows or
+ * malloc refuses. */
+void *native_alloc(size_t count, size_t each, const char *what);
+
 /* set_errors(Error, InputError, ModelError): the package's exception types. */
 PyObject *set_errors(PyObject *self, PyObject *args);
 

@@ -102,9 +102,22 @@ static int broadcast_inputs(PyObject *a_obj, PyObject *slip_obj, PyObject *beta_
                             broadcast *b)
 {
     PyObject *objs[3] = {a_obj, slip_obj, beta_obj};
+    const char *names[3] = {a_name, "slip", "slip_angle"};
     PyArrayObject *x[3] = {NULL, NULL, NULL};
     for (int k = 0; k < 3; ++k) {
-        x[k] = (PyArrayObject *)PyArray_FROMANY(objs[k], NPY_DOUBLE, 0, 0, NPY_ARRAY_DEFAULT);
+        /* numbers only: numpy would read "0.05" and True as doubles */
+        PyArrayObject *raw = (PyArrayObject *)PyArray_FROM_O(objs[k]);
+        const char kind = raw ? PyArray_DESCR(raw)->kind : 0;
+        if (raw && kind != 'i' && kind != 'u' && kind != 'f') {
+            Py_DECREF(raw);
+            for (int j = 0; j < k; ++j)
+                Py_DECREF(x[j]);
+            raise_input("%s must be numbers or arrays of numbers, not of kind '%c' (bool, text or objects)",
+                        names[k], kind);
+            return -1;
+        }
+        x[k] = raw ? (PyArrayObject *)PyArray_FROMANY((PyObject *)raw, NPY_DOUBLE, 0, 0, NPY_ARRAY_DEFAULT) : NULL;
+        Py_XDECREF(raw);
         if (!x[k]) {
             for (int j = 0; j < k; ++j)
                 Py_DECREF(x[j]);
@@ -126,10 +139,9 @@ static int broadcast_inputs(PyObject *a_obj, PyObject *slip_obj, PyObject *beta_
     b->n = it->size;
     b->nd = it->nd;
     memcpy(b->dims, it->dimensions, sizeof(npy_intp) * (size_t)b->nd);
-    b->a = malloc(sizeof(double) * (size_t)(b->n ? b->n : 1) * 3);
+    b->a = native_alloc((size_t)b->n, 3 * sizeof(double), "the broadcast inputs");
     if (!b->a) {
         Py_DECREF(it);
-        PyErr_NoMemory();
         return -1;
     }
     b->slip = b->a + b->n;
@@ -189,7 +201,7 @@ static PyObject *result_dict(PyArrayObject **cols, const tt_status *st, const br
 
 static int is_number(PyObject *o)
 {
-    return PyFloat_Check(o) || PyLong_Check(o);
+    return (PyFloat_Check(o) || PyLong_Check(o)) && !PyBool_Check(o);
 }
 
 /* The shared body of contact() and sinkage(): a scalar call returns floats;
@@ -212,8 +224,10 @@ static PyObject *evaluate_many(PyObject *args, call_kind kind)
     if (is_number(a_obj) && is_number(slip_obj) && is_number(beta_obj)) {
         const double a = PyFloat_AsDouble(a_obj), slip = PyFloat_AsDouble(slip_obj), beta = PyFloat_AsDouble(beta_obj);
         Py_XDECREF(zero);
-        if (PyErr_Occurred())
-            return NULL;
+        if (PyErr_Occurred()) {
+            PyErr_Clear();
+            return raise_input("%s, slip and slip_angle must each fit a double (at most about 1.8e308)", a_name);
+        }
         const tt_status st = evaluate_one(&in, kind, a, slip, beta, row, &err);
         if (st < 0)
             return raise_input("%s = %g, slip = %g, slip angle = %g rad: %s", a_name, a, slip, beta, err.message);
@@ -226,7 +240,7 @@ static PyObject *evaluate_many(PyObject *args, call_kind kind)
         return NULL;
     PyArrayObject *cols[COL_COUNT] = {NULL};
     double *col_data[COL_COUNT];
-    tt_status *st = malloc(sizeof(tt_status) * (size_t)(b.n ? b.n : 1));
+    tt_status *st = native_alloc((size_t)b.n, sizeof(tt_status), "the statuses");
     PyObject *result = NULL;
     if (!st || make_columns(&b, cols, col_data) != 0) {
         if (!PyErr_Occurred())
@@ -284,9 +298,9 @@ PyObject *distribution(PyObject *self, PyObject *args)
         return NULL;
     if (points < 2 || points > 1000000)
         return raise_input("points = %zd is outside [2, 1000000]", points);
-    tt_stress_sample *samples = malloc(sizeof *samples * (size_t)points);
+    tt_stress_sample *samples = native_alloc((size_t)points, sizeof *samples, "the distribution's samples");
     if (!samples)
-        return PyErr_NoMemory();
+        return NULL;
     tt_contact c;
     tt_error err;
     tt_status st;

@@ -45,10 +45,9 @@ static int fit_rows_of(PyObject *table, tt_fit_row **rows, size_t *count)
     }
     const npy_intp n = PyArray_DIM(a, 0);
     const double *v = PyArray_DATA(a);
-    *rows = malloc(sizeof **rows * (size_t)n);
+    *rows = native_alloc((size_t)n, sizeof **rows, "the fit's rows");
     if (!*rows) {
         Py_DECREF(a);
-        PyErr_NoMemory();
         return -1;
     }
     for (npy_intp i = 0; i < n; ++i) {
@@ -155,12 +154,12 @@ PyObject *fit(PyObject *self, PyObject *args)
     tt_fit_result r;
     tt_error err;
     double boot[TT_FIT_MAX_PARAMS], cv_rmse[TT_TARGET_COUNT];
-    double *pred = malloc(sizeof(double) * p.row_count * TT_TARGET_COUNT * 2);
+    double *pred = native_alloc(p.row_count, sizeof(double) * TT_TARGET_COUNT * 2, "the fit's predictions");
     int boot_failed = 0, unpredicted = 0;
     tt_status st, st_boot = TT_OK, st_cv = TT_OK;
     if (!pred) {
         free(rows);
-        return PyErr_NoMemory();
+        return NULL;
     }
     Py_BEGIN_ALLOW_THREADS
     st = tt_fit_run(&p, &r, &err);

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "pythread.h"
 #include "terratyre/scenario.h"
 
 
@@ -31,7 +32,9 @@ static int add_sim_row(sim_rows *r, const tt_qc_state *s)
         return 1;
     if (r->count == r->capacity) {
         const size_t cap = r->capacity ? 2 * r->capacity : 1024;
-        double *p = realloc(r->data, sizeof(double) * SIM_COLUMNS * cap);
+        double *p = cap <= (size_t)PY_SSIZE_T_MAX / (sizeof(double) * SIM_COLUMNS)
+                        ? realloc(r->data, sizeof(double) * SIM_COLUMNS * cap)
+                        : NULL;
         if (!p) {
             r->failed = TT_ERR_CAPACITY;
             snprintf(r->err.message, sizeof r->err.message, "out of memory for the rows");
@@ -132,9 +135,17 @@ PyObject *simulate(PyObject *self, PyObject *args)
 
 /* QuarterCar(text, name, base_dir): the scenario's quarter car, advanced
  * step by step for co-simulation.  step(dt) integrates with the scenario's
- * integrator; set_torque(T) replaces the torque input by a constant T. */
+ * integrator; set_torque(T) replaces the torque input by a constant T.
+ *
+ * An object is either initialised whole (ready) or refuses every call: a
+ * QuarterCar made by __new__ alone, a subclass that skips __init__, or one
+ * whose __init__ failed.  Each object serialises its own calls with a lock
+ * of its own (step releases the GIL while it integrates): two threads
+ * stepping one car take turns, and an __init__ waits for a step to end. */
 typedef struct {
     PyObject_HEAD
+    PyThread_type_lock lock;
+    int ready;
     tt_scenario sc;
     tt_quarter_car qc;
     tt_qc_state state;
@@ -143,34 +154,83 @@ typedef struct {
     int ended; /* an immobilised or failed run does not step on */
 } qc_object;
 
+static PyObject *qc_new(PyTypeObject *type, PyObject *args, PyObject *kwargs)
+{
+    qc_object *self = (qc_object *)PyType_GenericNew(type, args, kwargs); /* zeroed: not ready */
+    if (self && !(self->lock = PyThread_allocate_lock())) {
+        Py_DECREF(self);
+        return PyErr_NoMemory();
+    }
+    return (PyObject *)self;
+}
+
 static void qc_dealloc(qc_object *self)
 {
     tt_scenario_free(&self->sc);
+    if (self->lock)
+        PyThread_free_lock(self->lock);
     Py_TYPE(self)->tp_free((PyObject *)self);
+}
+
+/* Takes the object's lock (waiting without the GIL) and checks it is
+ * initialised; 0, or -1 with the error set and the lock not held. */
+static int qc_enter(qc_object *self, int need_ready)
+{
+    if (!self->lock) {
+        PyErr_SetString(PyExc_TypeError, "QuarterCar was not created by its type");
+        return -1;
+    }
+    if (!PyThread_acquire_lock(self->lock, NOWAIT_LOCK)) {
+        Py_BEGIN_ALLOW_THREADS
+        PyThread_acquire_lock(self->lock, WAIT_LOCK);
+        Py_END_ALLOW_THREADS
+    }
+    if (need_ready && !self->ready) {
+        PyThread_release_lock(self->lock);
+        raise_input("this QuarterCar is not initialised (its __init__ did not run or failed): "
+                    "make one with terratyre.QuarterCar(scenario)");
+        return -1;
+    }
+    return 0;
+}
+
+static void qc_leave(qc_object *self)
+{
+    PyThread_release_lock(self->lock);
 }
 
 static int qc_init(qc_object *self, PyObject *args, PyObject *kwargs)
 {
     (void)kwargs;
     const char *text, *name, *base_dir;
-    if (!PyArg_ParseTuple(args, "ssz", &text, &name, &base_dir))
+    if (!PyArg_ParseTuple(args, "ssz", &text, &name, &base_dir) || qc_enter(self, 0) != 0)
         return -1;
+    /* the old car goes whatever happens: a failed __init__ leaves none */
+    self->ready = 0;
     tt_scenario_free(&self->sc);
-    if (read_scenario(text, name, base_dir, &self->sc) != 0)
-        return -1; /* sc stays safe to free */
-    tt_scenario_quarter_car(&self->sc, &self->qc);
-    tt_qc_init(&self->state, self->sc.speed0, self->sc.omega0);
-    self->integrator = (tt_qc_integrator){self->sc.adaptive, self->sc.step, self->sc.rtol, self->sc.atol};
-    self->h = self->sc.step;
-    self->ended = 0;
-    return 0;
+    memset(&self->sc, 0, sizeof self->sc);
+    const int bad = read_scenario(text, name, base_dir, &self->sc) != 0; /* sc stays safe to free */
+    if (!bad) {
+        tt_scenario_quarter_car(&self->sc, &self->qc);
+        tt_qc_init(&self->state, self->sc.speed0, self->sc.omega0);
+        self->integrator = (tt_qc_integrator){self->sc.adaptive, self->sc.step, self->sc.rtol, self->sc.atol};
+        self->h = self->sc.step;
+        self->ended = 0;
+        self->ready = 1;
+    }
+    qc_leave(self);
+    return bad ? -1 : 0;
 }
 
 static PyObject *qc_outputs(qc_object *self, PyObject *noargs)
 {
     (void)noargs;
+    if (qc_enter(self, 1) != 0)
+        return NULL;
     sim_rows rows = {&self->qc, NULL, 0, 0, TT_OK, {""}};
-    if (add_sim_row(&rows, &self->state) != 0) {
+    const int failed = add_sim_row(&rows, &self->state);
+    qc_leave(self);
+    if (failed) {
         free(rows.data);
         raise_model(rows.err.message);
         return NULL;
@@ -193,20 +253,25 @@ static PyObject *qc_step(qc_object *self, PyObject *args)
         return NULL;
     if (!(dt > 0.0) || !isfinite(dt) || dt > 1e6)
         return raise_input("dt = %g s must be in (0, 1e6]", dt);
-    if (self->ended)
-        return raise_input("the run has ended (immobilised or failed) at t = %g s", self->state.t);
+    if (qc_enter(self, 1) != 0)
+        return NULL;
+    if (self->ended) {
+        const double t = self->state.t;
+        qc_leave(self);
+        return raise_input("the run has ended (immobilised or failed) at t = %g s", t);
+    }
     tt_error err;
     tt_status st;
     const double t_end = self->state.t + dt;
     Py_BEGIN_ALLOW_THREADS
     st = tt_qc_run(&self->qc, &self->state, t_end, &self->integrator, &self->h, &err);
     Py_END_ALLOW_THREADS
+    self->ended = st < 0 || st == TT_IMMOBILISED;
+    qc_leave(self);
     if (st < 0) {
-        self->ended = 1;
         raise_model(err.message);
         return NULL;
     }
-    self->ended = st == TT_IMMOBILISED;
     return Py_BuildValue("ss", st == TT_OK ? "ok" : st == TT_IMMOBILISED ? "immobilised" : "not-converged",
                          st == TT_OK ? "" : err.message);
 }
@@ -218,14 +283,21 @@ static PyObject *qc_set_torque(qc_object *self, PyObject *args)
         return NULL;
     if (!isfinite(torque) || fabs(torque) > 1e9)
         return raise_input("torque = %g N m must be finite, |T| <= 1e9", torque);
+    if (qc_enter(self, 1) != 0)
+        return NULL;
     self->qc.torque = (tt_torque_input){.kind = TT_TORQUE_CONSTANT, .value = torque};
+    qc_leave(self);
     Py_RETURN_NONE;
 }
 
 static PyObject *qc_time(qc_object *self, void *closure)
 {
     (void)closure;
-    return PyFloat_FromDouble(self->state.t);
+    if (qc_enter(self, 1) != 0)
+        return NULL;
+    const double t = self->state.t;
+    qc_leave(self);
+    return PyFloat_FromDouble(t);
 }
 
 static PyMethodDef qc_methods[] = {
@@ -249,7 +321,7 @@ static PyTypeObject qc_type = {
     .tp_methods = qc_methods,
     .tp_getset = qc_getset,
     .tp_init = (initproc)qc_init,
-    .tp_new = PyType_GenericNew,
+    .tp_new = qc_new,
 };
 
 PyTypeObject *native_quarter_car_type(void)

@@ -113,6 +113,8 @@ add_test(NAME fit_cli
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fit_cli.sh $<TARGET_FILE:terratyre_cli> ${PROJECT_SOURCE_DIR})
 # slopes: level ground unchanged, the gradeability against the quarter car on the slope
 add_test(NAME slope_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slope_cli.sh $<TARGET_FILE:terratyre_cli>)
+add_test(NAME no_output_onto_input
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_output_onto_input.sh $<TARGET_FILE:terratyre_cli> ${PROJECT_SOURCE_DIR})
 # multipass: SciPy on the reload law and the pass chain; the command as a user drives it
 add_test(NAME scipy_multipass
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scipy_multipass.py $<TARGET_FILE:terratyre_cli>)

@@ -57,6 +57,8 @@ typedef struct tt_scenario {
     int has_path;              /* [path] gave a profile or soil patches */
     tt_path path;              /* its table points into the arrays below */
     double *profile_x, *profile_h, *profile_m; /* owned by the scenario */
+    char series_file[4096];    /* the [torque] file read, as resolved ("": none) */
+    char profile_file[4096];   /* the [path] file read, as resolved ("": none) */
     int has_single_track;      /* [single_track]: simulate runs the steering vehicle, not the quarter car */
     tt_single_track single_track; /* its initial speed is speed0, its wheels' omega0 */
 } tt_scenario;

@@ -2,6 +2,7 @@
  * resolving them into the models a command runs. */
 #include "cli.h"
 #include "options.h"
+#include "read_files.h"
 
 #include <errno.h>
 #include <math.h>
@@ -223,6 +224,7 @@ static int select_terrains(cli *c, const cli_raw *r, const cli_spec *spec, const
         cli_error("%s", err.message);
         return -1;
     }
+    cli_note_input(r->terrain_file, "--terrain-file");
     const char *names = r->terrain ? r->terrain : DEFAULT_TERRAIN;
     if (base && base->terrain && !r->terrain && !r->terrain_file) {
         if (add_terrain(c, base->terrain) != 0)

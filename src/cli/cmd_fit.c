@@ -7,6 +7,8 @@
 #include "cli.h"
 #include "fit_data.h"
 #include "fit_report.h"
+#include "plot.h"
+#include "read_files.h"
 
 #define MAX_FILES 16
 
@@ -309,6 +311,21 @@ static int check_request(fit_options *o, const cli *c)
         cli_error("-o and --residuals name the same file %s", c->output);
         return -1;
     }
+    /* no output onto a file the fit reads, refused before the work */
+    for (int f = 0; f < o->file_count; ++f)
+        cli_note_input(o->files[f], "--data file");
+    const char *const outputs[2][2] = {{"-o", c->output}, {"--residuals", o->residuals}};
+    for (int i = 0; i < 2; ++i) {
+        const char *input = cli_input_at(outputs[i][1]);
+        if (input) {
+            cli_error("%s %s is the %s this command reads; give the output another name", outputs[i][0],
+                      outputs[i][1], input);
+            return -1;
+        }
+    }
+    plot_request figure;
+    if (o->plot && plot_prepare(&figure, o->plot, o->residuals, 2) != 0)
+        return -1;
     o->fit_keys = strdup(o->fit);
     return o->fit_keys ? 0 : -1;
 }

@@ -8,6 +8,7 @@
 #include "run_header.h"
 #include "escape.h"
 #include "plot.h"
+#include "read_files.h"
 #include "simulate_single_track.h"
 #include "terratyre/scenario.h"
 
@@ -157,6 +158,9 @@ static int parse_args(int argc, char **argv, tt_scenario *sc, run_options *ro)
         rc = -1;
     }
     if (rc == 0) {
+        cli_note_input(scenario, "scenario");
+        cli_note_input(sc->series_file, "[torque] series");
+        cli_note_input(sc->profile_file, "[path] profile");
         terrain = sc->terrain;
         snprintf(stage, sizeof stage, "%s", sc->stage);
         const cli_base base = {&terrain, sc->tyre, sc->model, stage};

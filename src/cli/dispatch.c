@@ -2,6 +2,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "read_files.h"
 
 int cli_dispatch(int argc, char **argv, int dry_run)
 {
@@ -18,6 +19,7 @@ int cli_dispatch(int argc, char **argv, int dry_run)
                     {"fit", cmd_fit},
                     {"gradeability", cmd_gradeability},
                     {"multipass", cmd_multipass}};
+    cli_inputs_clear();
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; ++i)
         if (strcmp(argv[0], commands[i].name) == 0)
             return commands[i].run(argc - 1, argv + 1, dry_run);

@@ -12,6 +12,7 @@
 
 #include "messages.h"
 #include "escape.h"
+#include "read_files.h"
 
 /* The temporaries to remove when a signal ends the run.  The CLI holds at
  * most a few outputs at once; the handler only reads this table. */
@@ -104,6 +105,11 @@ int cli_output_open(cli_output *o, const char *path)
     }
     if (exists && S_ISDIR(st.st_mode)) {
         cli_error("cannot write %s: it is a directory", path);
+        return -1;
+    }
+    const char *input = exists ? cli_input_at(path) : NULL;
+    if (input) {
+        cli_error("cannot write %s: it is the %s this command reads; give the output another name", path, input);
         return -1;
     }
     if (exists && !S_ISREG(st.st_mode))

@@ -2,6 +2,7 @@
 
 #include "escape.h"
 #include "output_format.h"
+#include "read_files.h"
 
 #include <errno.h>
 #include <math.h>
@@ -126,6 +127,14 @@ int plot_prepare(plot_request *req, const char *plot_path, const char *csv_outpu
         return -1;
     }
     const char *const paths[3] = {req->plot_path, req->csv_path, req->script_path};
+    for (int i = 0; i < 3; ++i) {
+        const char *input = cli_input_at(paths[i]);
+        if (input) {
+            cli_error("--plot %s: %s is the %s this command reads; give the figure another name", plot_path,
+                      paths[i], input);
+            return -1;
+        }
+    }
     for (int i = 0; i < 3; ++i)
         for (int j = i + 1; j < 3; ++j)
             if (cli_same_file(paths[i], paths[j])) {

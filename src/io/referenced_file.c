@@ -18,14 +18,17 @@ char *tt_scenario_file_path(const tt_config *config, const tt_config_entry *file
                            "file = \"%s\": a scenario given as text cannot name files", file->text);
         return NULL;
     }
-    /* relative to the scenario file's folder */
+    /* relative to the scenario file's folder (given with or without its
+     * closing '/': "examples" and "examples/" name the same folder) */
     const int relative = file->text[0] != '/';
-    const size_t need = (relative ? strlen(base_dir) : 0) + strlen(file->text) + 1;
+    const size_t dir = relative ? strlen(base_dir) : 0;
+    const char *sep = dir && base_dir[dir - 1] != '/' ? "/" : "";
+    const size_t need = dir + strlen(sep) + strlen(file->text) + 1;
     char *path = malloc(need);
     if (!path) {
         tt_config_error_at(err, config, file->line, file->column, "out of memory");
         return NULL;
     }
-    snprintf(path, need, "%s%s", relative ? base_dir : "", file->text);
+    snprintf(path, need, "%s%s%s", relative ? base_dir : "", relative ? sep : "", file->text);
     return path;
 }

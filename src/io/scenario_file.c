@@ -261,6 +261,7 @@ static tt_status read_torque(const tt_config *config, tt_config_table *t, tt_sce
         if (!path)
             return TT_ERR_INVALID;
         st = tt_scenario_load_series(sc, path, err);
+        snprintf(sc->series_file, sizeof sc->series_file, "%s", path);
         free(path);
         if (st != TT_OK)
             return st;

@@ -145,6 +145,7 @@ static tt_status take_file(const tt_config *config, tt_config_entry *file, tt_sc
     if (!path)
         return TT_ERR_INVALID;
     const tt_status st = read_profile(sc, path, err);
+    snprintf(sc->profile_file, sizeof sc->profile_file, "%s", path);
     free(path);
     sc->path.kind = TT_PROFILE_TABLE;
     return st;

@@ -131,3 +131,16 @@ def test_numpy_numbers_of_every_width_still_pass():
         got = np.ravel(tt.contact("LETE sand", sinkage=x, slip=np.int64(0) + 0.2)["W_N"])[0]
         assert got == pytest.approx(ref, rel=1e-6)  # float32 rounds the sinkage
     assert tt.contact("LETE sand", sinkage=np.array([1, 2]) * 0.025)["W_N"].shape == (2,)
+
+
+def test_a_scenario_reads_its_files_from_its_own_folder(tmp_path):
+    folder = tmp_path / "ex"
+    folder.mkdir()
+    (folder / "scenario.toml").write_text('[torque]\nkind = "series"\nfile = "series.csv"\n[run]\nend_time = 0.5\n')
+    (folder / "series.csv").write_text("0,300\n10,300\n")
+    (tmp_path / "exseries.csv").write_text("0,3000\n10,3000\n")  # the folder's name and the file's, run together
+    run = tt.simulate(folder / "scenario.toml")
+    assert set(np.asarray(run["torque_Nm"])) == {300.0}
+    car = tt.QuarterCar(folder / "scenario.toml")
+    car.step(0.1)
+    assert car.outputs()["torque_Nm"] == 300.0

@@ -102,5 +102,44 @@ if bash "$src/examples/calibrate_smooth_sand.sh" "$dir/cal" "$(dirname "$tt")" >
 else
     bad "the calibration example: $(tail -5 "$dir/cal.log")"
 fi
+# repeated conditions read in any order group alike: the sigma from their
+# scatter is numpy's pooled standard deviation, over 3000 rows of 1000
+# conditions interleaved (the reader's groups are a hash table now)
+/usr/bin/python3 -c "
+import math
+rows = []
+for i in range(3000):
+    c = i % 1000                                    # each condition thrice, 1000 rows apart
+    s, j = 1000.0 + 10.0 * c, 0.001 + 0.00001 * c
+    tau = (1300 + s * math.tan(math.radians(31))) * (1 - math.exp(-j / 0.012)) * (1 + 0.02 * math.sin(7.0 * i))
+    rows.append(f'{s},{j},{tau},c{c}')
+open('$dir/repeats.csv', 'w').write('normal_stress_Pa,displacement_m,shear_stress_Pa,condition\n' + '\n'.join(rows) + '\n')
+"
+"$tt" fit --data "$dir/repeats.csv" --fit c,phi,K -o "$dir/repeats.toml" >"$dir/repeats.log" 2>&1
+if /usr/bin/python3 -c "
+import re, sys
+import numpy as np
+data = np.genfromtxt('$dir/repeats.csv', delimiter=',', names=True, dtype=None, encoding='utf-8')
+groups = {}
+for tau, c in zip(data['shear_stress_Pa'], data['condition']):
+    groups.setdefault(c, []).append(tau)
+ss = sum(((np.array(v) - np.mean(v)) ** 2).sum() for v in groups.values())
+want = np.sqrt(ss / sum(len(v) - 1 for v in groups.values()))
+m = re.search(r'the scatter of repeats, ([0-9.e+-]+) \((\d+) repeated conditions\)', open('$dir/repeats.log').read())
+sys.exit(0 if m and int(m.group(2)) == 1000 and abs(float(m.group(1)) - want) <= 5e-4 * want else 1)
+"; then
+    ok "1000 interleaved conditions: 1000 repeated groups, the pooled scatter as numpy's"
+else
+    bad "interleaved conditions: $(grep -i scatter "$dir/repeats.log")"
+fi
+# the work bounds count the work: a cross-validation over shear rows (one
+# fit per left-out condition) and a sampled band (one load balance a draw)
+awk -F, -v OFS=, 'NR == 1 { print; next } { for (k = 0; k < 10; ++k) print $1 + k * 1e4, $2, $3, $4 "_" k }' \
+    "$dir/repeats.csv" >"$dir/many.csv"
+expect_error "cross-validation over 10000 conditions of 30000 shear rows" \
+    "predictions \(30000 rows x 1\.001e\+04 fits x 3 values \+ 1\) is more than the 100000000" \
+    fit --data "$dir/many.csv" --fit c,phi,K --cross-validate -o "$dir/cv.toml"
+expect_error "a sampled band of a million draws" "9\.1e\+07 load balances \(91 rows x 1e\+06 each\)" \
+    sweep --terrain-file "$dir/repeats.toml" --terrain repeats --uncertainty samples=1000000 -o "$dir/band.csv"
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

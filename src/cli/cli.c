@@ -13,13 +13,18 @@
 
 #define DEFAULT_TERRAIN "LETE sand"
 
-int cli_check_work(const cli *c, double work, const char *what)
+int cli_check_work_limit(const cli *c, double work, long limit, const char *what)
 {
-    if (work <= (double)CLI_MAX_WORK || c->allow_large)
+    if (work <= (double)limit || c->allow_large)
         return 0;
     cli_error("%s: %.4g %s is more than the %ld this command runs without --allow-large "
-              "(add it to run anyway)", c->command, work, what, CLI_MAX_WORK);
+              "(add it to run anyway)", c->command, work, what, limit);
     return -1;
+}
+
+int cli_check_work(const cli *c, double work, const char *what)
+{
+    return cli_check_work_limit(c, work, CLI_MAX_WORK, what);
 }
 
 /* One value for a parameter table entry (tyre, model), in its shown unit. */

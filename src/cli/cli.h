@@ -14,9 +14,12 @@
 
 enum { EXIT_OK = 0, EXIT_MODEL = 1, EXIT_USAGE = 2 };
 
-/* The largest run a command accepts without --allow-large: result rows of
- * sweep, samples of distribution, RK4 steps or CSV rows of simulate. */
+/* The largest run a command accepts without --allow-large: result rows or
+ * load balances of sweep, samples of distribution, RK4 steps or CSV rows
+ * of simulate, a fit's load balances (wheel rows); and a fit's closed-form
+ * predictions (plate and shear rows, each well under a microsecond). */
 #define CLI_MAX_WORK 1000000L
+#define CLI_MAX_PREDICTIONS 100000000L
 
 /* Everything the common options set.  Subcommands read what they need. */
 typedef struct cli {
@@ -100,6 +103,8 @@ void *cli_new_command(size_t size, cli **c);
 
 /* Refuses work above CLI_MAX_WORK (unless --allow-large), naming its size. */
 int cli_check_work(const cli *c, double work, const char *what);
+/* The same against another limit. */
+int cli_check_work_limit(const cli *c, double work, long limit, const char *what);
 
 /* The commands; dry_run: parse and check the arguments, compute nothing. */
 int cmd_terrains(int argc, char **argv, int dry_run);

@@ -358,12 +358,21 @@ int cmd_fit(int argc, char **argv, int dry_run)
     tt_fit_problem problem;
     if (build_problem(o, c, &problem) != 0)
         goto done;
-    /* a wheel row is a load balance per evaluation: bound the fits' rows */
+    /* the work: every row's prediction in each fit's Jacobian, over the
+     * starts, the bootstrap and the left-out groups; a wheel row's is a load
+     * balance, a plate or shear row's a closed form */
+    const double fits = o->starts + o->bootstrap + (o->cross_validate ? o->data.group_count : 0);
     double wheel_rows = 0.0;
     for (size_t i = 0; i < o->data.count; ++i)
         wheel_rows += o->data.rows[i].kind == TT_FIT_WHEEL;
-    const double fits = o->starts + o->bootstrap + (o->cross_validate ? o->data.group_count : 0);
-    if (cli_check_work(c, wheel_rows * fits * (problem.param_count + 1), "wheel rows x fits x (values + 1)") != 0)
+    char wheel_work[128], row_work[128];
+    snprintf(wheel_work, sizeof wheel_work, "load balances (%.0f wheel rows x %.4g fits x %d values + 1)",
+             wheel_rows, fits, problem.param_count);
+    snprintf(row_work, sizeof row_work, "predictions (%zu rows x %.4g fits x %d values + 1)", o->data.count, fits,
+             problem.param_count);
+    if (cli_check_work(c, wheel_rows * fits * (problem.param_count + 1), wheel_work) != 0 ||
+        cli_check_work_limit(c, (double)o->data.count * fits * (problem.param_count + 1), CLI_MAX_PREDICTIONS,
+                             row_work) != 0)
         goto done;
     default_name(o);
     today(o);

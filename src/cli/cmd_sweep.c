@@ -317,18 +317,28 @@ static int check_request(options *o, cli *c, plot_request *plot)
         cli_error("--slope needs --load (the weight on the wheel), not --sinkage");
         return -1;
     }
+    int most_fitted = 0;
     for (int t = 0; t < c->terrain_count && o->uncertainty; ++t) {
         const char *keys[TT_TERRAIN_FIT_MAX];
         double cov[TT_TERRAIN_FIT_MAX * TT_TERRAIN_FIT_MAX];
-        if (fitted_values(&c->terrains[t], keys, cov) == 0) {
+        const int fitted = fitted_values(&c->terrains[t], keys, cov);
+        if (fitted == 0) {
             cli_error("--uncertainty: terrain \"%s\" carries no covariance of fitted values (fit one with "
                       "terratyre fit -o FILE and read it with --terrain-file FILE)",
                       c->terrains[t].name);
             return -1;
         }
+        most_fitted = fitted > most_fitted ? fitted : most_fitted;
     }
+    /* the work is the load balances: one per row, and per row a band's own
+     * (a difference per fitted value when linearised, one per draw sampled) */
     const double rows = (double)c->terrain_count * c->model_count * o->value_count * o->angle_count * o->slip_count;
-    return cli_check_work(c, rows, "result rows");
+    const double per_row = 1.0 + (o->uncertainty == 2 ? o->samples : o->uncertainty == 1 ? most_fitted : 0);
+    if (per_row == 1.0)
+        return cli_check_work(c, rows, "result rows");
+    char what[96];
+    snprintf(what, sizeof what, "load balances (%.4g rows x %.4g each)", rows, per_row);
+    return cli_check_work(c, rows * per_row, what);
 }
 
 int cmd_sweep(int argc, char **argv, int dry_run)

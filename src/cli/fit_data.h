@@ -45,6 +45,8 @@ typedef struct fit_data {
     int file_count;
     char **group_keys;     /* the condition of each group number */
     int group_count, group_capacity;
+    int *group_slots;      /* open addressing over group_keys: group + 1, 0 empty */
+    size_t slot_count;     /* a power of two, over twice group_count */
     int target_used[TT_TARGET_COUNT]; /* targets some row carries */
     char sigma_origin[TT_TARGET_COUNT][96]; /* how each target's sigma was set */
 } fit_data;

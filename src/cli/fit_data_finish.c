@@ -11,26 +11,31 @@
 
 /* The pooled standard deviation of target t within groups of repeats;
  * NaN when no group has two rows. */
-static double pooled_scatter(const fit_data *d, int t, int *repeats)
+static double pooled_scatter(const fit_data *d, int t, int *repeats, int *failed)
 {
+    /* one pass over the rows into each group's sums (in row order, as the
+     * group-by-group loop added them) */
+    double *sum = calloc((size_t)d->group_count + 1, 2 * sizeof(double));
+    int *n = calloc((size_t)d->group_count + 1, sizeof(int));
+    *repeats = 0;
+    *failed = !sum || !n;
     double ss = 0.0;
     int dof = 0;
-    *repeats = 0;
-    for (int g = 0; g < d->group_count; ++g) {
-        double sum = 0.0, sum2 = 0.0;
-        int n = 0;
-        for (size_t i = 0; i < d->count; ++i)
-            if (d->rows[i].group == g && !isnan(d->rows[i].measured[t])) {
-                sum += d->rows[i].measured[t];
-                sum2 += d->rows[i].measured[t] * d->rows[i].measured[t];
-                ++n;
-            }
-        if (n >= 2) {
-            ss += fmax(sum2 - sum * sum / n, 0.0);
-            dof += n - 1;
+    for (size_t i = 0; !*failed && i < d->count; ++i)
+        if (!isnan(d->rows[i].measured[t])) {
+            const int g = d->rows[i].group;
+            sum[2 * g] += d->rows[i].measured[t];
+            sum[2 * g + 1] += d->rows[i].measured[t] * d->rows[i].measured[t];
+            ++n[g];
+        }
+    for (int g = 0; !*failed && g < d->group_count; ++g)
+        if (n[g] >= 2) {
+            ss += fmax(sum[2 * g + 1] - sum[2 * g] * sum[2 * g] / n[g], 0.0);
+            dof += n[g] - 1;
             ++*repeats;
         }
-    }
+    free(sum);
+    free(n);
     return dof > 0 && ss > 0.0 ? sqrt(ss / dof) : NAN;
 }
 
@@ -60,7 +65,13 @@ int fit_data_finish(fit_data *d, const fit_data_request *req)
             snprintf(d->sigma_origin[t], sizeof d->sigma_origin[t], "the %s_std column", name);
             continue;
         }
-        if (!isnan(sigma = pooled_scatter(d, t, &repeats))) {
+        int failed;
+        sigma = pooled_scatter(d, t, &repeats, &failed);
+        if (failed) {
+            cli_error("out of memory for the scatter of %d conditions", d->group_count);
+            return -1;
+        }
+        if (!isnan(sigma)) {
             snprintf(d->sigma_origin[t], sizeof d->sigma_origin[t],
                      "the scatter of repeats, %.4g (%d repeated conditions)", sigma, repeats);
         } else if (used == 1) {
@@ -86,5 +97,6 @@ void fit_data_free(fit_data *d)
     for (int g = 0; g < d->group_count; ++g)
         free(d->group_keys[g]);
     free(d->group_keys);
+    free(d->group_slots);
     memset(d, 0, sizeof *d);
 }

@@ -163,4 +163,19 @@ printf '[torque]\nkind = "series"\nfile = "series.csv"\n' >series.toml
 expect "torque-series values range-checked" 2 "series.csv:3: .*1e\+09 N m.*outside" -- "$tt" simulate series.toml
 expect "an absurd tyre stiffness" 2 "stiffness = 1e-300 N/m is outside" -- "$tt" contact --sinkage 0.05 --tyre stiffness=1e-300
 
+# a control character quoted from input reaches the terminal as \xNN, never raw
+printf 'normal_stress_Pa,displacement_m,shear_stress_Pa\n1000,0.01,\033]0;title\007\033[2J\n' >esc.csv
+"$tt" fit --data esc.csv --fit c >out 2>err
+if [ $? -eq 2 ] && grep -qF '\x1b]0;title\x07\x1b[2J' err && ! LC_ALL=C grep -q "$(printf '[\001-\037\177]')" err; then
+    ok
+else
+    bad "a data field's escape sequence reached stderr raw: $(od -c err | head -3)"
+fi
+"$tt" contact --sinkage 0.05 --tyre "$(printf 'ra\033[2Jdius=3')" >out 2>err
+if [ $? -eq 2 ] && grep -qF 'ra\x1b[2Jdius' err && ! LC_ALL=C grep -q "$(printf '[\001-\037\177]')" err; then
+    ok
+else
+    bad "an option's escape sequence reached stderr raw: $(od -c err | head -3)"
+fi
+
 finish "hostile input"

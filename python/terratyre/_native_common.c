@@ -12,6 +12,24 @@ static PyObject *error_type;        /* terratyre.Error, set by the package */
 static PyObject *input_error_type;  /* terratyre.InputError (also a ValueError) */
 static PyObject *model_error_type;  /* terratyre.ModelError: the model could not answer */
 
+/* The message with every control character shown as \xNN: it quotes what
+ * the caller gave, and may be printed to a terminal. */
+static void set_escaped(PyObject *type, const char *msg)
+{
+    char out[4 * 1024 + 1];
+    size_t n = 0;
+    for (const unsigned char *p = (const unsigned char *)msg; *p && n + 4 < sizeof out; ++p)
+        n += (size_t)(*p < 0x20 || *p == 0x7f ? snprintf(out + n, sizeof out - n, "\\x%02x", *p)
+                                               : (out[n] = (char)*p, 1));
+    out[n] = '\0';
+    /* bytes that are not UTF-8 (a name cut short, a Latin-1 file) as \xNN too */
+    PyObject *text = PyUnicode_DecodeUTF8(out, (Py_ssize_t)n, "backslashreplace");
+    if (text) {
+        PyErr_SetObject(type, text);
+        Py_DECREF(text);
+    }
+}
+
 PyObject *raise_input(const char *fmt, ...)
 {
     char msg[1024];
@@ -19,13 +37,13 @@ PyObject *raise_input(const char *fmt, ...)
     va_start(ap, fmt);
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
-    PyErr_SetString(input_error_type ? input_error_type : PyExc_ValueError, msg);
+    set_escaped(input_error_type ? input_error_type : PyExc_ValueError, msg);
     return NULL;
 }
 
 PyObject *raise_model(const char *message)
 {
-    PyErr_SetString(model_error_type ? model_error_type : PyExc_RuntimeError, message);
+    set_escaped(model_error_type ? model_error_type : PyExc_RuntimeError, message);
     return NULL;
 }
 
@@ -144,4 +162,9 @@ void *native_alloc(size_t count, size_t each, const char *what)
     if (!p)
         PyErr_Format(PyExc_MemoryError, "%s: out of memory for %zu items of %zu bytes", what, count, each);
     return p;
+}
+
+PyObject *native_text(const char *s)
+{
+    return PyUnicode_DecodeUTF8(s, (Py_ssize_t)strlen(s), "backslashreplace");
 }

@@ -42,6 +42,10 @@ PyObject *raise_model(const char *message);
  * malloc refuses. */
 void *native_alloc(size_t count, size_t each, const char *what);
 
+/* A C string from a file or a message as Python text: bytes that are not
+ * UTF-8 kept as \xNN escapes (a new reference, or NULL). */
+PyObject *native_text(const char *s);
+
 /* set_errors(Error, InputError, ModelError): the package's exception types. */
 PyObject *set_errors(PyObject *self, PyObject *args);
 

@@ -87,12 +87,12 @@ static PyObject *fit_result_dict(const tt_fit_problem *p, const tt_fit_result *r
 {
     const int n = p->param_count;
     PyObject *out = Py_BuildValue(
-        "{s:N,s:N,s:N,s:N,s:d,s:d,s:i,s:i,s:N,s:d,s:i,s:l,s:i,s:i,s:O,s:s,s:N}", "values", doubles(r->value, n, 0),
+        "{s:N,s:N,s:N,s:N,s:d,s:d,s:i,s:i,s:N,s:d,s:i,s:l,s:i,s:i,s:O,s:N,s:N}", "values", doubles(r->value, n, 0),
         "std_errors", doubles(r->std_error, n, 0), "covariance", doubles(r->covariance, n, n), "correlation",
         doubles(r->correlation, n, n), "chi2", r->chi2, "cost", r->cost, "dof", r->dof, "residual_count",
         r->residual_count, "rmse", target_dict(r->rmse, r->target_rows), "condition", r->condition, "iterations",
         r->iterations, "evaluations", r->evaluations, "starts_run", r->starts_run, "starts_agreeing",
-        r->starts_agreeing, "converged", r->converged ? Py_True : Py_False, "message", r->message, "predictions",
+        r->starts_agreeing, "converged", r->converged ? Py_True : Py_False, "message", native_text(r->message), "predictions",
         doubles(pred, (npy_intp)p->row_count, TT_TARGET_COUNT));
     if (out && bootstrap > 0) {
         PyObject *b = doubles(boot, n, 0);

@@ -146,9 +146,10 @@ static PyObject *entry_dict(const tt_terrain_entry *e)
         if (bad)
             goto fail;
     }
-    PyObject *d = Py_BuildValue("{s:s,s:s,s:s,s:s,s:s,s:O,s:N,s:N,s:y#}", "name", e->name, "law",
-                                tt_pressure_law_name(e->soil.law), "source", e->source, "assumed_source",
-                                e->assumed_source, "units", e->units, "moisture",
+    PyObject *d = Py_BuildValue("{s:N,s:s,s:N,s:N,s:N,s:O,s:N,s:N,s:y#}", "name", native_text(e->name), "law",
+                                tt_pressure_law_name(e->soil.law), "source", native_text(e->source),
+                                "assumed_source", native_text(e->assumed_source), "units", native_text(e->units),
+                                "moisture",
                                 e->has_moisture ? PyFloat_FromDouble(e->moisture) : Py_None, "values", values,
                                 "provenance", prov, "packed", (const char *)&e->soil, (Py_ssize_t)sizeof e->soil);
     return d;

@@ -129,7 +129,7 @@ PyObject *simulate(PyObject *self, PyObject *args)
     if (!cols)
         return NULL;
     const char *word = st == TT_OK ? "ok" : st == TT_IMMOBILISED ? "immobilised" : "not-converged";
-    return Py_BuildValue("NssL", cols, word, st == TT_OK ? "end time reached" : err.message,
+    return Py_BuildValue("NsNL", cols, word, native_text(st == TT_OK ? "end time reached" : err.message),
                          (long long)state.evaluations);
 }
 
@@ -272,8 +272,8 @@ static PyObject *qc_step(qc_object *self, PyObject *args)
         raise_model(err.message);
         return NULL;
     }
-    return Py_BuildValue("ss", st == TT_OK ? "ok" : st == TT_IMMOBILISED ? "immobilised" : "not-converged",
-                         st == TT_OK ? "" : err.message);
+    return Py_BuildValue("sN", st == TT_OK ? "ok" : st == TT_IMMOBILISED ? "immobilised" : "not-converged",
+                         native_text(st == TT_OK ? "" : err.message));
 }
 
 static PyObject *qc_set_torque(qc_object *self, PyObject *args)

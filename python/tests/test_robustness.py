@@ -144,3 +144,18 @@ def test_a_scenario_reads_its_files_from_its_own_folder(tmp_path):
     car = tt.QuarterCar(folder / "scenario.toml")
     car.step(0.1)
     assert car.outputs()["torque_Nm"] == 300.0
+
+
+def test_names_that_are_not_utf8_read_back_and_messages_show_control_characters_escaped(tmp_path):
+    path = tmp_path / "latin1.toml"
+    path.write_bytes(b'[[terrain]]\nname = "Sable \xe9tal\xe9"\nunits = "SI"\nn = 1\nkc = 1e3\nkphi = 1e6\n'
+                     b'c = 1e3\nphi = 30\nK = 0.02\n')
+    (terrain,) = tt.terrains(path)
+    assert terrain.name == "Sable \\xe9tal\\xe9"
+    assert tt.contact(terrain, model=tt.Model("front"), sinkage=0.05)["W_N"] > 0
+    with pytest.raises(tt.InputError) as e:
+        tt.simulate(text='[terrain]\nname = "LETE\x1b[2J sand"\n')
+    assert "\x1b" not in str(e.value) and "0x1b" in str(e.value)
+    with pytest.raises(tt.InputError) as e:
+        tt.Terrain.library("x", file=path).name
+    assert "\x1b" not in str(e.value)

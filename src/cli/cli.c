@@ -61,10 +61,11 @@ static int assign_param(const char *option, const char *text, const tt_param_inf
         if (strlen(table[i].key) == (size_t)(eq - text) && strncmp(table[i].key, text, (size_t)(eq - text)) == 0)
             info = &table[i];
     if (!info) {
-        fprintf(stderr, "terratyre: %s: unknown key '%.*s' (known:", option, (int)(eq - text), text);
-        for (size_t i = 0; i < count; ++i)
-            fprintf(stderr, "%s %s", i ? "," : "", table[i].key);
-        fputs(")\n", stderr);
+        char known[1024];
+        size_t used = 0;
+        for (size_t i = 0; i < count && used < sizeof known; ++i)
+            used += (size_t)snprintf(known + used, sizeof known - used, "%s %s", i ? "," : "", table[i].key);
+        cli_error("%s: unknown key '%.*s' (known:%s)", option, (int)(eq - text), text, known);
         return -1;
     }
     return assign_value(option, info, eq + 1, object);

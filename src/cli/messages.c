@@ -2,16 +2,38 @@
 #include "messages.h"
 
 #include <stdarg.h>
+#include <stdlib.h>
 #include <unistd.h>
 
+void cli_write_escaped(FILE *f, const char *s)
+{
+    for (const unsigned char *p = (const unsigned char *)s; *p; ++p)
+        if (*p < 0x20 || *p == 0x7f)
+            fprintf(f, "\\x%02x", *p);
+        else
+            fputc(*p, f);
+}
+
+/* Messages quote what the user gave (a file's field, a name, an option):
+ * a control character in it is shown as \xNN, never sent to the terminal. */
 void cli_error(const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    fputs("terratyre: ", stderr);
-    vfprintf(stderr, fmt, ap);
-    fputc('\n', stderr);
+    char small[1024];
+    const int need = vsnprintf(small, sizeof small, fmt, ap);
     va_end(ap);
+    char *text = small;
+    if (need >= (int)sizeof small && (text = malloc((size_t)need + 1)) != NULL) {
+        va_start(ap, fmt);
+        vsnprintf(text, (size_t)need + 1, fmt, ap);
+        va_end(ap);
+    }
+    fputs("terratyre: ", stderr);
+    cli_write_escaped(stderr, text ? text : small);
+    fputc('\n', stderr);
+    if (text != small)
+        free(text);
 }
 
 /* --quiet: the command line's one setting outside the option tables (it is

@@ -11,6 +11,9 @@ void cli_error(const char *fmt, ...)
 #endif
     ;
 
+/* s with every control character (and DEL) shown as \xNN. */
+void cli_write_escaped(FILE *f, const char *s);
+
 /* Progress on stderr only when it is a terminal. */
 void cli_progress(const char *label, long done, long total);
 

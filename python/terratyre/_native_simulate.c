@@ -6,7 +6,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "pythread.h"
 #include "terratyre/scenario.h"
 
 

@@ -361,7 +361,7 @@ int cmd_fit(int argc, char **argv, int dry_run)
     /* the work: every row's prediction in each fit's Jacobian, over the
      * starts, the bootstrap and the left-out groups; a wheel row's is a load
      * balance, a plate or shear row's a closed form */
-    const double fits = o->starts + o->bootstrap + (o->cross_validate ? o->data.group_count : 0);
+    const double fits = o->starts + o->bootstrap + (o->cross_validate ? o->data.groups.count : 0);
     double wheel_rows = 0.0;
     for (size_t i = 0; i < o->data.count; ++i)
         wheel_rows += o->data.rows[i].kind == TT_FIT_WHEEL;

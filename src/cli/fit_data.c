@@ -145,64 +145,6 @@ static int find_column(char **header, int count, const fit_data_request *req, fi
     return -1;
 }
 
-static size_t key_hash(const char *key)
-{
-    size_t h = 14695981039346656037u; /* FNV-1a */
-    for (const unsigned char *p = (const unsigned char *)key; *p; ++p)
-        h = (h ^ *p) * 1099511628211u;
-    return h;
-}
-
-/* The slot of key in the table: its group's, or the empty one it goes in. */
-static size_t group_slot(const fit_data *d, const char *key)
-{
-    size_t i = key_hash(key) & (d->slot_count - 1);
-    while (d->group_slots[i] && strcmp(d->group_keys[d->group_slots[i] - 1], key) != 0)
-        i = (i + 1) & (d->slot_count - 1);
-    return i;
-}
-
-/* Keeps the table under half full; -1 out of memory. */
-static int grow_slots(fit_data *d)
-{
-    if (d->slot_count > 2 * (size_t)d->group_count + 2)
-        return 0;
-    const size_t count = d->slot_count ? 2 * d->slot_count : 256;
-    int *slots = calloc(count, sizeof *slots);
-    if (!slots)
-        return -1;
-    free(d->group_slots);
-    d->group_slots = slots;
-    d->slot_count = count;
-    for (int g = 0; g < d->group_count; ++g)
-        d->group_slots[group_slot(d, d->group_keys[g])] = g + 1;
-    return 0;
-}
-
-/* The group number of a condition key, new keys appended; -1 out of memory.
- * A hash table: a file of a million conditions reads in linear time. */
-static int group_of(fit_data *d, const char *key)
-{
-    if (grow_slots(d) != 0)
-        return -1;
-    const size_t slot = group_slot(d, key);
-    if (d->group_slots[slot])
-        return d->group_slots[slot] - 1;
-    if (d->group_count == d->group_capacity) {
-        const int cap = d->group_capacity ? 2 * d->group_capacity : 64;
-        char **k = realloc(d->group_keys, sizeof(char *) * (size_t)cap);
-        if (!k)
-            return -1;
-        d->group_keys = k;
-        d->group_capacity = cap;
-    }
-    d->group_keys[d->group_count] = strdup(key);
-    if (!d->group_keys[d->group_count])
-        return -1;
-    d->group_slots[slot] = d->group_count + 1;
-    return d->group_count++;
-}
-
 typedef struct reader {
     const char *path;
     int line;
@@ -359,7 +301,7 @@ static int read_row(fit_data *d, reader *r, char **header, int kind, int input_s
         snprintf(key, sizeof key, "%d|width %.4g", file_index, row.width);
     else
         snprintf(key, sizeof key, "%d|normal %.3g", file_index, row.normal);
-    row.group = group_of(d, key);
+    row.group = fit_groups_find(&d->groups, key);
     if (row.group < 0) {
         cli_error("out of memory");
         return -1;

@@ -5,6 +5,8 @@
 
 #include "terratyre/fit.h"
 
+#include "fit_groups.h"
+
 /* The logical columns a data file can have; --columns KEY=HEADER maps one
  * to a header name. */
 #define FIT_COLUMN_LIST(X)                                                                    \
@@ -43,10 +45,7 @@ typedef struct fit_data {
     size_t count, capacity;
     const char **row_file; /* the file of each row (as given) */
     int file_count;
-    char **group_keys;     /* the condition of each group number */
-    int group_count, group_capacity;
-    int *group_slots;      /* open addressing over group_keys: group + 1, 0 empty */
-    size_t slot_count;     /* a power of two, over twice group_count */
+    fit_groups groups;     /* the conditions, numbered */
     int target_used[TT_TARGET_COUNT]; /* targets some row carries */
     char sigma_origin[TT_TARGET_COUNT][96]; /* how each target's sigma was set */
 } fit_data;

@@ -15,8 +15,8 @@ static double pooled_scatter(const fit_data *d, int t, int *repeats, int *failed
 {
     /* one pass over the rows into each group's sums (in row order, as the
      * group-by-group loop added them) */
-    double *sum = calloc((size_t)d->group_count + 1, 2 * sizeof(double));
-    int *n = calloc((size_t)d->group_count + 1, sizeof(int));
+    double *sum = calloc((size_t)d->groups.count + 1, 2 * sizeof(double));
+    int *n = calloc((size_t)d->groups.count + 1, sizeof(int));
     *repeats = 0;
     *failed = !sum || !n;
     double ss = 0.0;
@@ -28,7 +28,7 @@ static double pooled_scatter(const fit_data *d, int t, int *repeats, int *failed
             sum[2 * g + 1] += d->rows[i].measured[t] * d->rows[i].measured[t];
             ++n[g];
         }
-    for (int g = 0; !*failed && g < d->group_count; ++g)
+    for (int g = 0; !*failed && g < d->groups.count; ++g)
         if (n[g] >= 2) {
             ss += fmax(sum[2 * g + 1] - sum[2 * g] * sum[2 * g] / n[g], 0.0);
             dof += n[g] - 1;
@@ -68,7 +68,7 @@ int fit_data_finish(fit_data *d, const fit_data_request *req)
         int failed;
         sigma = pooled_scatter(d, t, &repeats, &failed);
         if (failed) {
-            cli_error("out of memory for the scatter of %d conditions", d->group_count);
+            cli_error("out of memory for the scatter of %d conditions", d->groups.count);
             return -1;
         }
         if (!isnan(sigma)) {
@@ -94,9 +94,6 @@ void fit_data_free(fit_data *d)
 {
     free(d->rows);
     free(d->row_file);
-    for (int g = 0; g < d->group_count; ++g)
-        free(d->group_keys[g]);
-    free(d->group_keys);
-    free(d->group_slots);
+    fit_groups_free(&d->groups);
     memset(d, 0, sizeof *d);
 }

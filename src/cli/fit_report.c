@@ -54,7 +54,7 @@ static void print_setup(FILE *f, const fit_options *o, const cli *c, const tt_fi
             fprintf(f, "%s%d %s", first ? "" : ", ", kinds[k], tt_fit_kind_name((tt_fit_kind)k));
             first = 0;
         }
-    fprintf(f, "), %d conditions\n", o->data.group_count);
+    fprintf(f, "), %d conditions\n", o->data.groups.count);
     fprintf(f, "start terrain: %s (law %s)\n", c->terrains[0].name, tt_pressure_law_name(p->start.law));
     if (kinds[TT_FIT_WHEEL]) {
         char buf[512];
@@ -329,7 +329,7 @@ int fit_report_run(const fit_options *o, const cli *c, const tt_fit_problem *pro
             return EXIT_MODEL;
         }
         char what[96];
-        snprintf(what, sizeof what, "RMSE leaving each of %d conditions out:", o->data.group_count);
+        snprintf(what, sizeof what, "RMSE leaving each of %d conditions out:", o->data.groups.count);
         print_rmse(rep, what, cv_rmse, res.target_rows);
         if (unpredicted)
             fprintf(rep, "  (%d left-out rows not predicted: the refit without them immobilises the wheel there)\n",

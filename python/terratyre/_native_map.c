@@ -4,6 +4,19 @@
  * replaced by that cell's. */
 #include "_native_map.h"
 
+/* Inside a loop that runs without the GIL: every 8 cells (a cell is up to
+ * tens of ms with its gradeability) take it back and let Python handle a
+ * pending signal (Ctrl-C, and the map tool's SIGTERM and SIGHUP); a
+ * handler that raised stops the loop with its exception set. */
+#define CHECK_SIGNALS_EVERY(i, interrupted)                                                        \
+    if (((i) & 7) == 7) {                                                                          \
+        Py_BLOCK_THREADS                                                                           \
+        (interrupted) = PyErr_CheckSignals() != 0;                                                 \
+        Py_UNBLOCK_THREADS                                                                         \
+        if (interrupted)                                                                           \
+            break;                                                                                 \
+    }
+
 #include <stdint.h>
 #include <stdlib.h>
 
@@ -95,9 +108,11 @@ PyObject *map_cells(PyObject *self, PyObject *args)
         double *z = PyArray_DATA(out[0]), *dp = PyArray_DATA(out[1]), *mx = PyArray_DATA(out[2]),
                *g = PyArray_DATA(out[3]);
         npy_intp failed = -1;
+        int interrupted = 0;
         tt_error err;
         Py_BEGIN_ALLOW_THREADS
         for (npy_intp i = 0; i < n && failed < 0; ++i) {
+            CHECK_SIGNALS_EVERY(i, interrupted);
             tt_terrain soil;
             tt_cell cell;
             cell_soil(&in.soil, info, nk, val + i * nk, &soil);
@@ -111,7 +126,7 @@ PyObject *map_cells(PyObject *self, PyObject *args)
         Py_END_ALLOW_THREADS
         if (failed >= 0)
             raise_input("cell %zd (slope %g rad): %s", (Py_ssize_t)failed, sl[failed], err.message);
-        else
+        else if (!interrupted)
             result = Py_BuildValue("{s:O,s:O,s:O,s:O,s:O,s:O,s:O}", "reason", reason, "carried", carried,
                                    "sinkage_m", out[0], "dp_over_w", out[1], "max_dp_over_w", out[2],
                                    "gradeability_rad", out[3], "evaluations", evals);
@@ -193,9 +208,11 @@ PyObject *map_samples(PyObject *self, PyObject *args)
         const double *val = PyArray_DATA(values), *c = PyArray_DATA(cv), *sl = PyArray_DATA(slope),
                      *id = PyArray_DATA(cells);
         npy_intp failed = -1;
+        int interrupted = 0;
         tt_error err;
         Py_BEGIN_ALLOW_THREADS
         for (npy_intp i = 0; i < n; ++i) {
+            CHECK_SIGNALS_EVERY(i, interrupted);
             double full[TT_TERRAIN_PARAM_MAX] = {0};
             for (Py_ssize_t j = 0; j < nk; ++j)
                 full[info[j] - table] = c[i * nk + j];
@@ -212,7 +229,7 @@ PyObject *map_samples(PyObject *self, PyObject *args)
         Py_END_ALLOW_THREADS
         if (failed >= 0)
             raise_input("cell %zd (slope %g rad): %s", (Py_ssize_t)failed, sl[failed], err.message);
-        else
+        else if (!interrupted)
             result = Py_BuildValue("{s:O,s:O,s:O}", "reason", reason, "sinkage_m", z, "dp_over_w", dp);
     } else if (!PyErr_Occurred()) {
         PyErr_NoMemory();

@@ -55,5 +55,5 @@ def quicklook(map_path, png_path, summary, max_pixels=1024):
         right.set_yticks([])
         fig.colorbar(image, ax=right, fraction=0.046, pad=0.04, label="probability of go")
     fig.tight_layout()
-    fig.savefig(png_path)
+    fig.savefig(png_path, format="png")  # png_path may be a temporary without the extension
     plt.close(fig)

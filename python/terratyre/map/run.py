@@ -13,6 +13,7 @@ import numpy as np
 import terratyre as tt
 
 from .cells import GDAL_CACHE_MB, NODATA, REASON_GO, band_list, evaluate_tile
+from .output import OutputError, Writer, check_outputs
 
 
 class MapError(tt.InputError):
@@ -265,22 +266,16 @@ def run_map(soil_path, classes_path, out_path, dem_path=None, vehicle_path=None,
                         heading, slope_bin, quiet, base, samples, seed, distribution, gradeability)
 
 
-def _check_output(path):
-    """The map replaces OUT whole (OUT.part, then a rename), so OUT must be a
-    new or regular file: renaming onto a device would replace the device."""
-    if os.path.lexists(path) and not os.path.isfile(path):
-        raise MapError(f"-o {path} exists and is not a regular file (a device, a folder, a pipe?): "
-                       f"give a new file or a regular one to replace")
-    folder = os.path.dirname(os.path.abspath(path))
-    if not os.path.isdir(folder):
-        raise MapError(f"-o {path}: the folder {folder} does not exist")
-
-
 def _run_map(soil_path, classes_path, out_path, dem_path, vehicle_path, mode, workers, scheduler, tile, heading,
              slope_bin, quiet, base, samples, seed, distribution, gradeability):
     import rasterio
 
-    _check_output(out_path)
+    outputs = (out_path, out_path + ".json", out_path + ".png")
+    try:
+        check_outputs(outputs, {"--soil raster": soil_path, "--classes file": classes_path, "--dem raster": dem_path,
+                                "--vehicle file": vehicle_path})
+    except OutputError as e:
+        raise MapError(f"-o {out_path}: {e}") from None
     soil = read_soil(soil_path, classes_path, base)
     vehicle = read_vehicle(vehicle_path)
     if distribution not in ("lognormal", "normal"):
@@ -309,20 +304,20 @@ def _run_map(soil_path, classes_path, out_path, dem_path, vehicle_path, mode, wo
     profile.update(driver="GTiff", dtype="float64", count=len(bands), nodata=NODATA, tiled=True, blockxsize=block,
                    blockysize=block, compress="deflate")
     counts = {code: [0, 0, 0.0] for code in table} if table else {0: [0, 0, 0.0]}  # passable, valid, sum of p_go
-    tmp = out_path + ".part"
-    try:
-        _write(tmp, profile, tasks, bands, counts, soil_path if table else None, mode, workers, scheduler, quiet)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.remove(tmp)  # no partial map left behind
-        raise
-    os.replace(tmp, out_path)  # complete or absent
-    summary = _summary(out_path, (height, width), soil, table, counts, vehicle, bands, spread)
-    with open(out_path + ".json", "w") as f:
-        json.dump(summary, f, indent=1)
     from .quicklook import quicklook
 
-    quicklook(out_path, out_path + ".png", summary)
+    with Writer() as files:  # each file complete or absent; no temporary left on an error or a signal
+        tmp = files.temporary(out_path)
+        _write(tmp, profile, tasks, bands, counts, soil_path if table else None, mode, workers, scheduler, quiet)
+        files.commit(tmp)
+        summary = _summary(out_path, (height, width), soil, table, counts, vehicle, bands, spread)
+        tmp = files.temporary(out_path + ".json")
+        with open(tmp, "w") as f:
+            json.dump(summary, f, indent=1)
+        files.commit(tmp)
+        tmp = files.temporary(out_path + ".png")
+        quicklook(out_path, tmp, summary)
+        files.commit(tmp)
     return summary
 
 

@@ -80,6 +80,8 @@ for n in 2 4 7; do
     fi
 done
 check "threads 0" 2 "--threads.*outside|--threads.*must" -- "$tt" sweep --threads 0
+check "a list where one number goes" 2 "--slip '0.1,0.2' is a list or a range, and --slip takes one number: .terratyre sweep. takes lists" -- "$tt" contact --sinkage 0.05 --slip 0.1,0.2
+check "a step longer than the output interval names both options" 2 "step = 0.1 s \\(\\[run\\] step, --dt\\) is longer than output_interval = 0.01 s \\(\\[run\\] output_interval, --output-interval\\)" -- "$tt" simulate --dt 0.1
 check "threads fraction" 2 "--threads 2.5 must be a whole number in \[1, 1024\]" -- "$tt" sweep --threads 2.5
 
 # a sweep to a file is complete: 91 data rows for one terrain, no partial file left

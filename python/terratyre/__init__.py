@@ -24,6 +24,7 @@ import os
 import numpy as np
 
 from . import _native
+from ._optional import MissingModule, need
 
 
 class Error(Exception):
@@ -196,7 +197,7 @@ def _over_terrains(fn, terrain, tyre, model, a, slip, beta, dataframe):
 
 
 def _as_frame(out):
-    import pandas  # optional: only when a DataFrame is asked for
+    pandas = need("pandas", "dataframe=True")
 
     cols = {k: np.ravel(v) for k, v in out.items() if k != "terrain"}
     n = len(cols["W_N"])
@@ -314,7 +315,7 @@ class Simulation:
         return self.columns[key]
 
     def dataframe(self):
-        import pandas
+        pandas = need("pandas", "Simulation.dataframe()")
 
         return pandas.DataFrame(self.columns)
 
@@ -418,7 +419,17 @@ class FitResult:
 def _fit_table(data, kind):
     """The rows of data (a mapping of the CLI's column keys to arrays, or a
     DataFrame) as the extension's table: kind, group, inputs, measured, sigma."""
-    cols = {k: np.asarray(data[k], dtype=float) for k in data.keys() if k not in ("kind", "group")}
+    cols = {}
+    for k in data.keys():
+        if k in ("kind", "group"):
+            continue
+        try:
+            cols[k] = np.asarray(data[k], dtype=float)
+        except (TypeError, ValueError):
+            known = ", ".join(dict.fromkeys(_FIT_INPUTS + _FIT_TARGETS))
+            raise InputError(f"fit: column {k!r} is not numbers (for example {list(data[k])[:1]!r:.60}); give only "
+                             f"the columns fit reads ({known}, their _std, kind, group): select them, or rename "
+                             f"them as the CLI's --columns does") from None
     n = len(next(iter(cols.values()))) if cols else 0
     if n == 0:
         raise InputError("fit needs at least one row of data")

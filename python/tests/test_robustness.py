@@ -159,3 +159,24 @@ def test_names_that_are_not_utf8_read_back_and_messages_show_control_characters_
     with pytest.raises(tt.InputError) as e:
         tt.Terrain.library("x", file=path).name
     assert "\x1b" not in str(e.value)
+
+
+def test_a_text_column_in_fit_data_is_refused_by_name():
+    data = {"normal": [1000.0, 2000.0], "displacement": [0.01, 0.02], "shear": [5.0e3, 9.0e3], "note": ["a", "b"]}
+    with pytest.raises(tt.InputError, match="column 'note' is not numbers"):
+        tt.fit(data, ["c"], "LETE sand")
+
+
+def test_a_missing_optional_module_names_its_debian_package(monkeypatch):
+    import importlib
+
+    real = importlib.import_module
+
+    def without_pandas(name, *args):
+        if name == "pandas":
+            raise ModuleNotFoundError("No module named 'pandas'", name="pandas")
+        return real(name, *args)
+
+    monkeypatch.setattr(importlib, "import_module", without_pandas)
+    with pytest.raises(tt.MissingModule, match="apt-get install python3-pandas"):
+        tt.contact("LETE sand", sinkage=[0.05], dataframe=True)

@@ -12,7 +12,17 @@ int cli_number(const char *option, const char *text, double lo, double hi, doubl
     double v;
     const char *why;
     if (tt_parse_number(text, &v, &why) != 0) {
-        cli_error("%s '%s' is %s", option, text, why);
+        double first;
+        const char *ignored;
+        char head[64];
+        const size_t cut = strcspn(text, ",:");
+        snprintf(head, sizeof head, "%.*s", (int)(cut < sizeof head - 1 ? cut : sizeof head - 1), text);
+        if (text[cut] && tt_parse_number(head, &first, &ignored) == 0)
+            cli_error("%s '%s' is a list or a range, and %s takes one number: `terratyre sweep` takes lists "
+                      "(A,B,C) and ranges (START:STOP:STEP) of loads, sinkages, slips and slip angles",
+                      option, text, option);
+        else
+            cli_error("%s '%s' is %s", option, text, why);
         return -1;
     }
     if (!(v >= lo && v <= hi)) {

@@ -448,13 +448,15 @@ tt_status tt_scenario_validate(const tt_scenario *sc, tt_error *err)
     if (sc->output_interval > sc->end_time) {
         if (err)
             snprintf(err->message, sizeof err->message,
-                     "output_interval = %g s is longer than end_time = %g s", sc->output_interval, sc->end_time);
+                     "output_interval = %g s ([run] output_interval, --output-interval) is longer than end_time = "
+                     "%g s ([run] end_time, --end)", sc->output_interval, sc->end_time);
         return TT_ERR_INVALID;
     }
     if (!sc->adaptive && sc->step > sc->output_interval) {
         if (err)
             snprintf(err->message, sizeof err->message,
-                     "step = %g s is longer than output_interval = %g s", sc->step, sc->output_interval);
+                     "step = %g s ([run] step, --dt) is longer than output_interval = %g s ([run] output_interval, "
+                     "--output-interval): shorten the step or lengthen the interval", sc->step, sc->output_interval);
         return TT_ERR_INVALID;
     }
     return TT_OK;

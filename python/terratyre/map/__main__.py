@@ -80,7 +80,7 @@ def main(argv=None):
             print(f"terratyre map: {summary['valid_cells']} cells, {100 * summary['passable_fraction']:.2f} % "
                   f"passable, {time.perf_counter() - t0:.3g} s; {a.output} (+ .png, .json)", file=sys.stderr)
         return 0
-    except (tt.Error, ValueError, OSError) as e:
+    except (tt.Error, ValueError, OSError, tt.MissingModule) as e:
         print(f"terratyre map: {e}", file=sys.stderr)
         return 2
 

@@ -10,6 +10,8 @@ import numpy as np
 
 import terratyre as tt
 
+from .._optional import need
+
 from .. import _native
 
 NODATA = -9999.0
@@ -194,7 +196,7 @@ def _read_window(src, band, row, col, height, width):
 
 def _slope_window(dem_path, row, col, height, width, heading):
     """The tile's slopes [deg] from the elevation with a one-cell halo."""
-    import rasterio
+    rasterio = need("rasterio", "the map tool")
 
     if dem_path is None:
         return np.zeros((height, width))
@@ -212,14 +214,14 @@ def evaluate_tile(task):
     (window, bands).  soil is {"kind": "classes", "path", "table"} or
     {"kind": "bands", "path", "bands": key -> band number, "base"}.  Reads
     only its window (and a one-cell halo of the elevation)."""
-    import rasterio
+    rasterio = need("rasterio", "the map tool")
 
     with rasterio.Env(GDAL_CACHEMAX=GDAL_CACHE_MB):
         return _evaluate_tile(task)
 
 
 def _evaluate_tile(task):
-    import rasterio
+    rasterio = need("rasterio", "the map tool")
 
     soil, dem_path, (row, col, height, width), vehicle, options = task
     slope = _slope_window(dem_path, row, col, height, width, options.get("heading"))

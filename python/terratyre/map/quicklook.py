@@ -1,17 +1,18 @@
 """The map's quick-look PNG: go / no-go by reason (and, for sampled soils,
 the probability of go beside it), with legends and a scale bar, read
 decimated so a large map stays small in memory."""
+from .._optional import need
 import numpy as np
 
 from .cells import NODATA
 
 
 def quicklook(map_path, png_path, summary, max_pixels=1024):
-    import matplotlib
+    matplotlib = need("matplotlib", "the map's quick-look figure")
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    import rasterio
+    rasterio = need("rasterio", "the map tool")
     from matplotlib.colors import ListedColormap
     from matplotlib.patches import Patch
 

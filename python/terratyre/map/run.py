@@ -12,6 +12,8 @@ import numpy as np
 
 import terratyre as tt
 
+from .._optional import need
+
 from .cells import GDAL_CACHE_MB, NODATA, REASON_GO, band_list, evaluate_tile
 from .output import OutputError, Writer, check_outputs
 
@@ -119,7 +121,7 @@ def read_soil(path, classes_path, base_name):
     """The soil raster's kind: band 1 of class codes (with --classes), or
     parameter bands, each described by a terrain value's key or cv_KEY
     (with --base, the terrain that gives the law and the other values)."""
-    import rasterio
+    rasterio = need("rasterio", "the map tool")
 
     if not os.path.isfile(path):
         raise MapError(f"--soil {path!r}: no such file")
@@ -177,7 +179,8 @@ def _results(tasks, mode, workers, scheduler, quiet):
             yield evaluate_tile(task)
             _progress(k + 1, len(tasks), quiet)
         return
-    from dask.distributed import Client, LocalCluster, as_completed
+    distributed = need("dask.distributed", "the map tool with Dask (--serial runs without it)")
+    Client, LocalCluster, as_completed = distributed.Client, distributed.LocalCluster, distributed.as_completed
 
     cluster = None
     if scheduler:
@@ -206,7 +209,7 @@ def _results(tasks, mode, workers, scheduler, quiet):
 def _write(tmp, profile, tasks, bands, counts, codes_path, mode, workers, scheduler, quiet):
     """The tiles into the map file in task order, counting passable cells
     (per class when codes_path is the class raster; key 0 otherwise)."""
-    import rasterio
+    rasterio = need("rasterio", "the map tool")
     from rasterio.windows import Window
 
     with rasterio.open(tmp, "w", **profile) as dst:
@@ -259,7 +262,7 @@ def run_map(soil_path, classes_path, out_path, dem_path=None, vehicle_path=None,
     quick-look) and OUT.json (a summary); returns the summary.  samples:
     the soil samples per cell where values scatter (cv in the classes table,
     or cv_KEY bands), drawn from (seed, cell, sample)."""
-    import rasterio
+    rasterio = need("rasterio", "the map tool")
 
     with rasterio.Env(GDAL_CACHEMAX=GDAL_CACHE_MB):
         return _run_map(soil_path, classes_path, out_path, dem_path, vehicle_path, mode, workers, scheduler, tile,
@@ -268,7 +271,7 @@ def run_map(soil_path, classes_path, out_path, dem_path=None, vehicle_path=None,
 
 def _run_map(soil_path, classes_path, out_path, dem_path, vehicle_path, mode, workers, scheduler, tile, heading,
              slope_bin, quiet, base, samples, seed, distribution, gradeability):
-    import rasterio
+    rasterio = need("rasterio", "the map tool")
 
     outputs = (out_path, out_path + ".json", out_path + ".png")
     try:

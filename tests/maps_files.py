@@ -1,8 +1,9 @@
 """The map tool's files as a hostile folder or an impatient user would test
 them: a link planted where the old fixed temporary name was, a FIFO and a
 folder in place of an output, an output that is an input, and SIGTERM,
-SIGHUP and Ctrl-C in the middle of a run.  Every output is refused before
-any work, or written complete; no temporary is left behind."""
+SIGHUP and Ctrl-C in the middle of a run; files of the wrong shape and a
+raster that declares more cells than a map should hold.  Every output is
+refused before any work, or written complete; no temporary is left behind."""
 import glob
 import os
 import signal
@@ -74,6 +75,30 @@ def main():
             done = cli(*args, "-o", path)
             check(done.returncode == 2 and f"is the {name} this map reads" in done.stderr
                   and open(path, "rb").read() == before, f"-o onto the {name} is refused: {done.stderr}")
+
+        for name, text, args_of, said in (
+                ("classes", "class = 5\n", lambda f: ["--classes", f], "class = 5 must be [[class]] tables"),
+                ("vehicle", '[tyre]\nradius = "big"\n', lambda f: ["--classes", classes, "--vehicle", f],
+                 "radius must be a number, not str"),
+                ("vehicle", "vehicle = 3\n", lambda f: ["--classes", classes, "--vehicle", f],
+                 "vehicle = 3 must be a table")):
+            path = os.path.join(folder, f"bad_{name}.toml")
+            with open(path, "w") as f:
+                f.write(text)
+            done = cli("run", "--soil", soil, "--dem", dem, *args_of(path), "-o", out, "--serial", "-q")
+            check(done.returncode == 2 and f"{path}: " in done.stderr and said in done.stderr
+                  and "Traceback" not in done.stderr, f"{text.strip()!r} in the {name} file: {done.stderr.strip()}")
+        import rasterio
+        from rasterio.transform import from_origin
+
+        sparse = os.path.join(folder, "sparse.tif")
+        with rasterio.open(sparse, "w", driver="GTiff", height=200000, width=200000, count=1, dtype="uint8", nodata=0,
+                           tiled=True, sparse_ok=True, transform=from_origin(0, 0, 10, 10), crs="EPSG:32633"):
+            pass  # 4e10 cells declared, a few MB on disk
+        done = cli("run", "--soil", sparse, "--classes", classes, "-o", out, "--serial", "-q")
+        check(done.returncode == 2 and "200000 x 200000 = 4e+10 cells, more than the 1e+08" in done.stderr,
+              f"a raster declaring 4e10 cells is refused with its size: {done.stderr.strip()}")
+        os.remove(sparse)
 
         os.remove(out + ".part")
         synthesize(96, 5, folder, bands=True)

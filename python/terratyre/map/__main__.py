@@ -46,6 +46,7 @@ def main(argv=None):
     g.add_argument("--workers", type=int, help="a LocalCluster of N worker processes (default: every core)")
     g.add_argument("--scheduler", help="a running Dask scheduler, tcp://HOST:PORT")
     r.add_argument("-q", "--quiet", action="store_true", help="no progress on stderr")
+    r.add_argument("--allow-large", action="store_true", help="run a raster of more than 1e8 cells")
     a = p.parse_args(argv)
     try:
         if a.command == "synth":
@@ -75,7 +76,7 @@ def main(argv=None):
         t0 = time.perf_counter()
         summary = run_map(a.soil, a.classes, a.output, a.dem, a.vehicle, mode, a.workers, a.scheduler, a.tile,
                           a.heading, a.slope_bin, a.quiet, a.base, a.samples, a.seed, a.distribution,
-                          not a.no_gradeability)
+                          not a.no_gradeability, a.allow_large)
         if not a.quiet:
             print(f"terratyre map: {summary['valid_cells']} cells, {100 * summary['passable_fraction']:.2f} % "
                   f"passable, {time.perf_counter() - t0:.3g} s; {a.output} (+ .png, .json)", file=sys.stderr)

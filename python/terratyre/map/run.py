@@ -18,8 +18,20 @@ from .cells import GDAL_CACHE_MB, NODATA, REASON_GO, band_list, evaluate_tile
 from .output import OutputError, Writer, check_outputs
 
 
+MAX_CELLS = 10 ** 8  # a 10 m map of 100 km x 100 km; larger with --allow-large
+
+
 class MapError(tt.InputError):
     """A map's inputs do not fit together (rasters, classes, vehicle)."""
+
+
+def _table(doc, key, where):
+    """doc[key] as a table ({} when absent); a value of another shape is
+    refused naming the file and the key."""
+    value = doc.get(key, {})
+    if not isinstance(value, dict):
+        raise MapError(f"{where}: {key} = {value!r:.60} must be a table ([{key}] with keys below it)")
+    return value
 
 
 def read_classes(path):
@@ -32,7 +44,10 @@ def read_classes(path):
     except (OSError, tomllib.TOMLDecodeError) as e:
         raise MapError(f"{path}: {e}") from None
     table = {}
-    for i, entry in enumerate(doc.get("class", [])):
+    entries = doc.get("class", [])
+    if not isinstance(entries, list) or not all(isinstance(e, dict) for e in entries):
+        raise MapError(f"{path}: class = {entries!r:.60} must be [[class]] tables (code = N, terrain = \"name\")")
+    for i, entry in enumerate(entries):
         code, name = entry.get("code"), entry.get("terrain")
         if not isinstance(code, int) or not (1 <= code <= 65535) or not isinstance(name, str):
             raise MapError(f"{path}: class {i + 1} needs code = 1..65535 and terrain = \"name\"")
@@ -74,7 +89,7 @@ def _wheel_weight(doc, where):
     """The weight on one wheel [N]: [map] load; or [map] mass [kg] of the
     whole vehicle on [map] wheels (default 4); or the quarter car's
     (body_mass + wheel_mass) g of [vehicle]."""
-    veh, settings = doc.get("vehicle", {}), doc.get("map", {})
+    veh, settings = _table(doc, "vehicle", where), _table(doc, "map", where)
     gravity = _number(veh, "gravity", 9.81, f"{where} [vehicle]")
     if "load" in settings:
         weight, what = _number(settings, "load", 0, f"{where} [map]"), "[map] load"
@@ -106,15 +121,18 @@ def read_vehicle(path):
             raise MapError(f"{path}: {e}") from None
     where = path or "the default vehicle"
     weight = _wheel_weight(doc, where)
-    model = dict(doc.get("model", {}))
+    model = dict(_table(doc, "model", where))
     stage = model.pop("stage", "full")
-    settings = doc.get("map", {})
+    settings = _table(doc, "map", where)
     slip = _number(settings, "slip", 0.2, f"{where} [map]")
     slip_max = _number(settings, "slip_max", 0.9, f"{where} [map]")
     if not (0 < slip_max < 1 and 0 <= slip <= slip_max):
         raise MapError(f"{where}: [map] slip = {slip} and slip_max = {slip_max}: need 0 <= slip <= slip_max < 1")
-    return {"tyre": tt.Tyre(**doc.get("tyre", {})), "model": tt.Model(stage, **model), "weight": weight,
-            "slip": slip, "slip_max": slip_max}
+    try:
+        tyre, model = tt.Tyre(**_table(doc, "tyre", where)), tt.Model(stage, **model)
+    except tt.InputError as e:
+        raise MapError(f"{where}: [tyre] or [model]: {e}") from None
+    return {"tyre": tyre, "model": model, "weight": weight, "slip": slip, "slip_max": slip_max}
 
 
 def read_soil(path, classes_path, base_name):
@@ -257,7 +275,7 @@ def _summary(out_path, shape, soil, table, counts, vehicle, bands, spread):
 
 def run_map(soil_path, classes_path, out_path, dem_path=None, vehicle_path=None, mode="serial", workers=None,
             scheduler=None, tile=256, heading=None, slope_bin=None, quiet=False, base=None, samples=None, seed=1,
-            distribution="lognormal", gradeability=True):
+            distribution="lognormal", gradeability=True, allow_large=False):
     """Writes the map (GeoTIFF of float64 bands, nodata -9999), OUT.png (a
     quick-look) and OUT.json (a summary); returns the summary.  samples:
     the soil samples per cell where values scatter (cv in the classes table,
@@ -266,11 +284,11 @@ def run_map(soil_path, classes_path, out_path, dem_path=None, vehicle_path=None,
 
     with rasterio.Env(GDAL_CACHEMAX=GDAL_CACHE_MB):
         return _run_map(soil_path, classes_path, out_path, dem_path, vehicle_path, mode, workers, scheduler, tile,
-                        heading, slope_bin, quiet, base, samples, seed, distribution, gradeability)
+                        heading, slope_bin, quiet, base, samples, seed, distribution, gradeability, allow_large)
 
 
 def _run_map(soil_path, classes_path, out_path, dem_path, vehicle_path, mode, workers, scheduler, tile, heading,
-             slope_bin, quiet, base, samples, seed, distribution, gradeability):
+             slope_bin, quiet, base, samples, seed, distribution, gradeability, allow_large):
     rasterio = need("rasterio", "the map tool")
 
     outputs = (out_path, out_path + ".json", out_path + ".png")
@@ -290,6 +308,9 @@ def _run_map(soil_path, classes_path, out_path, dem_path, vehicle_path, mode, wo
             with rasterio.open(dem_path) as dem:
                 _check_aligned(src, dem)
         height, width = src.height, src.width
+    if height * width > MAX_CELLS and not allow_large:
+        raise MapError(f"{soil_path} declares {height} x {width} = {height * width:.4g} cells, more than the "
+                       f"{MAX_CELLS:.0e} the map tool computes without --allow-large (add it to run anyway)")
     table = {}
     if soil["kind"] == "classes":  # each soil's own answers once: its gradeability and level-ground pull
         for code, (terrain, cv) in soil["classes"].items():

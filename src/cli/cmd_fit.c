@@ -158,6 +158,18 @@ static int parse_assignments(fit_options *o, const char *option, const char *tex
     return rc;
 }
 
+/* YYYY-MM-DD in digits, month 1-12, day 1-31. */
+static int is_date(const char *s)
+{
+    if (strlen(s) != 10 || s[4] != '-' || s[7] != '-')
+        return 0;
+    for (int i = 0; i < 10; ++i)
+        if (i != 4 && i != 7 && !(s[i] >= '0' && s[i] <= '9'))
+            return 0;
+    const int month = (s[5] - '0') * 10 + (s[6] - '0'), day = (s[8] - '0') * 10 + (s[9] - '0');
+    return month >= 1 && month <= 12 && day >= 1 && day <= 31;
+}
+
 static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
 {
     fit_options *o = ctx;
@@ -211,12 +223,17 @@ static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
     case OPT_CROSS:
         o->cross_validate = 1;
         return 0;
-    case OPT_NAME:
+    case OPT_NAME: /* the record's name, as the terrain readers hold it */
+        if (!v->text[0] || strlen(v->text) >= sizeof ((tt_terrain_entry *)0)->name) {
+            cli_error("--name '%.80s%s' is %zu characters: a terrain's name has 1 to %zu", v->text,
+                      strlen(v->text) > 80 ? "..." : "", strlen(v->text), sizeof ((tt_terrain_entry *)0)->name - 1);
+            return -1;
+        }
         o->name = v->text;
         return 0;
     case OPT_DATE:
-        if (strlen(v->text) != 10 || v->text[4] != '-' || v->text[7] != '-') {
-            cli_error("--date %s must be YYYY-MM-DD", v->text);
+        if (!is_date(v->text)) {
+            cli_error("--date %s must be a date YYYY-MM-DD (month 01-12, day 01-31)", v->text);
             return -1;
         }
         o->date = v->text;

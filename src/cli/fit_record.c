@@ -1,6 +1,7 @@
 /* terratyre fit -o: the fitted terrain as a record of the terrain files
  * (data/terrains.toml's format), read back with --terrain-file. */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "escape.h"
@@ -13,6 +14,33 @@ static void key_list(FILE *f, const char *key, const char *const *items, int cou
     for (int k = 0; k < count; ++k)
         fprintf(f, "%s\"%s\"", k ? ", " : "", items[k]);
     fprintf(f, "]\n");
+}
+
+/* "fitted to FILE and FILE, DATE" as one TOML string: the files' names
+ * (without their folders) and the date escaped as every string is. */
+static void write_fitted_source(FILE *f, const fit_options *o)
+{
+    size_t size = 64 + strlen(o->date);
+    for (int k = 0; k < o->file_count; ++k)
+        size += strlen(o->files[k]) + 5;
+    char *text = malloc(size);
+    if (!text) {
+        escape_toml(f, "fitted (the files' names did not fit in memory)");
+        return;
+    }
+    size_t n = (size_t)snprintf(text, size, "fitted to ");
+    for (int k = 0; k < o->file_count; ++k) {
+        const char *base = strrchr(o->files[k], '/');
+        n += (size_t)snprintf(text + n, size - n, "%s%s", base ? base + 1 : o->files[k],
+                              k + 1 < o->file_count ? " and " : "");
+    }
+    /* the readers hold fitted_source in a fixed field: shorten the names, never the date */
+    const size_t room = sizeof ((tt_terrain_entry *)0)->fitted_source - 1, tail = strlen(o->date) + 2;
+    if (n + tail > room)
+        n = (size_t)snprintf(text + room - tail - 3, size - (room - tail - 3), "...") + room - tail - 3;
+    snprintf(text + n, size - n, ", %s", o->date);
+    escape_toml(f, text);
+    free(text);
 }
 
 void fit_record_write(FILE *f, const fit_options *o, const cli *c, const tt_fit_problem *p,
@@ -44,15 +72,9 @@ void fit_record_write(FILE *f, const fit_options *o, const cli *c, const tt_fit_
     escape_toml(f, o->name);
     fprintf(f, "\nunits = \"SI\"\nlaw = \"%s\"\nsource = ", tt_pressure_law_name(p->start.law));
     escape_toml(f, start->source);
-    fprintf(f, "\nfitted_source = \"fitted to ");
-    for (int k = 0; k < o->file_count; ++k) {
-        const char *base = strrchr(o->files[k], '/');
-        base = base ? base + 1 : o->files[k];
-        for (const char *s = base; *s; ++s) /* inside the quotes opened above */
-            fprintf(f, "%s%c", *s == '"' || *s == '\\' ? "\\" : "", (unsigned char)*s < 0x20 ? '?' : *s);
-        fputs(k + 1 < o->file_count ? " and " : "", f);
-    }
-    fprintf(f, ", %s\"\n", o->date);
+    fprintf(f, "\nfitted_source = ");
+    write_fitted_source(f, o);
+    fputc('\n', f);
     key_list(f, "fitted", p->params, p->param_count);
     fprintf(f, "covariance = [");
     for (int k = 0; k < p->param_count * p->param_count; ++k)

@@ -46,8 +46,10 @@ static void print_setup(FILE *f, const fit_options *o, const cli *c, const tt_fi
     for (size_t i = 0; i < p->row_count; ++i)
         ++kinds[p->rows[i].kind];
     fprintf(f, "terratyre fit: %zu rows from", p->row_count);
-    for (int k = 0; k < o->file_count; ++k)
-        fprintf(f, " %s", o->files[k]);
+    for (int k = 0; k < o->file_count; ++k) {
+        fputc(' ', f);
+        cli_write_escaped(f, o->files[k]);
+    }
     fprintf(f, " (");
     for (int k = 0, first = 1; k < TT_FIT_KIND_COUNT; ++k)
         if (kinds[k]) {
@@ -55,7 +57,9 @@ static void print_setup(FILE *f, const fit_options *o, const cli *c, const tt_fi
             first = 0;
         }
     fprintf(f, "), %d conditions\n", o->data.groups.count);
-    fprintf(f, "start terrain: %s (law %s)\n", c->terrains[0].name, tt_pressure_law_name(p->start.law));
+    fputs("start terrain: ", f);
+    cli_write_escaped(f, c->terrains[0].name);
+    fprintf(f, " (law %s)\n", tt_pressure_law_name(p->start.law));
     if (kinds[TT_FIT_WHEEL]) {
         char buf[512];
         cli_model_summary(&p->model, buf, sizeof buf);
@@ -349,8 +353,13 @@ int fit_report_run(const fit_options *o, const cli *c, const tt_fit_problem *pro
         fit_record_write(out.f, o, c, problem, &res);
         if (cli_output_close(&out, 1) != 0)
             rc = EXIT_USAGE;
-        else if (!record_to_stdout)
-            fprintf(rep, "fitted terrain \"%s\" written to %s (use it with --terrain-file)\n", o->name, c->output);
+        else if (!record_to_stdout) {
+            fputs("fitted terrain \"", rep);
+            cli_write_escaped(rep, o->name);
+            fputs("\" written to ", rep);
+            cli_write_escaped(rep, c->output);
+            fputs(" (use it with --terrain-file)\n", rep);
+        }
     }
     if (rc == EXIT_OK && o->plot)
         rc = draw(o, c, problem, &res, cv) == 0 ? EXIT_OK : EXIT_MODEL;

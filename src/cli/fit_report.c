@@ -288,6 +288,15 @@ static int draw(const fit_options *o, const cli *c, const tt_fit_problem *p, con
     return !script || plot_finish(&req, script) != 0 ? -1 : 0;
 }
 
+static void say_written(FILE *rep, const char *name, const char *path)
+{
+    fputs("fitted terrain \"", rep);
+    cli_write_escaped(rep, name);
+    fputs("\" written to ", rep);
+    cli_write_escaped(rep, path);
+    fputs(" (use it with --terrain-file)\n", rep);
+}
+
 int fit_report_run(const fit_options *o, const cli *c, const tt_fit_problem *problem)
 {
     const int record_to_stdout = c->output && strcmp(c->output, "-") == 0;
@@ -353,13 +362,8 @@ int fit_report_run(const fit_options *o, const cli *c, const tt_fit_problem *pro
         fit_record_write(out.f, o, c, problem, &res);
         if (cli_output_close(&out, 1) != 0)
             rc = EXIT_USAGE;
-        else if (!record_to_stdout) {
-            fputs("fitted terrain \"", rep);
-            cli_write_escaped(rep, o->name);
-            fputs("\" written to ", rep);
-            cli_write_escaped(rep, c->output);
-            fputs(" (use it with --terrain-file)\n", rep);
-        }
+        else if (!record_to_stdout)
+            say_written(rep, o->name, c->output);
     }
     if (rc == EXIT_OK && o->plot)
         rc = draw(o, c, problem, &res, cv) == 0 ? EXIT_OK : EXIT_MODEL;

@@ -113,6 +113,8 @@ add_test(NAME fit_cli
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fit_cli.sh $<TARGET_FILE:terratyre_cli> ${PROJECT_SOURCE_DIR})
 # slopes: level ground unchanged, the gradeability against the quarter car on the slope
 add_test(NAME slope_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slope_cli.sh $<TARGET_FILE:terratyre_cli>)
+add_test(NAME signals
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/signals.sh $<TARGET_FILE:terratyre_cli> ${PROJECT_SOURCE_DIR})
 add_test(NAME hostile_records
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile_records.sh $<TARGET_FILE:terratyre_cli> ${PROJECT_SOURCE_DIR})
 add_test(NAME no_output_onto_input

@@ -2,7 +2,8 @@
 # Builds the Python package against this build into a temporary folder and
 # runs the mobility-map checks with it: class maps (tests/maps_check.py),
 # parameter bands and sampled soils (tests/maps_samples_check.py), and its
-# files against links, FIFOs, inputs and signals (tests/maps_files.py).
+# files against links, FIFOs, inputs and signals (tests/maps_files.py), and
+# cells of bad elevation or soil (tests/maps_bad_cells.py).
 # Usage: maps.sh BUILD_DIR
 set -eu
 build=$(cd "$1" && pwd)
@@ -15,3 +16,4 @@ cd "$tmp"
 PYTHONDONTWRITEBYTECODE=1 PYTHONPATH=$tmp/lib /usr/bin/python3 "$(dirname "$src")/tests/maps_check.py"
 PYTHONDONTWRITEBYTECODE=1 PYTHONPATH=$tmp/lib /usr/bin/python3 "$(dirname "$src")/tests/maps_samples_check.py"
 PYTHONDONTWRITEBYTECODE=1 PYTHONPATH=$tmp/lib /usr/bin/python3 "$(dirname "$src")/tests/maps_files.py"
+PYTHONDONTWRITEBYTECODE=1 PYTHONPATH=$tmp/lib /usr/bin/python3 "$(dirname "$src")/tests/maps_bad_cells.py"

@@ -63,9 +63,12 @@ typedef struct tt_cell {
  *      largest pull that is not positive is TT_CELL_NO_PULL; else
  *      TT_CELL_TOO_STEEP.
  *
- * A soil that fails tt_terrain_validate gives reason TT_CELL_BAD_SOIL (err
- * says why) and TT_OK.  TT_ERR_INVALID for a vehicle or slope out of
- * range. */
+ * A soil that fails tt_terrain_validate, or whose load balance or
+ * gradeability cannot be solved (values in range that the contact cannot
+ * resolve, as a soil so stiff that the wheel sinks less than 4e-10 m),
+ * gives reason TT_CELL_BAD_SOIL (err says why) and TT_OK: a per-cell
+ * status, not the map's error.  TT_ERR_INVALID for a vehicle, slope, tyre
+ * or model out of range. */
 TT_API tt_status tt_cell_eval(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
                               const tt_cell_vehicle *vehicle, double slope, int gradeability, tt_cell *out,
                               tt_error *err);

@@ -43,12 +43,17 @@ def band_list(stochastic):
     return BANDS + (STOCHASTIC_BANDS if stochastic else ())
 
 
+MAX_ELEVATION = 1e5  # [m]; the deepest trench and the highest peak are within 11 km
+
+
 def slope_degrees(dem, pixel_x, pixel_y, heading, nodata):
     """The slope [deg] of every cell of dem (with a one-cell halo around the
     tile's cells): along the heading (compass degrees, uphill positive) or,
-    with heading None, the steepest (always >= 0).  NaN where a neighbour is
-    nodata."""
-    h = np.where(dem == nodata, np.nan, dem.astype(float))
+    with heading None, the steepest (always >= 0).  NaN where the cell or a
+    neighbour is nodata, or not an elevation at all (inf, NaN, beyond +-1e5 m: no ground
+    on Earth is), so such a cell is nodata in the map, not its error."""
+    z = dem.astype(float)
+    h = np.where((dem == nodata) | ~(np.abs(z) <= MAX_ELEVATION), np.nan, z)
     d_row, d_col = np.gradient(h, pixel_y, pixel_x)
     east, north = d_col, -d_row
     if heading is None:
@@ -56,6 +61,7 @@ def slope_degrees(dem, pixel_x, pixel_y, heading, nodata):
     else:
         t = np.radians(heading)
         s = east * np.sin(t) + north * np.cos(t)
+    s[np.isnan(h)] = np.nan  # the centred differences skip the cell itself
     return np.degrees(np.arctan(s))
 
 

@@ -29,6 +29,14 @@ static tt_status check_vehicle(const tt_cell_vehicle *v, double slope, tt_error 
     return TT_OK;
 }
 
+/* A soil the contact cannot resolve: no-go for that reason (err says why). */
+static tt_status bad_soil(tt_cell *out)
+{
+    memset(out, 0, sizeof *out);
+    out->reason = TT_CELL_BAD_SOIL;
+    return TT_OK;
+}
+
 /* Steps 2 and 3 of the rule for a wheel carried at the stated slip. */
 static tt_status pull_reason(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
                              const tt_cell_vehicle *v, double slope, double pull, tt_cell *out, tt_error *err)
@@ -46,7 +54,7 @@ static tt_status pull_reason(const tt_terrain *soil, const tt_tyre *tyre, const 
                                                  &reaches, &best, &evaluations, err);
     out->evaluations += evaluations;
     if (st < 0)
-        return st;
+        return bad_soil(out);
     if (st != TT_OK || !(best > 0.0))
         out->reason = TT_CELL_NO_PULL;
     else
@@ -61,14 +69,19 @@ tt_status tt_cell_eval(const tt_terrain *soil, const tt_tyre *tyre, const tt_mod
     tt_status st = check_vehicle(vehicle, slope, err);
     if (st != TT_OK)
         return st;
+    if ((st = tt_tyre_validate(tyre, err)) != TT_OK || (st = tt_model_validate(model, err)) != TT_OK)
+        return st;
     if (tt_terrain_validate(soil, err) != TT_OK) {
         out->reason = TT_CELL_BAD_SOIL;
         return TT_OK;
     }
+    /* vehicle, tyre and model are valid: what fails from here is this
+     * cell's soil (values in range that the contact cannot resolve, as a
+     * soil so stiff that the load sinks less than 4e-10 m) */
     tt_sinkage s;
     st = tt_sinkage_solve(soil, tyre, model, vehicle->weight * cos(slope), vehicle->slip, 0.0, &s, err);
     if (st < 0)
-        return st;
+        return bad_soil(out);
     out->evaluations = s.evaluations;
     out->carried = st == TT_OK;
     if (out->carried) {
@@ -85,7 +98,7 @@ tt_status tt_cell_eval(const tt_terrain *soil, const tt_tyre *tyre, const tt_mod
     tt_gradeability g;
     st = tt_gradeability_solve(soil, tyre, model, vehicle->weight, vehicle->slip_max, &g, err);
     if (st < 0)
-        return st;
+        return bad_soil(out);
     out->evaluations += g.evaluations;
     out->gradeability = g.slope;
     out->max_dp_over_w = g.level_pull / vehicle->weight;

@@ -2,12 +2,13 @@
  * table over their keys (fit_groups.h). */
 #include "fit_groups.h"
 
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
-static size_t key_hash(const char *key)
+static uint64_t key_hash(const char *key)
 {
-    size_t h = 14695981039346656037u; /* FNV-1a */
+    uint64_t h = 14695981039346656037u; /* FNV-1a, 64 bits */
     for (const unsigned char *p = (const unsigned char *)key; *p; ++p)
         h = (h ^ *p) * 1099511628211u;
     return h;
@@ -16,7 +17,7 @@ static size_t key_hash(const char *key)
 /* The slot of key in the table: its group's, or the empty one it goes in. */
 static size_t group_slot(const fit_groups *d, const char *key)
 {
-    size_t i = key_hash(key) & (d->slot_count - 1);
+    size_t i = (size_t)(key_hash(key) & (d->slot_count - 1));
     while (d->slots[i] && strcmp(d->keys[d->slots[i] - 1], key) != 0)
         i = (i + 1) & (d->slot_count - 1);
     return i;

@@ -165,8 +165,11 @@ FILE *plot_begin(plot_request *req, const char *made_by)
     escape_comment(f, req->script_path);
     /* absolute paths: the script renders from any folder */
     char *plot_abs = cli_absolute_path(req->plot_path), *csv_abs = cli_absolute_path(req->csv_path);
-    fprintf(f, "\nset terminal %s\nset output ", req->terminal);
+    /* tt_output: where terratyre has gnuplot draw it (a temporary beside
+     * the figure, renamed into place when gnuplot succeeds) */
+    fprintf(f, "\nset terminal %s\nset output (exists('tt_output') ? tt_output : ", req->terminal);
     escape_gnuplot(f, plot_abs ? plot_abs : req->plot_path);
+    fputc(')', f);
     fprintf(f, "\nset datafile separator ','\nset datafile columnheaders\ndata = ");
     escape_gnuplot(f, csv_abs ? csv_abs : req->csv_path);
     free(plot_abs);
@@ -218,24 +221,41 @@ int plot_finish(plot_request *req, FILE *script)
                 req->plot_path, req->csv_path, req->script_path, req->script_path);
         return 0;
     }
+    /* the figure as every output: drawn into an unpredictable temporary
+     * beside it (removed on a signal), renamed into place when complete */
+    cli_output image;
+    if (cli_output_open(&image, req->plot_path) != 0)
+        return -1;
+    char *assign = NULL;
+    if (image.temp_path) { /* gnuplot writes the temporary by its name; ours stays empty */
+        const size_t n = strlen(image.temp_path) * 2 + 16;
+        if ((assign = malloc(n)) != NULL) {
+            FILE *m = fmemopen(assign, n, "w");
+            fputs("tt_output=", m);
+            escape_gnuplot(m, image.temp_path);
+            fclose(m);
+        }
+    }
     fflush(NULL);
     const pid_t pid = fork();
     if (pid < 0) {
         cli_error("cannot start gnuplot: %s", strerror(errno));
+        free(assign);
+        cli_output_close(&image, 0);
         return -1;
     }
     if (pid == 0) {
-        char *const args[] = {"gnuplot", (char *)req->script_path, NULL};
-        execvp("gnuplot", args);
+        char *const with[] = {"gnuplot", "-e", assign, (char *)req->script_path, NULL};
+        char *const plain[] = {"gnuplot", (char *)req->script_path, NULL};
+        execvp("gnuplot", assign ? with : plain);
         _exit(127);
     }
     int status = 0;
     while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
         ;
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-        remove(req->plot_path);
+    free(assign);
+    const int drawn = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    if (!drawn)
         cli_error("gnuplot failed on %s; no figure was written", req->script_path);
-        return -1;
-    }
-    return 0;
+    return cli_output_close(&image, drawn) == 0 && drawn ? 0 : -1;
 }

@@ -82,6 +82,8 @@ done
 check "threads 0" 2 "--threads.*outside|--threads.*must" -- "$tt" sweep --threads 0
 check "a list where one number goes" 2 "--slip '0.1,0.2' is a list or a range, and --slip takes one number: .terratyre sweep. takes lists" -- "$tt" contact --sinkage 0.05 --slip 0.1,0.2
 check "a step longer than the output interval names both options" 2 "step = 0.1 s \\(\\[run\\] step, --dt\\) is longer than output_interval = 0.01 s \\(\\[run\\] output_interval, --output-interval\\)" -- "$tt" simulate --dt 0.1
+check "MATLAB's start:step:stop" 2 "--slip 0:0.01:0.9 is FROM:TO:STEP, from 0 to 0.01 in steps of 0.9: that is the one value 0. For MATLAB's start:step:stop write 0:0.9:0.01" -- "$tt" sweep --slip 0:0.01:0.9
+check "skid and slip together" 2 "give --slip \\(a driven wheel\\) or --skid \\(a towed one\\), not both" -- "$tt" contact --sinkage 0.05 --skid 0.5 --slip 0.2
 check "threads fraction" 2 "--threads 2.5 must be a whole number in \[1, 1024\]" -- "$tt" sweep --threads 2.5
 
 # a sweep to a file is complete: 91 data rows for one terrain, no partial file left

@@ -93,6 +93,11 @@ static int parse_range(const char *name, const char *text, double lo, double hi,
         cli_error("%s %s: TO must not be below FROM", name, text);
         return -1;
     }
+    if (step > to - from && to > from) { /* one value: MATLAB's start:step:stop read as FROM:TO:STEP */
+        cli_error("%s %s is FROM:TO:STEP, from %g to %g in steps of %g: that is the one value %g. For MATLAB's "
+                  "start:step:stop write %g:%g:%g", name, text, from, to, step, from, from, step, to);
+        return -1;
+    }
     const double count = floor((to - from) / step + 1e-9) + 1.0;
     if (count > MAX_SLIPS) {
         cli_error("%s %s gives %.0f values; at most %d", name, text, count, MAX_SLIPS);

@@ -7,10 +7,13 @@ int cli_wheel_option(cli_wheel *w, const cli_option *opt, const cli_value *v)
 {
     switch (opt->id) {
     case CLI_WHEEL_SLIP:
-        w->slip = v->number;
-        return 1;
     case CLI_WHEEL_SKID:
-        w->slip = tt_slip_from_skid(v->number);
+        if (w->given && w->given != opt->id) {
+            cli_error("give --slip (a driven wheel) or --skid (a towed one), not both");
+            return -1;
+        }
+        w->given = opt->id;
+        w->slip = opt->id == CLI_WHEEL_SLIP ? v->number : tt_slip_from_skid(v->number);
         return 1;
     case CLI_WHEEL_RUT:
         w->has_rut = 1;

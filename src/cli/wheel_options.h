@@ -22,6 +22,7 @@ typedef struct cli_wheel {
     double slip;           /* driving slip (a --skid converted) */
     double slip_angle_deg; /* [deg] */
     int has_rut, has_slip_angle;
+    int given; /* CLI_WHEEL_SLIP or CLI_WHEEL_SKID when one was given */
     tt_terrain_state rut;
 } cli_wheel;
 

@@ -133,6 +133,24 @@ height = -0.12
         check(airborne.any() and landed and close < 1e-3,
               f"a large step: the wheel leaves the ground, lands again, and the energy closes to {close:.1e}")
 
+    # ---- a deep step down: the sinkage limit is the depth below the local ground ----
+    down, err = simulate(tmp, "down", """[torque]
+kind = "constant"
+value = 800
+[run]
+end_time = 4
+[path]
+profile = "step"
+start = 3
+length = 2
+height = -0.3
+""")
+    deepest = down["hub_sinkage_m"].max() if down is not None else math.nan
+    print(f"   step 0.3 m down at 800 N m: {err.strip().splitlines()[0] if err.strip() else ''}")
+    check(down is not None and down["t_s"][-1] == 4 and down["x_m"][-1] > 5 and deepest < 0.05,
+          f"a 0.3 m step down is driven down, not immobilised (deepest hub sinkage {deepest:.4g} m, "
+          f"below the local ground)")
+
     # ---- soil patches: continuous across, the second soil's steady state ----
     patch, err = simulate(tmp, "patch", """[model]
 stage = "wong-reece"
@@ -206,6 +224,15 @@ interpolation = "{interp}"
             ok = dev < tol
             print(f"   road.csv ({interp}): the ground under the hub within {dev:.2e} m of 0.02 sin(x/3)")
         check(ok, f"a profile table ({interp}) is read and interpolated")
+    # the steepness is the interpolant's: points 8 mm up and down every 1 cm pass as a
+    # line (38.7 deg) but not as a natural spline, which overshoots between them
+    with open(os.path.join(tmp, "zigzag.csv"), "w") as f:
+        f.write("".join(f"{0.01 * i!r},{0.008 * (i % 2)!r}\n" for i in range(2001)))
+    for interp, refused in (("linear", False), ("cubic", True)):
+        run, err = simulate(tmp, "zigzag_" + interp, f'[run]\nend_time = 0.1\n[path]\nfile = "zigzag.csv"\n'
+                                                      f'interpolation = "{interp}"\n')
+        check((run is None) == refused and (not refused or "deg steep" in err),
+              f"a zig-zag table ({interp}) is {'refused' if refused else 'accepted'}: {err.strip()[:160]}")
     bad = {"unsorted": "0,0\n2,0.1\n1,0.1\n", "nan": "0,0\n1,nan\n", "steep": "0,0\n1,0\n1.1,0.5\n"}
     expect = {"unsorted": ":3: x = 1 m after 2 m", "nan": ":2: not a decimal number", "steep": ":3: the height changes"}
     for name, text in bad.items():

@@ -55,6 +55,16 @@ typedef struct tt_path {
 /* Height [m] and slope dh/dx [-] of the profile at x [m]. */
 TT_API void tt_path_height(const tt_path *path, double x, double *height, double *slope);
 
+/* The hub's clearance [m]: its distance from (x, hub_height) [m] to the
+ * nearest ground point within reach [m] horizontally (beyond, the wheel
+ * cannot touch it), and the sine and cosine of the ground's slope a there:
+ * the normal from the ground to the hub is (-sin a, cos a).  On a straight
+ * slope it is the tangent line's distance (hub_height - h) cos a; at a
+ * corner of a ramp or a linear table the corner's.  A hub at or below the
+ * ground under it gets (hub_height - h) cos a <= 0. */
+TT_API double tt_path_clearance(const tt_path *path, double x, double hub_height, double reach, double *sin_a,
+                                double *cos_a);
+
 /* The patch at x: its index (-1 before the first patch or with none). */
 TT_API int tt_path_patch(const tt_path *path, double x);
 

@@ -191,6 +191,13 @@ typedef struct tt_qc_output {
     int patch;                   /* the soil patch under the hub (-1: the car's own soil) */
 } tt_qc_output;
 
+/* The hub's depth [m] below the local ground at state y: the contact's
+ * hub sinkage, x_w on level ground, r minus the hub's clearance
+ * (tt_path_clearance) on a path.  cos_a and sin_a (each may be NULL)
+ * receive the cosine and sine of the ground's slope a at the nearest
+ * ground point, by which the soil's forces are turned. */
+TT_API double tt_qc_hub_depth(const tt_quarter_car *qc, const double *y, double *cos_a, double *sin_a);
+
 TT_API tt_status tt_quarter_car_validate(const tt_quarter_car *qc, tt_error *err);
 
 /* State at t = 0: speed v0 [m/s], wheel speed omega0 [rad/s], both masses at

@@ -251,7 +251,7 @@ static void print_summary(const tt_quarter_car *qc, const tt_qc_state *fin, cons
             "terratyre simulate: %s; t = %.4g s, speed %.4g m/s, wheel %.4g rad/s, slip %.3f%s, hub sinkage "
             "%.4g m, body %.4g m; %ld force evaluations%s, wall %.3g s (%.0fx real time)\n",
             status, fin->t, fin->y[TT_QC_V], fin->y[TT_QC_OMEGA], slip,
-            slip > 0.99 ? " (wheel spinning, car stalled)" : "", fin->y[TT_QC_XW], fin->y[TT_QC_XQ],
+            slip > 0.99 ? " (wheel spinning, car stalled)" : "", tt_qc_hub_depth(qc, fin->y, NULL, NULL), fin->y[TT_QC_XQ],
             fin->evaluations, passes, wall, wall > 0 ? fin->t / wall : INFINITY);
     if (fin->steps > 0)
         fprintf(stderr, "terratyre simulate: %ld RK4 steps, step x stiffness up to %.3g (stable below %.3g)\n",

@@ -150,6 +150,32 @@ void tt_path_height(const tt_path *p, double x, double *h, double *dh)
     }
 }
 
+/* The steepest slope on the table's segment i (the linear one's own; the
+ * spline's derivative is quadratic there, steepest at an end or at its
+ * vertex), and where it is. */
+static double table_steepest(const tt_path *p, size_t i, double *where)
+{
+    const double L = p->x[i + 1] - p->x[i];
+    double best = (p->h[i + 1] - p->h[i]) / L;
+    *where = p->x[i];
+    if (!p->cubic)
+        return best;
+    const double ml = p->m[i], mh = p->m[i + 1];
+    double t[3] = {0.0, 1.0, ml != mh ? ml / (ml - mh) : 0.0};
+    for (int k = 0; k < 3; ++k) {
+        if (!(t[k] >= 0.0 && t[k] <= 1.0))
+            continue;
+        const double a = 1.0 - t[k];
+        const double dh = (p->h[i + 1] - p->h[i]) / L +
+                          L / 6.0 * ((1.0 - 3.0 * a * a) * ml + (3.0 * t[k] * t[k] - 1.0) * mh);
+        if (k == 0 || fabs(dh) > fabs(best)) {
+            best = dh;
+            *where = p->x[i] + t[k] * L;
+        }
+    }
+    return best;
+}
+
 int tt_path_patch(const tt_path *p, double x)
 {
     int k = -1;
@@ -183,13 +209,18 @@ tt_status tt_path_validate(const tt_path *p, double max_slope, tt_error *err)
                 return TT_ERR_INVALID;
             }
     }
-    /* no stretch steeper than the wheel meets as a local slope */
-    const double span = p->kind == TT_PROFILE_TABLE ? p->x[p->count - 1] - p->x[0] : 2.0 * p->length;
-    const double from = p->kind == TT_PROFILE_TABLE ? p->x[0] : p->start;
-    for (int i = 0; i <= 2000 && p->kind != TT_PROFILE_FLAT; ++i) {
-        double h, dh;
-        const double x = from + span * i / 2000.0;
-        tt_path_height(p, x, &h, &dh);
+    /* no stretch steeper than the wheel meets as a local slope: a table's
+     * interpolant segment by segment, a shape sampled finely */
+    const size_t samples = p->kind == TT_PROFILE_TABLE ? p->count - 1 : p->kind == TT_PROFILE_FLAT ? 0 : 2001;
+    for (size_t i = 0; i < samples; ++i) {
+        double x, dh;
+        if (p->kind == TT_PROFILE_TABLE) {
+            dh = table_steepest(p, i, &x);
+        } else {
+            double h;
+            x = p->start + 2.0 * p->length * (double)i / 2000.0;
+            tt_path_height(p, x, &h, &dh);
+        }
         if (!(fabs(dh) <= max_slope)) {
             tt_error_set(err, "the profile is %.3g deg steep at x = %g m; the wheel meets the ground as a local "
                               "slope only up to %.3g deg",

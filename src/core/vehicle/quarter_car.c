@@ -139,6 +139,22 @@ static tt_status path_contact(const tt_quarter_car *qc, double x, double z, doub
     return st > st2 ? st : st2;
 }
 
+double tt_qc_hub_depth(const tt_quarter_car *qc, const double *y, double *cos_a, double *sin_a)
+{
+    double unused_cos, unused_sin;
+    cos_a = cos_a ? cos_a : &unused_cos;
+    sin_a = sin_a ? sin_a : &unused_sin;
+    *cos_a = 1.0;
+    *sin_a = 0.0;
+    if (!qc->path || qc->path->kind == TT_PROFILE_FLAT)
+        return y[TT_QC_XW];
+    /* The hub stands r - x_w above the datum; the rim (or the substitute
+     * circle, whose hub sinkage is measured the same way) reaches r below
+     * it towards the nearest ground point. */
+    const double r = qc->tyre->radius;
+    return r - tt_path_clearance(qc->path, y[TT_QC_X], r - y[TT_QC_XW], r, sin_a, cos_a);
+}
+
 /* F_z, F_x and M_y from the soil at the state (none in the air).  On a
  * path the hub's depth is taken normal to the local surface and the soil's
  * normal and tangential forces are turned by its slope. */
@@ -146,11 +162,8 @@ static tt_status soil_forces(const tt_quarter_car *qc, double t, const double *y
                              tt_qc_counters *count, tt_error *err)
 {
     const double r = qc->tyre->radius;
-    double h = 0.0, dh = 0.0;
-    if (qc->path)
-        tt_path_height(qc->path, y[TT_QC_X], &h, &dh);
-    const double cos_a = 1.0 / sqrt(1.0 + dh * dh), sin_a = dh * cos_a;
-    const double xw = qc->path ? (y[TT_QC_XW] + h) * cos_a : y[TT_QC_XW];
+    double cos_a, sin_a;
+    const double xw = tt_qc_hub_depth(qc, y, &cos_a, &sin_a);
     if (qc->mode == TT_QC_HORIZONTAL) {
         f->Fx = qc->horizontal_gain * f->slip;
         f->My = f->Fx * r;
@@ -179,8 +192,10 @@ static tt_status soil_forces(const tt_quarter_car *qc, double t, const double *y
         const double v_now = y[TT_QC_V];
         const double moving = fmin(1.0, fmax(-1.0, v_now / qc->vehicle.slip_speed));
         f->Fx = f->contact.thrust - f->contact.compaction * moving;
-        f->My = qc->wheel_torque == TT_WHEEL_TORQUE_SHEAR ? f->contact.M : f->contact.DP * r;
-        if (qc->path && dh != 0.0) { /* normal and tangential forces into the car's axes */
+        /* F_x r: the tangential force at the rim (the normal force passes
+         * through the hub), with the faded compaction resistance */
+        f->My = qc->wheel_torque == TT_WHEEL_TORQUE_SHEAR ? f->contact.M : f->Fx * r;
+        if (sin_a != 0.0) { /* normal and tangential forces into the car's axes */
             const double N = f->Fz, T = f->Fx;
             f->Fx = T * cos_a - N * sin_a;
             f->Fz = T * sin_a + N * cos_a;
@@ -266,12 +281,13 @@ int tt_qc_finite_state(const double *y)
 tt_status tt_qc_check_immobilised(const tt_quarter_car *qc, const tt_qc_state *s, tt_error *err)
 {
     const double limit = qc->model->sinkage_limit * qc->tyre->radius;
-    if (qc->mode != TT_QC_HORIZONTAL && s->y[TT_QC_XW] > limit) {
+    const double depth = tt_qc_hub_depth(qc, s->y, NULL, NULL);
+    if (qc->mode != TT_QC_HORIZONTAL && depth > limit) {
         tt_error_set(err, "immobilised at t = %.6g s: hub sinkage %.6g m passed the limit %.6g m "
                           "(speed %.6g m/s); the limit is the model setting sinkage_limit = %g "
                           "of the radius, which can be raised up to 1 (--sinkage-limit F, "
                           "[model] sinkage_limit)",
-                     s->t, s->y[TT_QC_XW], limit, s->y[TT_QC_V], qc->model->sinkage_limit);
+                     s->t, depth, limit, s->y[TT_QC_V], qc->model->sinkage_limit);
         return TT_IMMOBILISED;
     }
     return TT_OK;
@@ -294,7 +310,7 @@ tt_status tt_qc_output_at(const tt_quarter_car *qc, const tt_qc_state *state, tt
     out->v = y[TT_QC_V];
     out->omega = y[TT_QC_OMEGA];
     out->slip = f.slip;
-    out->hub_sinkage = qc->mode == TT_QC_HORIZONTAL ? qc->horizontal_sinkage : y[TT_QC_XW];
+    out->hub_sinkage = qc->mode == TT_QC_HORIZONTAL ? qc->horizontal_sinkage : tt_qc_hub_depth(qc, y, NULL, NULL);
     out->soil_sinkage = f.in_contact ? f.contact.soil_sinkage : 0.0;
     out->body_position = y[TT_QC_XQ];
     out->Fz = f.Fz;
@@ -309,7 +325,6 @@ tt_status tt_qc_output_at(const tt_quarter_car *qc, const tt_qc_state *state, tt
     if (qc->path) {
         double dh;
         tt_path_height(qc->path, y[TT_QC_X], &out->ground, &dh);
-        out->hub_sinkage = y[TT_QC_XW] + out->ground; /* below the local ground */
     }
     /* the rut left behind: the rim's depth at the exit angle (rigid) */
     out->rut = f.in_contact ? fmax(0.0, f.contact.soil_sinkage - qc->tyre->radius * (1.0 - cos(f.contact.theta_r))) : 0.0;

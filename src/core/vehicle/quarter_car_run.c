@@ -98,7 +98,8 @@ static double sinkage_event(void *ctx, const double *y)
     const qc_system *sys = ctx;
     const tt_quarter_car *qc = sys->qc;
     return qc->mode == TT_QC_HORIZONTAL ? -1.0
-                                        : y[TT_QC_XW] - qc->model->sinkage_limit * qc->tyre->radius;
+                                        : tt_qc_hub_depth(qc, y, NULL, NULL) -
+                                              qc->model->sinkage_limit * qc->tyre->radius;
 }
 
 /* The longest step that samples the path's features (tt_path_travel_limit),

@@ -148,9 +148,9 @@ static tt_status pulse(void *ctx, double t, const double *y, double *dy, tt_erro
     return TT_OK;
 }
 
-static double pulse_step_limit(void *ctx, const double *y)
+static double pulse_step_limit(void *ctx, double t, const double *y)
 {
-    (void)ctx;
+    (void)ctx, (void)t;
     const double x = y[1], away = x < 5.0 ? 5.0 - x : x > 5.1 ? x - 5.1 : 0.0;
     return away + 0.025;
 }

@@ -196,6 +196,64 @@ static void mirror_symmetry(void **state)
     tt_terrain_library_free(&w.lib);
 }
 
+/* A car at rest with no torque stays at rest: the compaction resistance
+ * fades at standstill instead of pushing it backwards (it once reached
+ * -3.4 m/s in 5 s, the soil supplying 9 kJ); what remains is the slip
+ * regularisation's creep, far below slip_speed. */
+static void at_rest_stays_at_rest(void **state)
+{
+    (void)state;
+    world w;
+    world_init(&w, "Sandy loam 1");
+    tt_st_state s = {0};
+    assert_int_equal(tt_st_run(&w.setup, &s, 5.0, 0.5, 1e-7, NULL, NULL, NULL, NULL), TT_OK);
+    tt_st_report r;
+    assert_int_equal(tt_st_report_at(&w.setup, &s, &r, NULL), TT_OK);
+    print_message("  at rest, 5 s: u %.3g m/s, X %.3g m, kinetic %.3g J, soil %.3g J\n", s.u, s.x,
+                  r.kinetic_energy, s.dissipated);
+    assert_true(fabs(s.u) < 1e-2 * w.car.slip_speed && fabs(s.x) < 1e-3);
+    /* the wheels settle at a small backward spin, where the shear torque
+     * of the regularised slip vanishes: about 1 uJ from the soil */
+    assert_true(r.kinetic_energy < 1e-3 && s.dissipated > -1e-3);
+    tt_terrain_library_free(&w.lib);
+}
+
+/* Reversing is refused, not driven with forces of the forward law. */
+static void reversing_is_refused(void **state)
+{
+    (void)state;
+    world w;
+    world_init(&w, "Sandy loam 1");
+    w.car.torque_front = w.car.torque_rear = -300.0;
+    tt_st_state s = {0};
+    tt_error err;
+    assert_int_equal(tt_st_run(&w.setup, &s, 5.0, 0.5, 1e-7, NULL, NULL, NULL, &err), TT_ERR_DOMAIN);
+    assert_non_null(strstr(err.message, "reverses"));
+    assert_true(s.u >= -2.0 * w.car.slip_speed);
+    tt_terrain_library_free(&w.lib);
+}
+
+/* A lane change of half a second is seen by the default tolerance: the
+ * adaptive step once crossed the whole manoeuvre and the car went straight. */
+static void a_quick_manoeuvre_is_seen(void **state)
+{
+    (void)state;
+    world w;
+    world_init(&w, "Sandy loam 1");
+    w.car.torque_rear = 500.0;
+    w.car.steer_amplitude = 3.0 * DEG;
+    w.car.steer_start = 1.0;
+    w.car.steer_period = 0.5;
+    const tt_st_state s0 = {0.0, 0.0, 0.0, 0.0, 5.0, 0.0, 0.0, 12.5, 13.0, 0.0, 0.0};
+    tt_st_state coarse = s0, fine = s0;
+    assert_int_equal(tt_st_run(&w.setup, &coarse, 4.0, 0.5, 1e-7, NULL, NULL, NULL, NULL), TT_OK);
+    assert_int_equal(tt_st_run(&w.setup, &fine, 4.0, 0.5, 1e-11, NULL, NULL, NULL, NULL), TT_OK);
+    print_message("  0.5 s lane change: Y %.6g m at rtol 1e-7, %.6g m at 1e-11\n", coarse.y, fine.y);
+    assert_true(fabs(fine.y) > 0.01);
+    assert_double_equal(coarse.y, fine.y, 1e-3 * fabs(fine.y));
+    tt_terrain_library_free(&w.lib);
+}
+
 static void refuses_bad_input(void **state)
 {
     (void)state;
@@ -226,6 +284,9 @@ int main(void)
         cmocka_unit_test(steady_turn_is_the_linear_bicycle),
         cmocka_unit_test(energy_closes),
         cmocka_unit_test(mirror_symmetry),
+        cmocka_unit_test(at_rest_stays_at_rest),
+        cmocka_unit_test(reversing_is_refused),
+        cmocka_unit_test(a_quick_manoeuvre_is_seen),
         cmocka_unit_test(refuses_bad_input),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

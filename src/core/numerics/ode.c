@@ -170,7 +170,7 @@ tt_status tt_ode_dp5_advance(const tt_ode_problem *p, double *t, double *y, doub
     while (*t < t_end) {
         if (tt_ode_budget_spent(p, *t, err))
             return TT_NOT_CONVERGED;
-        *h = tt_ode_capped_step(p, y, *h);
+        *h = tt_ode_capped_step(p, *t, y, *h);
         const double remaining = t_end - *t;
         const int last = *h >= remaining;
         double step = last ? remaining : *h;

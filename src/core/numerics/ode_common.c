@@ -25,11 +25,11 @@ int tt_ode_budget_spent(const tt_ode_problem *p, double t, tt_error *err)
     return 0;
 }
 
-double tt_ode_capped_step(const tt_ode_problem *p, const double *y, double h)
+double tt_ode_capped_step(const tt_ode_problem *p, double t, const double *y, double h)
 {
     if (!p->max_step)
         return h;
-    const double cap = p->max_step(p->ctx, y);
+    const double cap = p->max_step(p->ctx, t, y);
     return cap > 0.0 && cap < h ? cap : h;
 }
 

@@ -61,9 +61,9 @@ typedef struct tt_ode_problem {
      * to > 0 is shortened to end just past the crossing (NULL: none). */
     double (*event)(void *ctx, const double *y);
     tt_ode_samples *samples; /* NULL: none */
-    /* The longest error-controlled step from y [s] (NULL: none): error
-     * control cannot see forcing that a step jumps over entirely. */
-    double (*max_step)(void *ctx, const double *y);
+    /* The longest error-controlled step from (t, y) [s] (NULL: none):
+     * error control cannot see forcing that a step jumps over entirely. */
+    double (*max_step)(void *ctx, double t, const double *y);
 } tt_ode_problem;
 
 /* One step of length s of a method from the point it holds, into next;
@@ -102,8 +102,8 @@ double tt_ode_error_norm(int n, const double *e, const double *y, const double *
 /* 1 (and the message) when the problem's evaluation limit is reached. */
 int tt_ode_budget_spent(const tt_ode_problem *p, double t, tt_error *err);
 
-/* The step to try from y: h, no longer than the problem's max_step. */
-double tt_ode_capped_step(const tt_ode_problem *p, const double *y, double h);
+/* The step to try from (t, y): h, no longer than the problem's max_step. */
+double tt_ode_capped_step(const tt_ode_problem *p, double t, const double *y, double h);
 
 /* One counted rhs call. */
 tt_status tt_ode_eval(const tt_ode_problem *p, double t, const double *y, double *dy, tt_error *err);

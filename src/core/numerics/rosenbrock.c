@@ -182,7 +182,7 @@ tt_status tt_ode_ros_advance(const tt_ode_problem *p, double *t, double *y, doub
             if (st != TT_OK)
                 return st;
         }
-        *h = tt_ode_capped_step(p, y, *h);
+        *h = tt_ode_capped_step(p, *t, y, *h);
         const double remaining = t_end - *t;
         const int last = *h >= remaining;
         double step = last ? remaining : *h;

@@ -12,6 +12,7 @@
 #include "numerics/rosenbrock.h"
 #include "numerics/ode_adaptive.h"
 #include "vehicle/quarter_car_model.h"
+#include "vehicle/torque_input.h"
 
 _Static_assert(TT_QC_STATES <= TT_ODE_MAX_STATES, "the integrators hold every state");
 
@@ -102,16 +103,16 @@ static double sinkage_event(void *ctx, const double *y)
                                               qc->model->sinkage_limit * qc->tyre->radius;
 }
 
-/* The longest step that samples the path's features (tt_path_travel_limit),
- * the tyre's radius taken as the contact's reach. */
-static double path_step_limit(void *ctx, const double *y)
+/* The longest step that samples the path's features (tt_path_travel_limit,
+ * the tyre's radius taken as the contact's reach) and a torque series. */
+static double input_step_limit(void *ctx, double t, const double *y)
 {
     const qc_system *sys = ctx;
     const tt_quarter_car *qc = sys->qc;
-    const double speed = fabs(y[TT_QC_V]);
+    const double speed = fabs(y[TT_QC_V]), torque = tt_torque_step_limit(&qc->torque, t);
     if (!qc->path || !(speed > 0.0))
-        return INFINITY;
-    return tt_path_travel_limit(qc->path, y[TT_QC_X], qc->tyre->radius) / speed;
+        return torque;
+    return fmin(torque, tt_path_travel_limit(qc->path, y[TT_QC_X], qc->tyre->radius) / speed);
 }
 
 static tt_ode_problem problem_of(qc_system *sys, tt_ode_stats *stats, tt_ode_samples *samples)
@@ -120,7 +121,7 @@ static tt_ode_problem problem_of(qc_system *sys, tt_ode_stats *stats, tt_ode_sam
     const tt_ode_problem p = {TT_QC_STATES, system_rhs, system_accept, sys, &sys->state->evaluations,
                               sys->state->evaluation_limit, TT_QC_V, TT_QC_VQ, force_states,
                               kind == TT_TORQUE_RAMP || kind == TT_TORQUE_SERIES, stats, sinkage_event,
-                              samples, path_step_limit};
+                              samples, input_step_limit};
     return p;
 }
 

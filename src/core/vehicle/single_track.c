@@ -88,7 +88,12 @@ tt_status tt_st_axle_forces(const tt_st_setup *s, double load, double vx, double
     if (status != TT_OK && !near)
         return status;
     *guess = sink.z0;
-    *out = (tt_st_axle){vx, vy, slip, beta, sink.z0, n * sink.contact.DP, n * sink.contact.Fy, n * sink.contact.Mz,
+    /* the compaction resistance resists motion: it fades to zero at
+     * standstill below slip_speed, as on the quarter car, so a car at rest
+     * is not pushed backwards by it */
+    const double moving = fmin(1.0, fmax(-1.0, vx / st->slip_speed));
+    const double fx = sink.contact.thrust - sink.contact.compaction * moving;
+    *out = (tt_st_axle){vx, vy, slip, beta, sink.z0, n * fx, n * sink.contact.Fy, n * sink.contact.Mz,
                         n * sink.contact.M};
     return TT_OK;
 }

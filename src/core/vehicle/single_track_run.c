@@ -23,13 +23,32 @@ static tt_status rhs(void *ctx, double t, const double *y, double *dy, tt_error 
     return tt_st_rhs(sys->setup, t, y, dy, sys->guesses, NULL, err);
 }
 
+/* The slip law and the lateral kinematics are for forward motion: a car
+ * that reverses past the regularisation speed is stopped, not driven on
+ * with forces of the wrong sign. */
 static tt_status accept(void *ctx, double t, const double *y, tt_error *err)
 {
-    (void)ctx;
-    (void)err;
-    (void)t;
-    (void)y;
+    const system *sys = ctx;
+    const double crawl = sys->setup->vehicle->slip_speed;
+    if (y[TT_ST_U] < -crawl) {
+        tt_error_set(err, "the car reverses at t = %.6g s (u = %.6g m/s, below -slip_speed = %g m/s): the "
+                          "single-track vehicle models forward motion only",
+                     t, y[TT_ST_U], -crawl);
+        return TT_ERR_DOMAIN;
+    }
     return TT_OK;
+}
+
+/* The longest step that samples the steer manoeuvre: an eighth of its
+ * period while it runs, no further than that past its start before. */
+static double steer_step_limit(void *ctx, double t, const double *y)
+{
+    (void)y;
+    const tt_single_track *st = ((const system *)ctx)->setup->vehicle;
+    const double end = st->steer_start + st->steer_period;
+    if (!(st->steer_period > 0.0 && st->steer_amplitude != 0.0) || t >= end)
+        return INFINITY;
+    return fmax(0.0, st->steer_start - t) + 0.125 * st->steer_period;
 }
 
 static int row_at(void *ctx, double t, const double *y)
@@ -85,7 +104,7 @@ tt_status tt_st_run(const tt_st_setup *setup, tt_st_state *state, double t_end, 
     const unsigned forces = BIT(TT_ST_PSI) | BIT(TT_ST_U) | BIT(TT_ST_V) | BIT(TT_ST_R) | BIT(TT_ST_WF) |
                             BIT(TT_ST_WR);
     const tt_ode_problem p = {TT_ST_STATES, rhs, accept, &sys, &counted, 0, TT_ST_U, TT_ST_WR, forces,
-                              setup->vehicle->steer_period > 0.0, NULL, NULL, row ? &rows : NULL, NULL};
+                              setup->vehicle->steer_period > 0.0, NULL, NULL, row ? &rows : NULL, steer_step_limit};
     if (row && row(ctx, state))
         return tt_ode_stopped(state->t, err);
     double h = 1e-3, y[TT_ST_STATES];

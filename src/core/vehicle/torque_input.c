@@ -47,12 +47,10 @@ tt_status tt_torque_validate(const tt_torque_input *in, tt_error *err)
     return TT_ERR_INVALID;
 }
 
-static double series_torque(const tt_torque_input *in, double t)
+/* The series' segment [times[lo], times[lo + 1]] holding t (count >= 2;
+ * the first or last beyond the ends). */
+static size_t series_segment(const tt_torque_input *in, double t)
 {
-    if (t <= in->times[0])
-        return in->torques[0];
-    if (t >= in->times[in->count - 1])
-        return in->torques[in->count - 1];
     size_t lo = 0, hi = in->count - 1;
     while (hi - lo > 1) {
         const size_t mid = (lo + hi) / 2;
@@ -61,8 +59,32 @@ static double series_torque(const tt_torque_input *in, double t)
         else
             hi = mid;
     }
+    return lo;
+}
+
+static double series_torque(const tt_torque_input *in, double t)
+{
+    if (t <= in->times[0])
+        return in->torques[0];
+    if (t >= in->times[in->count - 1])
+        return in->torques[in->count - 1];
+    const size_t lo = series_segment(in, t), hi = lo + 1;
     const double f = (t - in->times[lo]) / (in->times[hi] - in->times[lo]);
     return in->torques[lo] + f * (in->torques[hi] - in->torques[lo]);
+}
+
+double tt_torque_step_limit(const tt_torque_input *in, double t)
+{
+    const size_t n = in->count;
+    if (in->kind != TT_TORQUE_SERIES || n < 2 || t >= in->times[n - 1])
+        return INFINITY;
+    const size_t lo = series_segment(in, t);
+    double scale = in->times[lo + 1] - in->times[lo];
+    if (lo > 0)
+        scale = fmin(scale, in->times[lo] - in->times[lo - 1]);
+    if (lo + 2 < n)
+        scale = fmin(scale, in->times[lo + 2] - in->times[lo + 1]);
+    return fmax(0.0, in->times[0] - t) + 0.25 * scale;
 }
 
 double tt_torque_demand(const tt_torque_input *in, double slip_integral, double slip)

@@ -19,9 +19,10 @@ if not os.path.exists(library):
 native = Extension(
     "terratyre._native",
     sources=[os.path.join("terratyre", f"_native{part}.c")
-             for part in ("", "_common", "_objects", "_contact", "_simulate", "_fit", "_map")],
+             for part in ("", "_common", "_objects", "_contact", "_simulate", "_single_track", "_fit", "_map")],
+    # the library too: a rebuilt libterratyre.a relinks the module
     depends=[os.path.join("terratyre", f"_native_{part}.h")
-             for part in ("common", "objects", "contact", "simulate", "fit", "map")],
+             for part in ("common", "objects", "contact", "simulate", "single_track", "fit", "map")] + [library],
     include_dirs=[os.path.join(here, "..", "include"), os.path.join(build, "include"), numpy.get_include()],
     extra_compile_args=["-std=c11", "-Wall", "-Wextra", "-Werror", "-Wno-missing-field-initializers"],
     # the library's symbols stay inside the module

@@ -88,6 +88,11 @@ TT_API const tt_param_info *tt_scenario_path_params(size_t *count);
 /* The quarter car the scenario describes (points into sc). */
 TT_API void tt_scenario_quarter_car(const tt_scenario *sc, tt_quarter_car *qc);
 
+/* The single-track vehicle the scenario's [single_track] describes (points
+ * into sc) and its state at t = 0: the initial speed forward, both axles'
+ * wheels at the initial omega. */
+TT_API void tt_scenario_single_track(const tt_scenario *sc, tt_st_setup *setup, tt_st_state *state);
+
 /* Reads a torque series CSV (t [s], T [N m] per line, # comments) into
  * arrays owned by sc; errors name file:line. */
 TT_API tt_status tt_scenario_load_series(tt_scenario *sc, const char *path, tt_error *err);

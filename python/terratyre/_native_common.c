@@ -168,3 +168,43 @@ PyObject *native_text(const char *s)
 {
     return PyUnicode_DecodeUTF8(s, (Py_ssize_t)strlen(s), "backslashreplace");
 }
+
+int native_rows_add(native_rows *r, const double *values)
+{
+    const size_t width = (size_t)r->width;
+    if (r->count == r->capacity) {
+        const size_t cap = r->capacity ? 2 * r->capacity : 1024;
+        double *p = cap <= (size_t)PY_SSIZE_T_MAX / (sizeof(double) * width)
+                        ? realloc(r->data, sizeof(double) * width * cap)
+                        : NULL;
+        if (!p)
+            return -1;
+        r->data = p;
+        r->capacity = cap;
+    }
+    memcpy(r->data + r->count++ * width, values, width * sizeof *values);
+    return 0;
+}
+
+PyObject *native_rows_columns(native_rows *r, const char *const *names)
+{
+    PyObject *cols = PyDict_New();
+    npy_intp dims[1] = {(npy_intp)r->count};
+    for (int k = 0; cols && k < r->width; ++k) {
+        PyArrayObject *col = (PyArrayObject *)PyArray_SimpleNew(1, dims, NPY_DOUBLE);
+        if (!col) {
+            Py_CLEAR(cols);
+            break;
+        }
+        double *d = PyArray_DATA(col);
+        for (size_t i = 0; i < r->count; ++i)
+            d[i] = r->data[i * (size_t)r->width + (size_t)k];
+        if (PyDict_SetItemString(cols, names[k], (PyObject *)col) != 0)
+            Py_CLEAR(cols);
+        Py_DECREF(col);
+    }
+    free(r->data);
+    r->data = NULL;
+    r->count = r->capacity = 0;
+    return cols;
+}

@@ -46,6 +46,20 @@ void *native_alloc(size_t count, size_t each, const char *what);
  * UTF-8 kept as \xNN escapes (a new reference, or NULL). */
 PyObject *native_text(const char *s);
 
+/* Rows of width doubles, grown as they come (no GIL needed). */
+typedef struct native_rows {
+    int width;
+    double *data;
+    size_t count, capacity;
+} native_rows;
+
+/* Appends one row of width values; -1 when out of memory. */
+int native_rows_add(native_rows *r, const double *values);
+
+/* The rows as a dict of NumPy columns under names[0..width); frees the rows
+ * (a new reference, or NULL with an error set). */
+PyObject *native_rows_columns(native_rows *r, const char *const *names);
+
 /* set_errors(Error, InputError, ModelError): the package's exception types. */
 PyObject *set_errors(PyObject *self, PyObject *args);
 

@@ -8,6 +8,8 @@
 
 #include "terratyre/scenario.h"
 
+#include "_native_single_track.h"
+
 
 enum { SIM_COLUMNS = 22 };
 static const char *const sim_names[SIM_COLUMNS] = {
@@ -17,8 +19,7 @@ static const char *const sim_names[SIM_COLUMNS] = {
 
 typedef struct sim_rows {
     const tt_quarter_car *qc;
-    double *data;
-    size_t count, capacity;
+    native_rows rows;
     tt_status failed;
     tt_error err;
 } sim_rows;
@@ -29,24 +30,15 @@ static int add_sim_row(sim_rows *r, const tt_qc_state *s)
     r->failed = tt_qc_output_at(r->qc, s, &o, &r->err);
     if (r->failed != TT_OK)
         return 1;
-    if (r->count == r->capacity) {
-        const size_t cap = r->capacity ? 2 * r->capacity : 1024;
-        double *p = cap <= (size_t)PY_SSIZE_T_MAX / (sizeof(double) * SIM_COLUMNS)
-                        ? realloc(r->data, sizeof(double) * SIM_COLUMNS * cap)
-                        : NULL;
-        if (!p) {
-            r->failed = TT_ERR_CAPACITY;
-            snprintf(r->err.message, sizeof r->err.message, "out of memory for the rows");
-            return 1;
-        }
-        r->data = p;
-        r->capacity = cap;
-    }
     const double v[SIM_COLUMNS] = {o.t, o.x, o.v, o.omega, o.slip, o.hub_sinkage, o.soil_sinkage, o.body_position,
                                    o.Fz, o.Fx, o.My, o.torque, o.theta_f * DEG, o.theta_r * DEG, o.efficiency,
                                    s->y[TT_QC_W_TORQUE], s->y[TT_QC_W_GRAVITY], o.kinetic, o.spring,
                                    s->y[TT_QC_E_DRAG], s->y[TT_QC_E_DAMPER], s->y[TT_QC_E_SOIL]};
-    memcpy(r->data + r->count++ * SIM_COLUMNS, v, sizeof v);
+    if (native_rows_add(&r->rows, v) != 0) {
+        r->failed = TT_ERR_CAPACITY;
+        snprintf(r->err.message, sizeof r->err.message, "out of memory for the rows");
+        return 1;
+    }
     return 0;
 }
 
@@ -83,13 +75,15 @@ PyObject *simulate(PyObject *self, PyObject *args)
         tt_scenario_free(&sc);
         return NULL;
     }
+    if (sc.has_single_track)
+        return simulate_single_track(&sc);
     tt_error err;
     tt_status st;
     tt_quarter_car qc;
     tt_scenario_quarter_car(&sc, &qc);
     tt_qc_state state;
     tt_qc_init(&state, sc.speed0, sc.omega0);
-    sim_rows rows = {&qc, NULL, 0, 0, TT_OK, {""}};
+    sim_rows rows = {&qc, {SIM_COLUMNS, NULL, 0, 0}, TT_OK, {""}};
     const tt_qc_integrator integrator = {sc.adaptive, sc.step, sc.rtol, sc.atol};
     double h = sc.step;
     Py_BEGIN_ALLOW_THREADS
@@ -105,26 +99,11 @@ PyObject *simulate(PyObject *self, PyObject *args)
     Py_END_ALLOW_THREADS
     tt_scenario_free(&sc);
     if (st < 0) {
-        free(rows.data);
+        free(rows.rows.data);
         raise_model(err.message);
         return NULL;
     }
-    PyObject *cols = PyDict_New();
-    npy_intp dims[1] = {(npy_intp)rows.count};
-    for (int k = 0; cols && k < SIM_COLUMNS; ++k) {
-        PyArrayObject *col = (PyArrayObject *)PyArray_SimpleNew(1, dims, NPY_DOUBLE);
-        if (!col) {
-            Py_CLEAR(cols);
-            break;
-        }
-        double *d = PyArray_DATA(col);
-        for (size_t i = 0; i < rows.count; ++i)
-            d[i] = rows.data[i * SIM_COLUMNS + (size_t)k];
-        if (PyDict_SetItemString(cols, sim_names[k], (PyObject *)col) != 0)
-            Py_CLEAR(cols);
-        Py_DECREF(col);
-    }
-    free(rows.data);
+    PyObject *cols = native_rows_columns(&rows.rows, sim_names);
     if (!cols)
         return NULL;
     const char *word = st == TT_OK ? "ok" : st == TT_IMMOBILISED ? "immobilised" : "not-converged";
@@ -208,7 +187,12 @@ static int qc_init(qc_object *self, PyObject *args, PyObject *kwargs)
     self->ready = 0;
     tt_scenario_free(&self->sc);
     memset(&self->sc, 0, sizeof self->sc);
-    const int bad = read_scenario(text, name, base_dir, &self->sc) != 0; /* sc stays safe to free */
+    int bad = read_scenario(text, name, base_dir, &self->sc) != 0; /* sc stays safe to free */
+    if (!bad && self->sc.has_single_track) {
+        raise_input("%s has a [single_track] section: QuarterCar steps the quarter car; terratyre.simulate runs "
+                    "the single-track vehicle", name);
+        bad = 1;
+    }
     if (!bad) {
         tt_scenario_quarter_car(&self->sc, &self->qc);
         tt_qc_init(&self->state, self->sc.speed0, self->sc.omega0);
@@ -226,22 +210,22 @@ static PyObject *qc_outputs(qc_object *self, PyObject *noargs)
     (void)noargs;
     if (qc_enter(self, 1) != 0)
         return NULL;
-    sim_rows rows = {&self->qc, NULL, 0, 0, TT_OK, {""}};
+    sim_rows rows = {&self->qc, {SIM_COLUMNS, NULL, 0, 0}, TT_OK, {""}};
     const int failed = add_sim_row(&rows, &self->state);
     qc_leave(self);
     if (failed) {
-        free(rows.data);
+        free(rows.rows.data);
         raise_model(rows.err.message);
         return NULL;
     }
     PyObject *d = PyDict_New();
     for (int k = 0; d && k < SIM_COLUMNS; ++k) {
-        PyObject *v = PyFloat_FromDouble(rows.data[k]);
+        PyObject *v = PyFloat_FromDouble(rows.rows.data[k]);
         if (!v || PyDict_SetItemString(d, sim_names[k], v) != 0)
             Py_CLEAR(d);
         Py_XDECREF(v);
     }
-    free(rows.data);
+    free(rows.rows.data);
     return d;
 }
 

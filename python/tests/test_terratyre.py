@@ -192,6 +192,37 @@ def test_simulate_equals_the_cli(tmp_path):
             assert "%.10g" % run[column][i] == rows[i][column], (i, column)
 
 
+def test_simulate_runs_the_single_track_like_the_cli(tmp_path):
+    """[single_track] runs the steering vehicle (it once ran the quarter car),
+    every column as the CLI prints it, under the CLI's column names."""
+    scenario = os.path.join(os.path.dirname(__file__), "..", "..", "examples", "lane_change.toml")
+    run = tt.simulate(scenario)
+    out = tmp_path / "lane.csv"
+    subprocess.run([CLI, "simulate", scenario, "-o", str(out)], check=True, capture_output=True, env=CLI_ENV)
+    rows = list(csv.DictReader(io.StringIO("\n".join(
+        line for line in out.read_text().splitlines() if not line.startswith("#")))))
+    assert run.status == "ok" and list(run.columns) == list(rows[0])
+    assert len(rows) == len(run["t_s"]) and abs(run["Y_m"][-1]) > 0.5
+    eight = ("steer_deg", "slip_front", "slip_rear", "beta_front_deg", "beta_rear_deg")  # the CLI's %.8g
+    for i in (0, 40, len(rows) - 1):
+        for column, text in rows[i].items():
+            assert ("%.8g" if column in eight else "%.10g") % run[column][i] == text, (i, column)
+    with pytest.raises(tt.InputError, match="single_track"):
+        tt.QuarterCar(scenario)
+
+
+def test_simulate_resolves_files_beside_the_scenario(tmp_path):
+    """A torque series named in a scenario is read from the scenario's folder:
+    a file of the folder's name joined without its separator is not read."""
+    folder = tmp_path / "case"
+    folder.mkdir()
+    (folder / "series.csv").write_text("0,300\n10,300\n")
+    (tmp_path / "caseseries.csv").write_text("0,3000\n10,3000\n")  # the decoy
+    (folder / "run.toml").write_text('[torque]\nkind = "series"\nfile = "series.csv"\n[run]\nend_time = 0.2\n')
+    run = tt.simulate(folder / "run.toml")
+    assert np.all(run["torque_Nm"] == 300.0)
+
+
 def test_simulate_reports_immobilisation_as_a_status():
     run = tt.simulate(text='[terrain]\nname = "Sandy loam 6"\n[run]\nend_time = 2\n')
     assert run.status == "immobilised" and "sinkage_limit" in run.message

@@ -81,8 +81,9 @@ int cli_simulate_single_track(const tt_scenario *sc, const char *output, const c
     if (cli_output_open_table(&out, output) != 0)
         return EXIT_USAGE;
     write_header(out.f, sc);
-    const tt_st_setup setup = {&sc->terrain.soil, &sc->tyre, &sc->model, &sc->single_track};
-    tt_st_state s = {0.0, 0.0, 0.0, 0.0, sc->speed0, 0.0, 0.0, sc->omega0, sc->omega0, 0.0, 0.0};
+    tt_st_setup setup;
+    tt_st_state s;
+    tt_scenario_single_track(sc, &setup, &s);
     writer w = {&setup, out.f, 0, (long)ceil(sc->end_time / sc->output_interval - 1e-9) + 1, s, TT_OK, {""}};
     tt_error err;
     long evaluations = 0;

@@ -424,6 +424,12 @@ void tt_scenario_quarter_car(const tt_scenario *sc, tt_quarter_car *qc)
     qc->path = sc->has_path ? &sc->path : NULL;
 }
 
+void tt_scenario_single_track(const tt_scenario *sc, tt_st_setup *setup, tt_st_state *state)
+{
+    *setup = (tt_st_setup){&sc->terrain.soil, &sc->tyre, &sc->model, &sc->single_track};
+    *state = (tt_st_state){0.0, 0.0, 0.0, 0.0, sc->speed0, 0.0, 0.0, sc->omega0, sc->omega0, 0.0, 0.0};
+}
+
 tt_status tt_scenario_validate(const tt_scenario *sc, tt_error *err)
 {
     if (sc->has_single_track) {

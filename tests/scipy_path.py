@@ -241,4 +241,18 @@ interpolation = "{interp}"
         run, err = simulate(tmp, "bad_" + name, f'[path]\nfile = "{name}.csv"\n')
         check(run is None and (name + ".csv" + expect[name]) in err, f"a {name} profile is refused: {err.strip()}")
 
+    # ---- every input that changes a result is in the header ----
+    record = os.path.join(tmp, "record.toml")
+    with open(record, "w") as f:
+        f.write('[vehicle]\nslip_speed = 0.02\n[run]\nend_time = 0.05\n[path]\nprofile = "bump"\nstart = 4\n'
+                'length = 2\nheight = 0.08\nrut = [0.02, 40000]\nsoils = ["LETE sand", "Dry sand"]\n'
+                'soil_starts = [0, 10]\n')
+    out = os.path.join(tmp, "record.csv")
+    done = subprocess.run([TT, "simulate", record, "-o", out], capture_output=True, text=True)
+    header = [l for l in open(out) if l.startswith("#")] if done.returncode == 0 else []
+    listed = subprocess.run([TT, "check", record], capture_output=True, text=True).stdout
+    for want in ("slip_speed=0.02 m/s", "profile bump start=4 m length=2 m height=0.08 m",
+                 "rut z_u=0.02 m p_u=40000 Pa", "path soil from x=0 m: LETE sand", "path soil from x=10 m: Dry sand"):
+        check(any(want in l for l in header) and want in listed, f"the CSV header and check record '{want}'")
+
 sys.exit(finish("scipy path"))

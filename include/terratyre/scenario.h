@@ -59,6 +59,7 @@ typedef struct tt_scenario {
     double *profile_x, *profile_h, *profile_m; /* owned by the scenario */
     char series_file[4096];    /* the [torque] file read, as resolved ("": none) */
     char profile_file[4096];   /* the [path] file read, as resolved ("": none) */
+    tt_terrain_entry path_soils[TT_PATH_MAX_SOILS]; /* the library entries of path.soils, for the record */
     int has_single_track;      /* [single_track]: simulate runs the steering vehicle, not the quarter car */
     tt_single_track single_track; /* its initial speed is speed0, its wheels' omega0 */
 } tt_scenario;

@@ -43,11 +43,11 @@ void cli_model_summary(const tt_model *m, char *buf, size_t size)
              m->tread ? "on" : "off", shear_text, pneumatic_text, m->nodes, m->sinkage_limit);
 }
 
-void cli_write_terrain(FILE *f, const tt_terrain_entry *e)
+/* NAME (law ...; the values and their provenance; SI units) and the line's end */
+static void write_terrain_values(FILE *f, const tt_terrain_entry *e)
 {
     size_t count;
     const tt_param_info *tp = tt_terrain_params(&count);
-    fputs("# terrain: ", f);
     escape_comment(f, e->name);
     fprintf(f, " (law %s;", tt_pressure_law_name(e->soil.law));
     for (size_t i = 0; i < count; ++i) {
@@ -63,6 +63,37 @@ void cli_write_terrain(FILE *f, const tt_terrain_entry *e)
             fprintf(f, "(%s)", tt_provenance_name(e->provenance[i]));
     }
     fprintf(f, "; SI units)\n");
+}
+
+void cli_write_terrain(FILE *f, const tt_terrain_entry *e)
+{
+    fputs("# terrain: ", f);
+    write_terrain_values(f, e);
+}
+
+/* The ground under the quarter car: slope, profile, rut and soil patches. */
+static void write_path(FILE *f, const tt_scenario *sc)
+{
+    if (sc->slope != 0.0)
+        fprintf(f, "# path: slope=%.10g deg (uphill positive; x along the ground)\n", sc->slope * 180.0 / M_PI);
+    if (!sc->has_path)
+        return;
+    const tt_path *p = &sc->path;
+    fprintf(f, "# path: profile %s", tt_profile_kind_name(p->kind));
+    if (p->kind == TT_PROFILE_TABLE) {
+        fputs(" from ", f);
+        escape_comment(f, sc->profile_file);
+        fprintf(f, " (%zu points, %s)", p->count, p->cubic ? "natural cubic spline" : "linear");
+    } else if (p->kind != TT_PROFILE_FLAT) {
+        fprintf(f, " start=%.10g m length=%.10g m height=%.10g m", p->start, p->length, p->height);
+    }
+    if (p->has_rut)
+        fprintf(f, "; rut z_u=%.10g m p_u=%.10g Pa", p->rut.loaded_depth, p->rut.loaded_pressure);
+    fputs(p->soil_count ? "; soil patches below\n" : "; the terrain's soil throughout\n", f);
+    for (int k = 0; k < p->soil_count; ++k) {
+        fprintf(f, "# path soil from x=%.10g m: ", p->soil_start[k]);
+        write_terrain_values(f, &sc->path_soils[k]);
+    }
 }
 
 void cli_write_header(FILE *f, const cli *c, const char *what)
@@ -128,16 +159,19 @@ void cli_write_scenario(FILE *f, const tt_scenario *sc)
     }
     const tt_vehicle *v = &sc->vehicle;
     fprintf(f, "# vehicle: body_mass=%g kg wheel_mass=%g kg spring=%g N/m damper=%g N s/m inertia=%g kg m^2 "
-               "air_density=%g kg/m^3 frontal_area=%g m^2 drag_coefficient=%g gravity=%g m/s^2; "
-               "wheel torque %s\n",
+               "air_density=%g kg/m^3 frontal_area=%g m^2 drag_coefficient=%g gravity=%g m/s^2 "
+               "slip_speed=%g m/s; wheel torque %s\n",
             v->body_mass, v->wheel_mass, v->spring, v->damper, v->inertia, v->air_density,
-            v->frontal_area, v->drag_coefficient, v->gravity,
+            v->frontal_area, v->drag_coefficient, v->gravity, v->slip_speed,
             sc->wheel_torque == TT_WHEEL_TORQUE_SHEAR ? "M (shear torque)" : "F_x r (report eq. 33)");
     fprintf(f, "# torque: %s value=%g N m rate=%g N m/s limit=%g N m",
             tt_choice_name(tt_choice(TT_CHOICE_TORQUE_KIND), (int)sc->torque.kind),
             sc->torque.value, sc->torque.rate, sc->torque.limit);
-    if (sc->torque.kind == TT_TORQUE_SERIES)
-        fprintf(f, " (%zu points)", sc->torque.count);
+    if (sc->torque.kind == TT_TORQUE_SERIES) {
+        fprintf(f, " (%zu points from ", sc->torque.count);
+        escape_comment(f, sc->series_file);
+        fputc(')', f);
+    }
     if (sc->torque.kind == TT_TORQUE_TRACTION)
         fprintf(f, " target_slip=%g kp=%g ki=%g", sc->torque.target_slip, sc->torque.kp, sc->torque.ki);
     fprintf(f, "\n# run: v0=%g m/s omega0=%g rad/s end_time=%g s output_interval=%g s integrator=%s",
@@ -147,6 +181,8 @@ void cli_write_scenario(FILE *f, const tt_scenario *sc)
         fprintf(f, " rtol=%g atol=%g\n", sc->rtol, sc->atol);
     else
         fprintf(f, " step=%g s\n", sc->step);
-    if (sc->slope != 0.0)
-        fprintf(f, "# path: slope=%.10g deg (uphill positive; x along the ground)\n", sc->slope * 180.0 / M_PI);
+    if (sc->mode == TT_QC_HORIZONTAL)
+        fprintf(f, "# horizontal mode: gain=%g N per unit slip, hub sinkage=%g m\n", sc->horizontal_gain,
+                sc->horizontal_sinkage);
+    write_path(f, sc);
 }

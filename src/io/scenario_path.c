@@ -184,6 +184,7 @@ static tt_status take_soils(const tt_config *config, tt_config_table *t, tt_scen
             st = TT_ERR_INVALID;
         } else {
             sc->path.soils[k] = e->soil;
+            sc->path_soils[k] = *e;
             sc->path.soil_start[k] = x;
         }
         name += strlen(name) + 1;

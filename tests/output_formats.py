@@ -91,6 +91,11 @@ with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, f"{name}_none.jsonl")
         run(args, path, "--format", "json", "--header", "none")
         check(np.array_equal(pd.read_json(path, lines=True, precise_float=True)[col].to_numpy(), reference), f"{name}: pandas json")
+    # --format csv (the default format, asked for) gives contact's and sinkage's table, as --csv does
+    for command in (["contact", "--sinkage", "0.03"], ["sinkage", "--load", "3000"]):
+        asked = subprocess.run([TT, *command, "--format", "csv"], capture_output=True, text=True).stdout
+        flag = subprocess.run([TT, *command, "--csv"], capture_output=True, text=True).stdout
+        check(asked == flag and "W_N" in asked.splitlines()[-2], f"{command[0]} --format csv is its --csv table")
     # what cannot work is refused
     for bad, message in ((["--format", "xml"], "is not one of: csv, tsv, json"),
                          (["--header", "sidecar"], "give -o FILE")):

@@ -169,7 +169,7 @@ int cmd_terrains(int argc, char **argv, int dry_run)
         return rc;
     }
     cli_output output;
-    const int table = !o.show && (c.csv || cli_table_reformatted()); /* --format implies --csv */
+    const int table = !o.show && (c.csv || cli_table_asked()); /* --format (even csv) implies --csv */
     if ((table ? cli_output_open_table(&output, c.output) : cli_output_open(&output, c.output)) != 0) {
         cli_free(&c);
         return EXIT_USAGE;

@@ -10,6 +10,7 @@
 #include "messages.h"
 
 static cli_table_format table_format = {CLI_FORMAT_CSV, CLI_HEADER_COMMENT};
+static int table_asked; /* --format or --header was given */
 
 int cli_set_table_format(const char *format, const char *header)
 {
@@ -21,6 +22,7 @@ int cli_set_table_format(const char *format, const char *header)
     for (int i = 0; header && i < 3; ++i)
         if (strcmp(header, headers[i]) == 0)
             table_format.header = (cli_header)i, header = NULL;
+    table_asked = 1;
     if (format)
         cli_error("--format '%s' is not one of: csv, tsv, json", format);
     if (header)
@@ -31,6 +33,11 @@ int cli_set_table_format(const char *format, const char *header)
 cli_table_format cli_get_table_format(void)
 {
     return table_format;
+}
+
+int cli_table_asked(void)
+{
+    return table_asked;
 }
 
 int cli_table_reformatted(void)

@@ -17,6 +17,10 @@ typedef struct cli_table_format {
 int cli_set_table_format(const char *format, const char *header);
 cli_table_format cli_get_table_format(void);
 
+/* 1 when --format or --header was given (even as the default csv): the
+ * commands that print a readable block then write their table. */
+int cli_table_asked(void);
+
 /* 1 when the tables are to be rewritten (not CSV with comments). */
 int cli_table_reformatted(void);
 

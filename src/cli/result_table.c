@@ -95,7 +95,7 @@ void cli_lateral_values(double beta_deg, const tt_contact *contact, double *valu
 int cli_emit_result(const cli *c, const cli_row *row, const char *what, tt_status st)
 {
     cli_output out;
-    const int table = c->csv || cli_table_reformatted(); /* --format implies the table */
+    const int table = c->csv || cli_table_asked(); /* --format (even csv) implies the table */
     if ((table ? cli_output_open_table(&out, c->output) : cli_output_open(&out, c->output)) != 0)
         return EXIT_USAGE;
     if (table) {

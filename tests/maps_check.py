@@ -119,21 +119,21 @@ def main():
         small = os.path.join(tmp, "small.toml")
         with open(small, "w") as f:
             f.write('[[class]]\ncode = 1\nterrain = "LETE sand"\n')
-        done = cli("run", "--soil", soil, "--classes", small, "-o", os.path.join(tmp, "y.tif"), "--serial")
+        done = cli("run", "--soil", soil, "--classes", small, "--flat", "-o", os.path.join(tmp, "y.tif"), "--serial")
         check(done.returncode == 2 and "are not in the classes table" in done.stderr and not any(
             f.startswith("y.tif") for f in os.listdir(tmp)), f"unknown class codes, no map left: {done.stderr.strip()}")
         with open(small, "w") as f:
             f.write('[[class]]\ncode = 1\nterrain = "Moon dust"\n')
-        done = cli("run", "--soil", soil, "--classes", small, "-o", os.path.join(tmp, "z.tif"), "--serial")
+        done = cli("run", "--soil", soil, "--classes", small, "--flat", "-o", os.path.join(tmp, "z.tif"), "--serial")
         check(done.returncode == 2 and "Moon dust" in done.stderr, f"an unknown terrain: {done.stderr.strip()}")
-        done = cli("run", "--soil", dem, "--classes", classes, "-o", os.path.join(tmp, "w.tif"), "--serial")
+        done = cli("run", "--soil", dem, "--classes", classes, "--flat", "-o", os.path.join(tmp, "w.tif"), "--serial")
         check(done.returncode == 2 and "whole-number codes, but band 1 is float64" in done.stderr,
               f"an elevation raster given as the class raster: {done.stderr.strip()}")
-        done = cli("run", "--soil", "", "--classes", classes, "-o", os.path.join(tmp, "v.tif"), "--serial")
+        done = cli("run", "--soil", "", "--classes", classes, "--flat", "-o", os.path.join(tmp, "v.tif"), "--serial")
         check(done.returncode == 2 and "--soil '': no such file" in done.stderr, f"an empty --soil: {done.stderr.strip()}")
         pipe = os.path.join(tmp, "pipe")  # a stand-in for a device: never a real one
         os.mkfifo(pipe)
-        done = cli("run", "--soil", soil, "--classes", classes, "-o", pipe, "--serial")
+        done = cli("run", "--soil", soil, "--classes", classes, "--flat", "-o", pipe, "--serial")
         check(done.returncode == 2 and "not a regular file" in done.stderr and stat.S_ISFIFO(os.stat(pipe).st_mode),
               f"an output that is not a regular file is refused and left as it was: {done.stderr.strip()}")
 

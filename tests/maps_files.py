@@ -79,14 +79,18 @@ def main():
         for name, text, args_of, said in (
                 ("classes", "class = 5\n", lambda f: ["--classes", f], "class = 5 must be [[class]] tables"),
                 ("vehicle", '[tyre]\nradius = "big"\n', lambda f: ["--classes", classes, "--vehicle", f],
-                 "radius must be a number, not str"),
+                 ":2:1: radius must be a number"),
                 ("vehicle", "vehicle = 3\n", lambda f: ["--classes", classes, "--vehicle", f],
-                 "vehicle = 3 must be a table")):
+                 ":1:1: unknown key vehicle"),
+                ("vehicle", "[map]\nlaod = 100\n", lambda f: ["--classes", classes, "--vehicle", f],
+                 ":2:1: unknown key laod in [map]"),
+                ("classes", '[[class]]\ncode = 1\nterrain = "LETE sand"\nflie = "x.toml"\n', lambda f: ["--classes", f],
+                 ":4: unknown key flie in [[class]] 1")):
             path = os.path.join(folder, f"bad_{name}.toml")
             with open(path, "w") as f:
                 f.write(text)
             done = cli("run", "--soil", soil, "--dem", dem, *args_of(path), "-o", out, "--serial", "-q")
-            check(done.returncode == 2 and f"{path}: " in done.stderr and said in done.stderr
+            check(done.returncode == 2 and f"{path}:" in done.stderr and said in done.stderr
                   and "Traceback" not in done.stderr, f"{text.strip()!r} in the {name} file: {done.stderr.strip()}")
         import rasterio
         from rasterio.transform import from_origin
@@ -95,7 +99,7 @@ def main():
         with rasterio.open(sparse, "w", driver="GTiff", height=200000, width=200000, count=1, dtype="uint8", nodata=0,
                            tiled=True, sparse_ok=True, transform=from_origin(0, 0, 10, 10), crs="EPSG:32633"):
             pass  # 4e10 cells declared, a few MB on disk
-        done = cli("run", "--soil", sparse, "--classes", classes, "-o", out, "--serial", "-q")
+        done = cli("run", "--soil", sparse, "--classes", classes, "--flat", "-o", out, "--serial", "-q")
         check(done.returncode == 2 and "200000 x 200000 = 4e+10 cells, more than the 1e+08" in done.stderr,
               f"a raster declaring 4e10 cells is refused with its size: {done.stderr.strip()}")
         os.remove(sparse)

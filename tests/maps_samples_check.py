@@ -218,7 +218,7 @@ def bad_values(tmp, region):
         for i, n in enumerate(names):
             d.set_band_description(i + 1, n)
     out = os.path.join(tmp, "hostile_map.tif")
-    done = cli("run", "--soil", hostile, "--base", "LETE sand", "-o", out, "--serial", "--tile", "16",
+    done = cli("run", "--soil", hostile, "--base", "LETE sand", "--flat", "-o", out, "--serial", "--tile", "16",
                "--no-gradeability", "-q")
     ok = done.returncode == 0
     if ok:
@@ -228,7 +228,7 @@ def bad_values(tmp, region):
                  for r, c in ((10, 10), (20, 20))) and not np.isnan(b).any()
     check(ok, f"soil values out of range are reason 4, no-go, nodata in the value bands, no NaN "
               f"{done.stderr.strip()[-300:]}")
-    done = cli("run", "--soil", params, "-o", os.path.join(tmp, "nobase.tif"), "--serial")
+    done = cli("run", "--soil", params, "--flat", "-o", os.path.join(tmp, "nobase.tif"), "--serial")
     check(done.returncode == 2 and "--base" in done.stderr, f"parameter bands without --base: {done.stderr.strip()}")
 
 
@@ -244,8 +244,9 @@ def vehicles(tmp):
             results.append(tmap.read_vehicle(path)["weight"])
         except tmap.MapError as e:
             results.append(str(e))
+    check(all(r.startswith(path + ":") for r in results[2:]), f"each names the file: {results[2:]}")
     check(results[0] == 2000 * 9.81 / 4 and results[1] == 3000.0, f"[map] mass on wheels and [map] load: {results[:2]}")
-    check("wheels = 0" in results[2] and "-1.0 N: it must be positive" in results[3] and "slip = 0.95" in results[4],
+    check("wheels = 0" in results[2] and "load = -1 N is outside" in results[3] and "slip = 0.95" in results[4],
           f"bad wheels, load and slip are refused by name: {results[2:]}")
 
 

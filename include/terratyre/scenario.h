@@ -60,6 +60,15 @@ typedef struct tt_scenario {
     char series_file[4096];    /* the [torque] file read, as resolved ("": none) */
     char profile_file[4096];   /* the [path] file read, as resolved ("": none) */
     tt_terrain_entry path_soils[TT_PATH_MAX_SOILS]; /* the library entries of path.soils, for the record */
+    /* [map]: the mobility map tool's vehicle settings (docs/maps.md), checked
+     * here and read by python3 -m terratyre.map; simulate does not use them */
+    struct {
+        double load;     /* the weight on one wheel [N]; 0: not given */
+        double mass;     /* the whole vehicle [kg]; 0: not given */
+        int wheels;      /* the wheels carrying mass */
+        double slip;     /* the stated slip [-] */
+        double slip_max; /* the largest slip of the gradeability [-] */
+    } map;
     int has_single_track;      /* [single_track]: simulate runs the steering vehicle, not the quarter car */
     tt_single_track single_track; /* its initial speed is speed0, its wheels' omega0 */
 } tt_scenario;

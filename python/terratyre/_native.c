@@ -28,6 +28,7 @@ static PyMethodDef methods[] = {
     {"sinkage", sinkage, METH_VARARGS, "sinkage(terrain, tyre, model, load, slip) -> columns"},
     {"distribution", distribution, METH_VARARGS, "distribution(terrain, tyre, model, sinkage, slip, points)"},
     {"simulate", simulate, METH_VARARGS, "simulate(text, name, base_dir) -> (columns, status, message, evaluations)"},
+    {"check_scenario", check_scenario, METH_VARARGS, "check_scenario(text, name, base_dir): InputError at file:line"},
     {"set_errors", set_errors, METH_VARARGS, "set_errors(Error, InputError, ModelError)"},
     {"tables", tables, METH_NOARGS, "tables() -> parameter tables and choices"},
     {"_c_loop_seconds", c_loop_seconds, METH_VARARGS, "benchmark reference: n contact evaluations in C"},

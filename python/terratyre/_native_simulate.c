@@ -62,6 +62,22 @@ static int read_scenario(const char *text, const char *name, const char *base_di
     return 0;
 }
 
+/* check_scenario(text, name, base_dir) -> None: the scenario read and
+ * validated as `terratyre check` does (InputError at file:line). */
+PyObject *check_scenario(PyObject *self, PyObject *args)
+{
+    (void)self;
+    const char *text, *name, *base_dir;
+    if (!PyArg_ParseTuple(args, "ssz", &text, &name, &base_dir))
+        return NULL;
+    tt_scenario sc;
+    const int bad = read_scenario(text, name, base_dir, &sc);
+    tt_scenario_free(&sc);
+    if (bad)
+        return NULL;
+    Py_RETURN_NONE;
+}
+
 /* simulate(text, name, base_dir) -> (columns, status, message, evaluations):
  * the scenario (empty text: the built-in default) run to its end time. */
 PyObject *simulate(PyObject *self, PyObject *args)

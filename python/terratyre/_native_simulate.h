@@ -6,6 +6,7 @@
 #include "_native_common.h"
 
 PyObject *simulate(PyObject *self, PyObject *args);
+PyObject *check_scenario(PyObject *self, PyObject *args);
 
 /* The QuarterCar type, ready; NULL with an error set. */
 PyTypeObject *native_quarter_car_type(void);

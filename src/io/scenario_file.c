@@ -27,6 +27,15 @@ static const tt_param_info initial_params[] = {
     {"omega", "rad/s", FIELD(omega0), 0.0, 1e4, 0, "initial wheel speed", NULL, 0},
 };
 
+static const tt_param_info map_params[] = {
+    {"load", "N", FIELD(map.load), 0.0, 1e8, TT_PARAM_LO_OPEN, "the weight on one wheel", NULL, 0},
+    {"mass", "kg", FIELD(map.mass), 0.0, 1e8, TT_PARAM_LO_OPEN, "the whole vehicle's mass", NULL, 0},
+    {"wheels", "-", FIELD(map.wheels), 1.0, 64.0, TT_PARAM_INTEGER, "the wheels carrying mass", NULL, 0},
+    {"slip", "-", FIELD(map.slip), 0.0, 1.0, TT_PARAM_HI_OPEN, "the stated slip", NULL, 0},
+    {"slip_max", "-", FIELD(map.slip_max), 0.0, 1.0, TT_PARAM_LO_OPEN | TT_PARAM_HI_OPEN,
+     "the largest slip of the gradeability", NULL, 0},
+};
+
 const tt_param_info *tt_scenario_run_params(size_t *count)
 {
     if (count)
@@ -48,6 +57,9 @@ tt_status tt_scenario_default(tt_scenario *sc, tt_error *err)
     sc->model = tt_model_default();
     snprintf(sc->stage, sizeof sc->stage, "full");
     sc->vehicle = tt_vehicle_default();
+    sc->map.wheels = 4;
+    sc->map.slip = 0.2;
+    sc->map.slip_max = 0.9;
     sc->torque.kind = TT_TORQUE_CONSTANT;
     sc->torque.value = 1000.0; /* the report's Figure 17: T = 1000 */
     sc->torque.limit = 1e4;
@@ -331,6 +343,8 @@ static tt_status parse_sections(tt_config *config, tt_scenario *sc, const char *
             st = read_run(config, t, sc, err);
         } else if (strcmp(t->name, "path") == 0) {
             st = tt_scenario_read_path(config, t, sc, base_dir, err);
+        } else if (strcmp(t->name, "map") == 0) {
+            st = apply_params(config, t, map_params, sizeof map_params / sizeof map_params[0], sc, err);
         } else if (strcmp(t->name, "single_track") == 0) {
             if (!sc->has_single_track)
                 sc->single_track = tt_single_track_default();
@@ -340,7 +354,7 @@ static tt_status parse_sections(tt_config *config, tt_scenario *sc, const char *
         } else if (t->name[0]) {
             tt_config_error_at(err, config, t->line, 1,
                                "unknown section [%s] (allowed: terrain, tyre, model, vehicle, "
-                               "initial, torque, run, path, single_track)", t->name);
+                               "initial, torque, run, path, single_track, map)", t->name);
             st = TT_ERR_INVALID;
         }
         if (st == TT_OK)
@@ -432,6 +446,15 @@ void tt_scenario_single_track(const tt_scenario *sc, tt_st_setup *setup, tt_st_s
 
 tt_status tt_scenario_validate(const tt_scenario *sc, tt_error *err)
 {
+    if (sc->map.load > 0.0 && sc->map.mass > 0.0) {
+        tt_error_set(err, "[map] load = %g N and mass = %g kg: give the weight on one wheel or the vehicle's "
+                          "mass, not both", sc->map.load, sc->map.mass);
+        return TT_ERR_INVALID;
+    }
+    if (!(sc->map.slip <= sc->map.slip_max)) {
+        tt_error_set(err, "[map] slip = %g is above slip_max = %g", sc->map.slip, sc->map.slip_max);
+        return TT_ERR_INVALID;
+    }
     if (sc->has_single_track) {
         if (sc->has_path || sc->slope != 0.0) {
             tt_error_set(err, "[path] and its slope are the quarter car's; the single-track vehicle runs on level "

@@ -34,7 +34,10 @@ def main(argv=None):
     r.add_argument("--no-gradeability", action="store_true",
                    help="for parameter bands: skip each cell's gradeability (bands 5 and 6 nodata; go by the rule at "
                         "the cell's slope), 10-100x faster")
-    r.add_argument("--dem", help="GeoTIFF of elevation [m], aligned with the soil raster")
+    ground = r.add_mutually_exclusive_group(required=True)
+    ground.add_argument("--dem", help="GeoTIFF of elevation [m], aligned with the soil raster (a projected CRS in "
+                                      "any linear unit, or a geographic one in degrees)")
+    ground.add_argument("--flat", action="store_true", help="no elevation raster: level ground everywhere")
     r.add_argument("--vehicle", help="scenario TOML: [tyre], [model], [vehicle], [map] slip, slip_max, and the "
                                      "weight on a wheel: [map] load [N], or mass [kg] and wheels")
     r.add_argument("-o", "--output", required=True, help="the map GeoTIFF (also OUT.png and OUT.json)")
@@ -76,7 +79,7 @@ def main(argv=None):
         t0 = time.perf_counter()
         summary = run_map(a.soil, a.classes, a.output, a.dem, a.vehicle, mode, a.workers, a.scheduler, a.tile,
                           a.heading, a.slope_bin, a.quiet, a.base, a.samples, a.seed, a.distribution,
-                          not a.no_gradeability, a.allow_large)
+                          not a.no_gradeability, a.allow_large, a.flat)
         if not a.quiet:
             print(f"terratyre map: {summary['valid_cells']} cells, {100 * summary['passable_fraction']:.2f} % "
                   f"passable, {time.perf_counter() - t0:.3g} s; {a.output} (+ .png, .json)", file=sys.stderr)

@@ -46,15 +46,53 @@ def band_list(stochastic):
 MAX_ELEVATION = 1e5  # [m]; the deepest trench and the highest peak are within 11 km
 
 
+WGS84_A, WGS84_E2 = 6378137.0, 6.69437999014e-3  # semi-major axis [m], first eccentricity squared
+
+
+def pixel_metres(transform, crs, row0, rows):
+    """The pixels' sizes on the ground [m] for the rows row0 .. row0 + rows:
+    (along a row, as a column of per-row sizes; along a column, likewise).
+    A projected CRS scales its units to metres; a geographic one (degrees,
+    as SRTM and Copernicus DEMs come) turns them into metres on the WGS84
+    ellipsoid at each row's latitude; a raster without a CRS is taken as
+    metres.  A rotated or sheared grid is refused."""
+    if transform.b != 0 or transform.d != 0:
+        raise ValueError(f"the elevation raster's grid is rotated ({transform}): give it north-up")
+    dx, dy = abs(transform.a), abs(transform.e)
+    if crs is not None and crs.is_geographic:
+        lat = np.radians(transform.f + transform.e * (row0 + np.arange(rows)[:, None] + 0.5))
+        w = 1.0 - WGS84_E2 * np.sin(lat) ** 2
+        meridian, normal = WGS84_A * (1 - WGS84_E2) / w ** 1.5, WGS84_A / np.sqrt(w)
+        return np.radians(dx) * normal * np.cos(lat), np.radians(dy) * meridian
+    factor = crs.linear_units_factor[1] if crs is not None else 1.0
+    return np.full((rows, 1), dx * factor), np.full((rows, 1), dy * factor)
+
+
+def dem_units(crs):
+    """What the elevation raster's pixels are measured in, or a ValueError
+    naming a CRS whose units cannot be turned into metres."""
+    if crs is None:
+        return "no CRS: pixels taken as metres"
+    if crs.is_geographic:
+        return f"{crs.to_string()}, geographic: degrees turned into metres on the WGS84 ellipsoid"
+    try:
+        name, factor = crs.linear_units_factor
+    except Exception:  # rasterio raises CRSError for a CRS without linear units
+        raise ValueError(f"the elevation raster's CRS {crs.to_string()} has no linear units to turn into metres")
+    return f"{crs.to_string()}, projected: {name} ({factor:g} m)"
+
+
 def slope_degrees(dem, pixel_x, pixel_y, heading, nodata):
     """The slope [deg] of every cell of dem (with a one-cell halo around the
     tile's cells): along the heading (compass degrees, uphill positive) or,
-    with heading None, the steepest (always >= 0).  NaN where the cell or a
-    neighbour is nodata, or not an elevation at all (inf, NaN, beyond +-1e5 m: no ground
-    on Earth is), so such a cell is nodata in the map, not its error."""
+    with heading None, the steepest (always >= 0).  pixel_x and pixel_y are
+    the pixels' sizes on the ground [m], numbers or a column of one per row
+    (pixel_metres).  NaN where the cell or a neighbour is nodata, or not an
+    elevation at all (inf, NaN, beyond +-1e5 m: no ground on Earth is), so
+    such a cell is nodata in the map, not its error."""
     z = dem.astype(float)
     h = np.where((dem == nodata) | ~(np.abs(z) <= MAX_ELEVATION), np.nan, z)
-    d_row, d_col = np.gradient(h, pixel_y, pixel_x)
+    d_row, d_col = np.gradient(h, axis=0) / pixel_y, np.gradient(h, axis=1) / pixel_x
     east, north = d_col, -d_row
     if heading is None:
         s = np.hypot(east, north)
@@ -210,8 +248,8 @@ def _slope_window(dem_path, row, col, height, width, heading):
         r0, c0 = max(row - 1, 0), max(col - 1, 0)
         r1, c1 = min(row + height + 1, dem.height), min(col + width + 1, dem.width)
         z = _read_window(dem, 1, r0, c0, r1 - r0, c1 - c0)
-        full = slope_degrees(z, abs(dem.transform.a), abs(dem.transform.e), heading,
-                             dem.nodata if dem.nodata is not None else np.nan)
+        pixel_x, pixel_y = pixel_metres(dem.transform, dem.crs, r0, r1 - r0)
+        full = slope_degrees(z, pixel_x, pixel_y, heading, dem.nodata if dem.nodata is not None else np.nan)
     return full[row - r0:row - r0 + height, col - c0:col - c0 + width]
 
 
@@ -242,8 +280,10 @@ def _evaluate_tile(task):
         else:
             params = {k: _read_window(src, b, row, col, height, width).astype(float) for k, b in soil["bands"].items()}
             missing = np.zeros((height, width), dtype=bool)
-            for v in params.values():
+            for k, v in params.items():
                 missing |= ~np.isfinite(v) | ((v == src.nodata) if src.nodata is not None else False)
+                if k.startswith("cv_"):  # a coefficient of variation is 0 to 10, never negative
+                    missing |= ~((v >= 0) & (v <= 10))
             bands = evaluate_band_cells(params, missing, slope, soil["base"], vehicle, options.get("gradeability", True),
                                         spread, index)
     return (row, col, height, width), bands

@@ -14,7 +14,7 @@ import terratyre as tt
 
 from .._optional import need
 
-from .cells import GDAL_CACHE_MB, NODATA, REASON_GO, band_list, evaluate_tile
+from .cells import GDAL_CACHE_MB, NODATA, REASON_GO, band_list, dem_units, evaluate_tile, pixel_metres
 from .output import OutputError, Writer, check_outputs
 
 
@@ -34,20 +34,50 @@ def _table(doc, key, where):
     return value
 
 
+CLASS_KEYS = ("code", "terrain", "file", "cv")
+
+
+def _at(path, text, key, block=None):
+    """path:line where key is set (or its table opens): in the block-th
+    [[class]] table (from 0), or with block None at the top level; the path
+    alone where no line says it."""
+    table, classes = None, -1
+    for number, line in enumerate(text.splitlines(), 1):
+        s = line.strip()
+        if s.startswith("["):
+            if block is None and s.strip("[]").strip() == key:
+                return f"{path}:{number}"
+            classes += s.startswith("[[class]]")
+            table = classes if s.startswith("[[class]]") else "other"
+        elif table == block and "=" in s and s.split("=", 1)[0].strip().strip('"') == key:
+            return f"{path}:{number}"
+    return path
+
+
 def read_classes(path):
     """classes.toml: [[class]] code = N, terrain = "library name" (or file =
     a terrain file), and optionally cv = {KEY = coefficient of variation}
-    for the soil values that scatter.  Returns code -> (Terrain, cv dict)."""
+    for the soil values that scatter.  Returns code -> (Terrain, cv dict).
+    A key it does not know is refused at file:line."""
     try:
         with open(path, "rb") as f:
-            doc = tomllib.load(f)
-    except (OSError, tomllib.TOMLDecodeError) as e:
+            raw = f.read()
+        doc = tomllib.loads(raw.decode("utf-8"))
+    except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError) as e:
         raise MapError(f"{path}: {e}") from None
+    text = raw.decode("utf-8")
+    for key in doc:
+        if key != "class":
+            raise MapError(f"{_at(path, text, key)}: unknown key {key} (a classes file holds [[class]] tables)")
     table = {}
     entries = doc.get("class", [])
     if not isinstance(entries, list) or not all(isinstance(e, dict) for e in entries):
         raise MapError(f"{path}: class = {entries!r:.60} must be [[class]] tables (code = N, terrain = \"name\")")
     for i, entry in enumerate(entries):
+        for key in entry:
+            if key not in CLASS_KEYS:
+                raise MapError(f"{_at(path, text, key, i)}: unknown key {key} in [[class]] {i + 1} "
+                               f"(allowed: {', '.join(CLASS_KEYS)})")
         code, name = entry.get("code"), entry.get("terrain")
         if not isinstance(code, int) or not (1 <= code <= 65535) or not isinstance(name, str):
             raise MapError(f"{path}: class {i + 1} needs code = 1..65535 and terrain = \"name\"")
@@ -114,6 +144,12 @@ def read_vehicle(path):
     tyre, stage full."""
     doc = {}
     if path:
+        # the C scenario reader first, as `terratyre check` reads it: an
+        # unknown key or section, or a value out of range, at file:line
+        try:
+            tt._native.check_scenario(*tt._scenario_args(path, None))
+        except tt.InputError as e:
+            raise MapError(str(e) if str(e).startswith(path) else f"{path}: {e}") from None
         try:
             with open(path, "rb") as f:
                 doc = tomllib.load(f)
@@ -147,6 +183,10 @@ def read_soil(path, classes_path, base_name):
     with rasterio.open(path) as src:
         names = [d or "" for d in src.descriptions]
         dtype = src.dtypes[0]
+    repeated = sorted({n for n in names if n and names.count(n) > 1})
+    if repeated:
+        raise MapError(f"{path}: bands {[i + 1 for i, n in enumerate(names) if n in repeated]} are all described "
+                       f"{repeated[0]!r}: each value is one band")
     named = [n for n in names if n in keys or (n.startswith("cv_") and n[3:] in keys)]
     if not named:
         if classes_path is None:
@@ -275,7 +315,7 @@ def _summary(out_path, shape, soil, table, counts, vehicle, bands, spread):
 
 def run_map(soil_path, classes_path, out_path, dem_path=None, vehicle_path=None, mode="serial", workers=None,
             scheduler=None, tile=256, heading=None, slope_bin=None, quiet=False, base=None, samples=None, seed=1,
-            distribution="lognormal", gradeability=True, allow_large=False):
+            distribution="lognormal", gradeability=True, allow_large=False, flat=False):
     """Writes the map (GeoTIFF of float64 bands, nodata -9999), OUT.png (a
     quick-look) and OUT.json (a summary); returns the summary.  samples:
     the soil samples per cell where values scatter (cv in the classes table,
@@ -284,12 +324,18 @@ def run_map(soil_path, classes_path, out_path, dem_path=None, vehicle_path=None,
 
     with rasterio.Env(GDAL_CACHEMAX=GDAL_CACHE_MB):
         return _run_map(soil_path, classes_path, out_path, dem_path, vehicle_path, mode, workers, scheduler, tile,
-                        heading, slope_bin, quiet, base, samples, seed, distribution, gradeability, allow_large)
+                        heading, slope_bin, quiet, base, samples, seed, distribution, gradeability, allow_large,
+                        flat)
 
 
 def _run_map(soil_path, classes_path, out_path, dem_path, vehicle_path, mode, workers, scheduler, tile, heading,
-             slope_bin, quiet, base, samples, seed, distribution, gradeability, allow_large):
+             slope_bin, quiet, base, samples, seed, distribution, gradeability, allow_large, flat):
     rasterio = need("rasterio", "the map tool")
+
+    if (dem_path is None) == (not flat):
+        raise MapError("give the elevation raster (--dem DEM.tif) or say the ground is level (--flat), one of them")
+    if heading is not None and not math.isfinite(heading):
+        raise MapError(f"--heading {heading}: a direction of travel in compass degrees, a finite number")
 
     outputs = (out_path, out_path + ".json", out_path + ".png")
     try:
@@ -304,9 +350,15 @@ def _run_map(soil_path, classes_path, out_path, dem_path, vehicle_path, mode, wo
     spread = {"samples": int(samples), "seed": int(seed), "lognormal": distribution == "lognormal"} if samples else None
     with rasterio.open(soil_path) as src:
         profile = src.profile
+        ground = "level (--flat)"
         if dem_path:
             with rasterio.open(dem_path) as dem:
                 _check_aligned(src, dem)
+                try:
+                    ground = dem_units(dem.crs)
+                    pixel_metres(dem.transform, dem.crs, 0, 1)
+                except ValueError as e:
+                    raise MapError(f"--dem {dem_path}: {e}") from None
         height, width = src.height, src.width
     if height * width > MAX_CELLS and not allow_large:
         raise MapError(f"{soil_path} declares {height} x {width} = {height * width:.4g} cells, more than the "
@@ -335,6 +387,7 @@ def _run_map(soil_path, classes_path, out_path, dem_path, vehicle_path, mode, wo
         _write(tmp, profile, tasks, bands, counts, soil_path if table else None, mode, workers, scheduler, quiet)
         files.commit(tmp)
         summary = _summary(out_path, (height, width), soil, table, counts, vehicle, bands, spread)
+        summary["ground"] = ground
         tmp = files.temporary(out_path + ".json")
         with open(tmp, "w") as f:
             json.dump(summary, f, indent=1)

@@ -76,6 +76,46 @@ typedef struct tt_fit_row {
 /* A row with every input and target NaN and every sigma 1. */
 TT_API tt_fit_row tt_fit_row_empty(tt_fit_kind kind);
 
+/* The columns a fit reads from a data file: the enum name, the key (as in
+ * the CLI's --columns KEY=HEADER and terratyre.fit's columns=) and the
+ * header names a file may use for it, comma-separated. */
+#define TT_FIT_COLUMN_LIST(X)                                                                    \
+    X(COL_SLIP, "slip", "slip")                                                               \
+    X(COL_LOAD, "load", "load_N,load,W_N")                                                    \
+    X(COL_SINKAGE, "sinkage", "sinkage_m,sinkage,z0_m,z_m")                                   \
+    X(COL_WIDTH, "width", "width_m,plate_width_m,width")                                      \
+    X(COL_UNLOAD_FROM, "unload_from", "unload_from_m,z_u_m,unload_from")                      \
+    X(COL_NORMAL, "normal", "normal_stress_Pa,sigma_Pa,normal")                               \
+    X(COL_DISPLACEMENT, "displacement", "displacement_m,j_m,displacement")                    \
+    X(COL_GROUP, "group", "condition,group")                                                  \
+    X(COL_DP, "DP", "drawbar_pull_N,DP_N,DP")                                                 \
+    X(COL_TORQUE, "torque", "torque_Nm,M_Nm,torque")                                          \
+    X(COL_PRESSURE, "pressure", "pressure_Pa,p_Pa,pressure")                                  \
+    X(COL_SHEAR, "shear", "shear_stress_Pa,tau_Pa,shear")                                     \
+    X(COL_DP_STD, "DP_std", "drawbar_pull_std_N,DP_std_N,DP_std")                             \
+    X(COL_TORQUE_STD, "torque_std", "torque_std_Nm,M_std_Nm,torque_std")                      \
+    X(COL_SINKAGE_STD, "sinkage_std", "sinkage_std_m,sinkage_std")                            \
+    X(COL_LOAD_STD, "load_std", "load_std_N,load_std")                                        \
+    X(COL_PRESSURE_STD, "pressure_std", "pressure_std_Pa,pressure_std")                       \
+    X(COL_SHEAR_STD, "shear_std", "shear_stress_std_Pa,tau_std_Pa,shear_std")
+
+
+/* The table above, for bindings: count entries of key and aliases. */
+typedef struct tt_fit_column {
+    const char *key, *aliases;
+} tt_fit_column;
+TT_API const tt_fit_column *tt_fit_columns(size_t *count);
+
+/* Each target's sigma where rows give none (sigma NaN): asked[t] over every
+ * row when not NaN (asked may be NULL), else the pooled scatter of repeated
+ * conditions (rows of one group, groups 0 .. group_count - 1), else 1 when
+ * it is the only target.  TT_ERR_INVALID (said) when several targets leave
+ * one without a way to be weighed, since their units differ.  origin[t]
+ * says how each target's sigma was set ("" for targets no row gives). */
+TT_API tt_status tt_fit_fill_sigmas(tt_fit_row *rows, size_t count, int group_count,
+                                    const double asked[TT_TARGET_COUNT], char origin[TT_TARGET_COUNT][96],
+                                    tt_error *err);
+
 /* 1 if a row of this kind (and input) predicts target t. */
 TT_API int tt_fit_row_has_target(const tt_fit_row *row, tt_fit_target t);
 
@@ -106,6 +146,17 @@ typedef struct tt_fit_problem {
  * relative sigma.  rows, start, tyre, model and params are to be set. */
 TT_API tt_fit_problem tt_fit_problem_default(void);
 
+/* What a converged fit may still say about itself (tt_fit_result.warnings). */
+enum {
+    TT_FIT_WARN_CHI2 = 1u << 0,         /* reduced chi-square above TT_FIT_CHI2_WARN */
+    TT_FIT_WARN_AT_BOUND = 1u << 1,     /* a value held at a bound of its range */
+    TT_FIT_WARN_UNIDENTIFIED = 1u << 2, /* the Jacobian is rank deficient: some values unidentified */
+    TT_FIT_WARN_POOR = 1u << 3          /* a value's standard error above half the value */
+};
+#define TT_FIT_CHI2_WARN 10.0    /* reduced chi-square "far above 1" */
+#define TT_FIT_RANK_CUTOFF 1e-12 /* eigenvalues of the scaled normal matrix below this times the
+                                  * largest are directions the data do not fix */
+
 typedef struct tt_fit_result {
     tt_terrain soil;                    /* start with the fitted values in */
     double value[TT_FIT_MAX_PARAMS];    /* fitted values [SI] in problem order */
@@ -125,7 +176,15 @@ typedef struct tt_fit_result {
     int starts_run, starts_agreeing; /* starts within 1e-6 of the best cost */
     int converged;          /* 1: the winning start met the tolerances */
     char message[256];      /* how the winning start stopped */
+    unsigned warnings;      /* TT_FIT_WARN_* */
+    int unidentified[TT_FIT_MAX_PARAMS]; /* 1: in a direction the data do not fix; its standard
+                                          * error is INFINITY */
 } tt_fit_result;
+
+/* The fit's warnings as text, one line each ('\n' between), into buf of
+ * size bytes ("" when there are none); returns how many there are. */
+TT_API int tt_fit_warnings_text(const tt_fit_problem *problem, const tt_fit_result *result, char *buf,
+                                size_t size);
 
 /* Fits.  TT_OK when converged; TT_NOT_CONVERGED with the best point found
  * (out filled, message says why); an error when the problem is invalid (a

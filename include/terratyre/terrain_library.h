@@ -43,6 +43,7 @@ typedef struct tt_terrain_entry {
     int fitted_count;
     int fitted_param[TT_TERRAIN_FIT_MAX];
     double covariance[TT_TERRAIN_FIT_MAX * TT_TERRAIN_FIT_MAX];
+    char fit_warnings[1024];   /* what the fit warned of (fit_warnings = [...]), "; " between; "" none */
 } tt_terrain_entry;
 
 typedef struct tt_terrain_library {

@@ -19,6 +19,7 @@ result columns.
     >>> round(r["W_N"])
     16410
 """
+import math
 import os
 
 import numpy as np
@@ -391,7 +392,11 @@ class FitResult:
     values; ``covariance`` and ``correlation`` are arrays in the order of
     ``keys``; ``rmse`` (and ``cv_rmse``) map each target to its RMSE;
     ``predictions`` (and ``cv_predictions``) map each target to one value per
-    row (NaN where the row has no such target).
+    row (NaN where the row has no such target).  ``warnings`` lists what a
+    converged fit still says about itself (a reduced chi-square far above 1,
+    values at bounds, values the data do not separate, whose standard errors
+    are then infinite), as the CLI's report and record do; ``sigma_origin``
+    says how each target was weighed.
     """
 
     def __init__(self, start, keys, raw):
@@ -400,7 +405,7 @@ class FitResult:
         self.std_errors = dict(zip(keys, raw["std_errors"].tolist()))
         self.covariance, self.correlation = raw["covariance"], raw["correlation"]
         for k in ("chi2", "dof", "rmse", "condition", "iterations", "evaluations", "starts_run", "starts_agreeing",
-                  "converged", "message"):
+                  "converged", "message", "warnings", "sigma_origin"):
             setattr(self, k, raw[k])
         self.predictions = {t: raw["predictions"][:, i] for i, t in enumerate(_FIT_TARGETS)}
         self.bootstrap_std = dict(zip(keys, raw["bootstrap_std"].tolist())) if "bootstrap_std" in raw else None
@@ -416,9 +421,34 @@ class FitResult:
         return f"FitResult({'converged' if self.converged else 'NOT CONVERGED'}: {vals})"
 
 
-def _fit_table(data, kind):
-    """The rows of data (a mapping of the CLI's column keys to arrays, or a
-    DataFrame) as the extension's table: kind, group, inputs, measured, sigma."""
+def _fit_columns(data, columns):
+    """The columns fit reads, under their keys: columns maps a key to the
+    data's column name (the CLI's --columns KEY=HEADER); otherwise the
+    first of the header names the CLI knows for it (drawbar_pull_N for DP,
+    ...).  Other columns are not read, as by the CLI."""
+    names = list(data.keys())
+    table = _native.fit_columns()
+    columns = dict(columns or {})
+    for key, header in columns.items():
+        if key not in dict(table):
+            raise InputError(f"columns: {key!r} is not a column fit reads ({', '.join(k for k, _ in table)})")
+        if header not in names:
+            raise InputError(f"columns: {key}={header!r}, but the data has no column {header!r}")
+    found = {}
+    for key, aliases in table:
+        header = columns.get(key) or next((a for a in aliases.split(",") if a in names), None)
+        if header is not None:
+            found[key] = data[header]
+    if "kind" in names:
+        found["kind"] = data["kind"]
+    return found
+
+
+def _fit_table(data, kind, columns=None):
+    """The rows of data (a mapping of column names to arrays, or a
+    DataFrame; _fit_columns) as the extension's table: kind, group, inputs,
+    measured, sigma (NaN where no _std column gives it)."""
+    data = _fit_columns(data, columns)
     cols = {}
     for k in data.keys():
         if k in ("kind", "group"):
@@ -426,10 +456,7 @@ def _fit_table(data, kind):
         try:
             cols[k] = np.asarray(data[k], dtype=float)
         except (TypeError, ValueError):
-            known = ", ".join(dict.fromkeys(_FIT_INPUTS + _FIT_TARGETS))
-            raise InputError(f"fit: column {k!r} is not numbers (for example {list(data[k])[:1]!r:.60}); give only "
-                             f"the columns fit reads ({known}, their _std, kind, group): select them, or rename "
-                             f"them as the CLI's --columns does") from None
+            raise InputError(f"fit: column {k!r} is not numbers (for example {list(data[k])[:1]!r:.60})") from None
     n = len(next(iter(cols.values()))) if cols else 0
     if n == 0:
         raise InputError("fit needs at least one row of data")
@@ -465,27 +492,42 @@ def _fit_table(data, kind):
         if t == "load":
             v = np.where(wheel_by_sinkage, v, np.nan)
         measured.append(v)
-        sigma.append(cols.get(t + "_std", np.ones(n)))
+        sigma.append(cols.get(t + "_std", np.full(n, np.nan)))
     return np.column_stack(table + measured + sigma)
 
 
-def fit(data, fit, terrain, tyre=None, model=None, *, kind=None, loss="linear", loss_scale=1.0, starts=8, seed=1,
-        max_iterations=200, absolute_sigma=False, bootstrap=0, cross_validate=False):
+def fit(data, fit, terrain, tyre=None, model=None, *, kind=None, columns=None, sigma=None, loss="linear",
+        loss_scale=1.0, starts=8, seed=1, max_iterations=200, absolute_sigma=False, bootstrap=0,
+        cross_validate=False):
     """Least-squares fit of terrain values to measurements (``terratyre fit``).
 
-    data maps the CLI's column keys to arrays (a dict or a DataFrame): slip,
-    load or sinkage for wheel rows; width, sinkage, unload_from for plate
-    rows; normal, displacement for shear-box rows; the measured DP, torque,
-    sinkage, load, pressure or shear (NaN where a row lacks one) and their
-    KEY_std standard deviations (default 1); optionally kind and group.  fit
-    lists the terrain keys to fit; terrain is the start.  Returns a FitResult;
-    a fit that does not converge has converged False and its best point.
+    data maps column names to arrays (a dict or a DataFrame, such as the
+    shipped CSV read by pandas): slip, load or sinkage for wheel rows; width,
+    sinkage, unload_from for plate rows; normal, displacement for shear-box
+    rows; the measured DP, torque, sinkage, load, pressure or shear (NaN
+    where a row lacks one) and their KEY_std standard deviations; optionally
+    kind and group.  The CLI's header names are read too (drawbar_pull_N for
+    DP, load_N, sinkage_m, ...), and columns = {"DP": "my_pull"} names others
+    (the CLI's --columns).  sigma = {"DP": 2.0} sets a target's standard
+    deviation (the CLI's --sigma); a target without either takes the
+    scatter of repeated conditions, and a fit of several targets refuses
+    one it cannot weigh (newtons and metres do not add).  fit lists the
+    terrain keys to fit; terrain is the start.  Returns a FitResult; a fit
+    that does not converge has converged False and its best point; warnings
+    says what a converged fit still cannot be trusted for.
     """
     t, y, m = _resolve(terrain, tyre, model)
     keys = [fit] if isinstance(fit, str) else list(fit)
-    raw = _native.fit(t._packed, y._packed, m._packed, _fit_table(data, kind), keys, loss, float(loss_scale),
-                      int(starts), int(seed), int(max_iterations), int(bool(absolute_sigma)), int(bootstrap),
-                      int(bool(cross_validate)))
+    asked = dict(sigma or {})
+    bad = [k for k in asked if k not in _FIT_TARGETS]
+    if bad:
+        raise InputError(f"sigma: {bad[0]!r} is not a target ({', '.join(_FIT_TARGETS)})")
+    asked = [_real(f"sigma {k}", asked[k]) if k in asked else math.nan for k in _FIT_TARGETS]
+    if any(not (v > 0) for v in asked if not math.isnan(v)):
+        raise InputError(f"sigma: every standard deviation must be positive, not {sigma!r}")
+    raw = _native.fit(t._packed, y._packed, m._packed, _fit_table(data, kind, columns), keys, loss,
+                      float(loss_scale), int(starts), int(seed), int(max_iterations), int(bool(absolute_sigma)),
+                      int(bootstrap), int(bool(cross_validate)), asked)
     return FitResult(t, keys, raw)
 
 

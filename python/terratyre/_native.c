@@ -20,6 +20,7 @@ static PyMethodDef methods[] = {
                                                "weight, slip, slip_max, samples, seed, lognormal) -> dict"},
     {"gradeability", gradeability, METH_VARARGS, "gradeability(terrain, tyre, model, weight, slip_max) -> dict"},
     {"fit", fit, METH_VARARGS, "fit(terrain, tyre, model, rows, params, loss, ...) -> dict"},
+    {"fit_columns", fit_columns, METH_NOARGS, "fit_columns() -> [(key, header aliases)]"},
     {"pack_terrain", pack_terrain, METH_VARARGS, "pack_terrain(law, values) -> bytes"},
     {"pack_tyre", pack_tyre, METH_VARARGS, "pack_tyre(values) -> bytes"},
     {"pack_model", pack_model, METH_VARARGS, "pack_model(stage, switches, settings) -> bytes"},

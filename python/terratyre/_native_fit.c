@@ -112,18 +112,100 @@ static PyObject *fit_result_dict(const tt_fit_problem *p, const tt_fit_result *r
     return out;
 }
 
+/* fit_columns() -> [(key, aliases), ...]: the data columns fit reads and
+ * the header names a file may give each (TT_FIT_COLUMN_LIST). */
+PyObject *fit_columns(PyObject *self, PyObject *noargs)
+{
+    (void)self, (void)noargs;
+    size_t n;
+    const tt_fit_column *c = tt_fit_columns(&n);
+    PyObject *out = PyList_New((Py_ssize_t)n);
+    for (size_t i = 0; out && i < n; ++i) {
+        PyObject *item = Py_BuildValue("(ss)", c[i].key, c[i].aliases);
+        if (!item) {
+            Py_CLEAR(out);
+            break;
+        }
+        PyList_SET_ITEM(out, (Py_ssize_t)i, item);
+    }
+    return out;
+}
+
+/* The warnings and how each target's sigma was set, into the result. */
+static int add_quality(PyObject *out, const tt_fit_problem *p, const tt_fit_result *r,
+                       char origin[TT_TARGET_COUNT][96])
+{
+    char text[4096];
+    const int lines = tt_fit_warnings_text(p, r, text, sizeof text);
+    PyObject *warnings = PyList_New(0), *origins = PyDict_New();
+    int bad = !warnings || !origins;
+    char *line = text;
+    for (int k = 0; !bad && k < lines; ++k) {
+        char *end = strchr(line, '\n');
+        if (end)
+            *end = '\0';
+        PyObject *s = native_text(line);
+        bad = !s || PyList_Append(warnings, s) != 0;
+        Py_XDECREF(s);
+        line = end ? end + 1 : line + strlen(line);
+    }
+    for (int t = 0; !bad && t < TT_TARGET_COUNT; ++t)
+        if (origin[t][0]) {
+            PyObject *s = native_text(origin[t]);
+            bad = !s || PyDict_SetItemString(origins, tt_fit_target_name((tt_fit_target)t), s) != 0;
+            Py_XDECREF(s);
+        }
+    bad = bad || PyDict_SetItemString(out, "warnings", warnings) != 0 ||
+          PyDict_SetItemString(out, "sigma_origin", origins) != 0;
+    Py_XDECREF(warnings);
+    Py_XDECREF(origins);
+    return bad ? -1 : 0;
+}
+
+/* The sigma argument: a value per target; -1 with an error set. */
+static int asked_sigmas(PyObject *list, double asked[TT_TARGET_COUNT])
+{
+    if (!PyList_Check(list) || PyList_Size(list) != TT_TARGET_COUNT) {
+        raise_input("sigma must list %d values, one per target", TT_TARGET_COUNT);
+        return -1;
+    }
+    for (int k = 0; k < TT_TARGET_COUNT; ++k)
+        if (to_double(PyList_GetItem(list, k), "sigma", &asked[k]) != 0)
+            return -1;
+    return 0;
+}
+
+/* The rows' missing sigmas by the CLI's rule; -1 with InputError (rows freed). */
+static int fill_sigmas(tt_fit_row *rows, size_t count, const double *asked, char origin[TT_TARGET_COUNT][96])
+{
+    int groups = 0;
+    for (size_t i = 0; i < count; ++i)
+        groups = rows[i].group >= groups ? rows[i].group + 1 : groups;
+    tt_error err;
+    if (tt_fit_fill_sigmas(rows, count, groups, asked, origin, &err) == TT_OK)
+        return 0;
+    free(rows);
+    raise_input("%s", err.message);
+    return -1;
+}
+
 /* fit(terrain, tyre, model, rows, params, loss, loss_scale, starts, seed,
- *     max_iterations, absolute_sigma, bootstrap, cross_validate) -> dict */
+ *     max_iterations, absolute_sigma, bootstrap, cross_validate, sigma) -> dict;
+ * sigma lists a value per target (NaN: by the rows' _std, else the rule of
+ * tt_fit_fill_sigmas). */
 PyObject *fit(PyObject *self, PyObject *args)
 {
     (void)self;
-    PyObject *t, *y, *m, *table, *names;
+    PyObject *t, *y, *m, *table, *names, *asked_list;
     const char *loss;
     double loss_scale;
     int starts, max_iterations, absolute_sigma, bootstrap, cross_validate;
     unsigned long long seed;
-    if (!PyArg_ParseTuple(args, "OOOOOsdiKiiii", &t, &y, &m, &table, &names, &loss, &loss_scale, &starts, &seed,
-                          &max_iterations, &absolute_sigma, &bootstrap, &cross_validate))
+    if (!PyArg_ParseTuple(args, "OOOOOsdiKiiiiO", &t, &y, &m, &table, &names, &loss, &loss_scale, &starts, &seed,
+                          &max_iterations, &absolute_sigma, &bootstrap, &cross_validate, &asked_list))
+        return NULL;
+    double asked[TT_TARGET_COUNT];
+    if (asked_sigmas(asked_list, asked) != 0)
         return NULL;
     inputs in;
     if (unpack_inputs(t, y, m, &in) != 0)
@@ -151,6 +233,9 @@ PyObject *fit(PyObject *self, PyObject *args)
     if (fit_rows_of(table, &rows, &p.row_count) != 0)
         return NULL;
     p.rows = rows;
+    char origin[TT_TARGET_COUNT][96];
+    if (fill_sigmas(rows, p.row_count, asked, origin) != 0)
+        return NULL;
     tt_fit_result r;
     tt_error err;
     double boot[TT_FIT_MAX_PARAMS], cv_rmse[TT_TARGET_COUNT];
@@ -180,5 +265,7 @@ PyObject *fit(PyObject *self, PyObject *args)
     }
     PyObject *out = fit_result_dict(&p, &r, pred, boot, bootstrap, cross_validate, cv_rmse, unpredicted);
     free(pred);
+    if (out && add_quality(out, &p, &r, origin) != 0)
+        Py_CLEAR(out);
     return out;
 }

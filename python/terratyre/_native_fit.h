@@ -5,5 +5,6 @@
 #include "_native_common.h"
 
 PyObject *fit(PyObject *self, PyObject *args);
+PyObject *fit_columns(PyObject *self, PyObject *noargs);
 
 #endif

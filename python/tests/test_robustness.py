@@ -162,8 +162,10 @@ def test_names_that_are_not_utf8_read_back_and_messages_show_control_characters_
 
 
 def test_a_text_column_in_fit_data_is_refused_by_name():
-    data = {"normal": [1000.0, 2000.0], "displacement": [0.01, 0.02], "shear": [5.0e3, 9.0e3], "note": ["a", "b"]}
-    with pytest.raises(tt.InputError, match="column 'note' is not numbers"):
+    """Text in a column fit reads is refused by name; other columns (a trial's
+    name, a note) are not read, as by the CLI."""
+    data = {"normal": [1000.0, 2000.0], "displacement": [0.01, 0.02], "shear": ["5e3 Pa", 9.0e3], "note": ["a", "b"]}
+    with pytest.raises(tt.InputError, match="column 'shear' is not numbers"):
         tt.fit(data, ["c"], "LETE sand")
 
 

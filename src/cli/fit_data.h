@@ -7,28 +7,9 @@
 
 #include "fit_groups.h"
 
-/* The logical columns a data file can have; --columns KEY=HEADER maps one
- * to a header name. */
-#define FIT_COLUMN_LIST(X)                                                                    \
-    X(COL_SLIP, "slip", "slip")                                                               \
-    X(COL_LOAD, "load", "load_N,load,W_N")                                                    \
-    X(COL_SINKAGE, "sinkage", "sinkage_m,sinkage,z0_m,z_m")                                   \
-    X(COL_WIDTH, "width", "width_m,plate_width_m,width")                                      \
-    X(COL_UNLOAD_FROM, "unload_from", "unload_from_m,z_u_m,unload_from")                      \
-    X(COL_NORMAL, "normal", "normal_stress_Pa,sigma_Pa,normal")                               \
-    X(COL_DISPLACEMENT, "displacement", "displacement_m,j_m,displacement")                    \
-    X(COL_GROUP, "group", "condition,group")                                                  \
-    X(COL_DP, "DP", "drawbar_pull_N,DP_N,DP")                                                 \
-    X(COL_TORQUE, "torque", "torque_Nm,M_Nm,torque")                                          \
-    X(COL_PRESSURE, "pressure", "pressure_Pa,p_Pa,pressure")                                  \
-    X(COL_SHEAR, "shear", "shear_stress_Pa,tau_Pa,shear")                                     \
-    X(COL_DP_STD, "DP_std", "drawbar_pull_std_N,DP_std_N,DP_std")                             \
-    X(COL_TORQUE_STD, "torque_std", "torque_std_Nm,M_std_Nm,torque_std")                      \
-    X(COL_SINKAGE_STD, "sinkage_std", "sinkage_std_m,sinkage_std")                            \
-    X(COL_LOAD_STD, "load_std", "load_std_N,load_std")                                        \
-    X(COL_PRESSURE_STD, "pressure_std", "pressure_std_Pa,pressure_std")                       \
-    X(COL_SHEAR_STD, "shear_std", "shear_stress_std_Pa,tau_std_Pa,shear_std")
-
+/* The logical columns a data file can have (TT_FIT_COLUMN_LIST,
+ * terratyre/fit.h); --columns KEY=HEADER maps one to a header name. */
+#define FIT_COLUMN_LIST TT_FIT_COLUMN_LIST
 #define FIT_COLUMN_ENUM(name, key, aliases) name,
 typedef enum fit_column { FIT_COLUMN_LIST(FIT_COLUMN_ENUM) FIT_COLUMN_COUNT } fit_column;
 

@@ -43,6 +43,21 @@ static void write_fitted_source(FILE *f, const fit_options *o)
     free(text);
 }
 
+/* fit_warnings = ["...", ...]: what the report warned of, kept with the values */
+static void write_warnings(FILE *f, const tt_fit_problem *p, const tt_fit_result *r)
+{
+    char text[4096];
+    if (tt_fit_warnings_text(p, r, text, sizeof text) == 0)
+        return;
+    fputs("fit_warnings = [", f);
+    int k = 0;
+    for (char *line = strtok(text, "\n"); line; line = strtok(NULL, "\n")) {
+        fputs(k++ ? ", " : "", f);
+        escape_toml(f, line);
+    }
+    fputs("]\n", f);
+}
+
 void fit_record_write(FILE *f, const fit_options *o, const cli *c, const tt_fit_problem *p,
                       const tt_fit_result *r)
 {
@@ -76,10 +91,13 @@ void fit_record_write(FILE *f, const fit_options *o, const cli *c, const tt_fit_
     write_fitted_source(f, o);
     fputc('\n', f);
     key_list(f, "fitted", p->params, p->param_count);
-    fprintf(f, "covariance = [");
-    for (int k = 0; k < p->param_count * p->param_count; ++k)
-        fprintf(f, "%s%.17g", k ? ", " : "", r->covariance[k]);
-    fprintf(f, "]\n");
+    if (!(r->warnings & TT_FIT_WARN_UNIDENTIFIED)) { /* infinite errors: no band to propagate */
+        fprintf(f, "covariance = [");
+        for (int k = 0; k < p->param_count * p->param_count; ++k)
+            fprintf(f, "%s%.17g", k ? ", " : "", r->covariance[k]);
+        fprintf(f, "]\n");
+    }
+    write_warnings(f, p, r);
     /* values neither measured by the start's source nor fitted */
     const char *assumed[TT_TERRAIN_PARAM_MAX];
     int assumed_count = 0;

@@ -90,6 +90,8 @@ static void print_values(FILE *f, const tt_fit_problem *p, const tt_fit_result *
             fprintf(f, " %12.4g", boot[j] * fabs(k));
         if (r->at_bound[j])
             fprintf(f, "  at its %s bound (held; no error)", r->at_bound[j] < 0 ? "lower" : "upper");
+        else if (r->unidentified[j])
+            fprintf(f, "  unidentified");
         else if (v != 0.0 && e > 0.5 * fabs(v))
             fprintf(f, "  poorly identified");
         fprintf(f, "\n");
@@ -297,6 +299,21 @@ static void say_written(FILE *rep, const char *name, const char *path)
     fputs(" (use it with --terrain-file)\n", rep);
 }
 
+/* What a converged fit still says about itself: in the report, and on
+ * stderr when the report is not there. */
+static void print_warnings(FILE *rep, const tt_fit_problem *problem, const tt_fit_result *res)
+{
+    char warnings[4096];
+    if (tt_fit_warnings_text(problem, res, warnings, sizeof warnings) == 0)
+        return;
+    fputc('\n', rep);
+    for (char *line = strtok(warnings, "\n"); line; line = strtok(NULL, "\n")) {
+        fprintf(rep, "warning: %s\n", line);
+        if (rep != stderr)
+            fprintf(stderr, "terratyre fit: warning: %s\n", line);
+    }
+}
+
 int fit_report_run(const fit_options *o, const cli *c, const tt_fit_problem *problem)
 {
     const int record_to_stdout = c->output && strcmp(c->output, "-") == 0;
@@ -326,6 +343,7 @@ int fit_report_run(const fit_options *o, const cli *c, const tt_fit_problem *pro
         have_boot = 1;
     }
     print_values(rep, problem, &res, have_boot ? boot : NULL);
+    print_warnings(rep, problem, &res);
     if (have_boot)
         fprintf(rep, "bootstrap: %d resamples of the rows, %d left out (not converged)\n", o->bootstrap,
                 boot_failed);

@@ -211,6 +211,25 @@ static tt_status take_assumed_marks(const tt_config *config, tt_config_table *ta
     return TT_OK;
 }
 
+/* fit_warnings = ["...", ...]: what terratyre fit warned of, joined by "; " */
+static tt_status take_fit_warnings(const tt_config *config, tt_config_table *table, tt_terrain_entry *x,
+                                   tt_error *err)
+{
+    tt_config_entry *e = tt_config_take(table, "fit_warnings");
+    if (!e)
+        return TT_OK;
+    if (e->type != TT_VALUE_LIST) {
+        tt_config_error_at(err, config, e->line, e->column, "fit_warnings must be a list of strings");
+        return TT_ERR_INVALID;
+    }
+    const char *item = e->text;
+    for (int k = 0; k < e->list_count; ++k, item += strlen(item) + 1) {
+        const size_t used = strlen(x->fit_warnings);
+        snprintf(x->fit_warnings + used, sizeof x->fit_warnings - used, "%s%s", k ? "; " : "", item);
+    }
+    return TT_OK;
+}
+
 /* fitted = ["n", ...], fitted_source = "...", covariance = [...]: what
  * terratyre fit writes.  The covariance must match the fitted list. */
 static tt_status take_fitted(const tt_config *config, tt_config_table *table, tt_terrain_entry *x,
@@ -220,7 +239,9 @@ static tt_status take_fitted(const tt_config *config, tt_config_table *table, tt
     const tt_param_info *params = tt_terrain_params(&count);
     tt_config_entry *marks = tt_config_take(table, "fitted");
     tt_config_entry *cov = tt_config_take(table, "covariance");
-    tt_status st = take_string(config, table, "fitted_source", 0, x->fitted_source, sizeof x->fitted_source, err);
+    tt_status st = take_fit_warnings(config, table, x, err);
+    if (st == TT_OK)
+        st = take_string(config, table, "fitted_source", 0, x->fitted_source, sizeof x->fitted_source, err);
     if (st != TT_OK || !marks) {
         if (st == TT_OK && cov) {
             tt_config_error_at(err, config, cov->line, cov->column, "covariance needs fitted = [...]: "

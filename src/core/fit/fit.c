@@ -42,6 +42,33 @@ static double weighted_sum(const tt_ls_state *st, int m)
     return sum;
 }
 
+/* The free parameters (idx) that take part in an eigenvector of the scaled
+ * normal matrix a whose eigenvalue the cutoff drops. */
+static void mark_unidentified(int nf, const double *a, const int *idx, tt_fit_result *out)
+{
+    double w[P_MAX], v[P_MAX * P_MAX], top = 0.0;
+    tt_sym_eigen(nf, a, w, v);
+    for (int k = 0; k < nf; ++k)
+        top = fmax(top, w[k]);
+    for (int k = 0; k < nf; ++k)
+        for (int u = 0; u < nf && !(w[k] > TT_FIT_RANK_CUTOFF * top); ++u)
+            if (fabs(v[u * nf + k]) > 0.01)
+                out->unidentified[idx[u]] = 1;
+}
+
+static void flag_warnings(const fit_setup *s, tt_fit_result *out)
+{
+    out->warnings = out->dof > 0 && out->chi2 / out->dof > TT_FIT_CHI2_WARN ? TT_FIT_WARN_CHI2 : 0u;
+    for (int j = 0; j < s->problem->param_count; ++j) {
+        out->warnings |= out->at_bound[j] ? TT_FIT_WARN_AT_BOUND : 0u;
+        out->warnings |= out->unidentified[j] ? TT_FIT_WARN_UNIDENTIFIED : 0u;
+        out->warnings |= !out->at_bound[j] && !out->unidentified[j] &&
+                                 out->std_error[j] > 0.5 * fabs(out->value[j])
+                             ? TT_FIT_WARN_POOR
+                             : 0u;
+    }
+}
+
 /* Covariance, correlations and standard errors of a finished fit. */
 static tt_status summarise(const fit_setup *s, const tt_ls_state *best, tt_fit_result *out, tt_error *err)
 {
@@ -83,8 +110,10 @@ static tt_status summarise(const fit_setup *s, const tt_ls_state *best, tt_fit_r
         for (int v = 0; v < nf; ++v)
             a[u * nf + v] *= d[u] * d[v];
     out->condition = 1.0;
-    if (nf > 0)
-        tt_sym_pseudo_inverse(nf, a, 1e-14, inv, &out->condition);
+    if (nf > 0) {
+        tt_sym_pseudo_inverse(nf, a, TT_FIT_RANK_CUTOFF, inv, &out->condition);
+        mark_unidentified(nf, a, idx, out);
+    }
     const double weighted = weighted_sum(best, m);
     const double factor = p->absolute_sigma || out->dof <= 0 ? 1.0 : weighted / out->dof;
     memset(out->covariance, 0, sizeof out->covariance);
@@ -100,6 +129,12 @@ static tt_status summarise(const fit_setup *s, const tt_ls_state *best, tt_fit_r
                                           : out->std_error[j] > 0.0 && out->std_error[k] > 0.0
                                               ? out->covariance[j * n + k] / (out->std_error[j] * out->std_error[k])
                                               : 0.0;
+    /* the pseudo-inverse gives an unfixed direction no variance: its
+     * values' errors are infinite instead (the correlations stay) */
+    for (int j = 0; j < n; ++j)
+        if (out->unidentified[j])
+            out->std_error[j] = out->covariance[j * n + j] = INFINITY;
+    flag_warnings(s, out);
     return TT_OK;
 }
 
@@ -212,6 +247,16 @@ tt_status tt_fit_subset(const tt_fit_problem *problem, const int *rows, int row_
                           "terrain, the tyre and the model against the data)",
                      starts);
     } else {
+        if (!isfinite(best.chi2) || !isfinite(best.cost)) {
+            free(best.r);
+            free(best.weight);
+            tt_fit_release(&s);
+            tt_error_set(err, "the chi-square is %g at the optimum: the standardised residuals (model - measured) / "
+                              "sigma overflow; check the sigmas (none may be tiny) and the measured values "
+                              "(none may be huge) against their units",
+                         best.chi2);
+            return TT_ERR_NONFINITE;
+        }
         memcpy(out->value, best.x, sizeof(double) * (size_t)n);
         tt_fit_apply(&s, best.x, &out->soil);
         out->chi2 = best.chi2;

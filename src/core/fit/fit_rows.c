@@ -192,3 +192,12 @@ tt_status tt_fit_predict(const tt_fit_problem *problem, const tt_terrain *soil, 
         }
     return TT_OK;
 }
+
+#define COLUMN_ENTRY(name, key, aliases) {key, aliases},
+static const tt_fit_column columns[] = {TT_FIT_COLUMN_LIST(COLUMN_ENTRY)};
+
+const tt_fit_column *tt_fit_columns(size_t *count)
+{
+    *count = sizeof columns / sizeof columns[0];
+    return columns;
+}

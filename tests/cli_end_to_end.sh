@@ -157,5 +157,20 @@ while IFS= read -r name; do
     fi
 done < <("$tt" terrains --csv | grep -v '^#' | tail -n +2 | cut -d'"' -f2)
 
+# one angle convention: the command line and its files take degrees; a phi that looks like radians is warned of
+"$tt" sinkage --load 3000 --set phi=0.5 --csv >"$tmp/out" 2>"$tmp/err"
+if grep -q 'phi = 0.5 deg is below 1.6 deg: was it given in radians' "$tmp/err" &&
+   "$tt" sinkage --load 3000 --set phi=30 --csv 2>&1 >/dev/null | { ! grep -q warning; }; then
+    pass=$((pass + 1))
+else
+    fail=$((fail + 1)); echo "FAIL: phi = 0.5 (radians?) is warned of, phi = 30 is not"; cat "$tmp/err"
+fi
+printf '[terrain]\nname = "LETE sand"\nphi = 0.52\n' >"$tmp/rad.toml"
+if "$tt" check "$tmp/rad.toml" 2>&1 >/dev/null | grep -q 'phi = 0.52 deg is below 1.6 deg'; then
+    pass=$((pass + 1))
+else
+    fail=$((fail + 1)); echo "FAIL: a scenario's [terrain] phi = 0.52 is warned of by check"
+fi
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

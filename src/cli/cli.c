@@ -259,6 +259,7 @@ static int select_terrains(cli *c, const cli_raw *r, const cli_spec *spec, const
             cli_error("%s", err.message);
             return -1;
         }
+        cli_warn_angle_units(&c->terrains[k]);
     }
     return 0;
 }

@@ -5,6 +5,7 @@
 
 #include "cli.h"
 #include "run_header.h"
+#include "values.h"
 #include "terratyre/config_file.h"
 #include "terratyre/scenario.h"
 
@@ -64,8 +65,10 @@ static int check_one(const char *path)
             return EXIT_USAGE;
         }
         printf("%s: a terrain file, %zu terrains, valid\n", path, lib.count);
-        for (size_t i = 0; i < lib.count; ++i)
+        for (size_t i = 0; i < lib.count; ++i) {
             cli_write_terrain(stdout, &lib.entries[i]);
+            cli_warn_angle_units(&lib.entries[i]);
+        }
         tt_terrain_library_free(&lib);
         return EXIT_OK;
     }
@@ -79,6 +82,7 @@ static int check_one(const char *path)
         return EXIT_USAGE;
     }
     printf("%s: a scenario file, valid\n", path);
+    cli_warn_angle_units(&sc.terrain);
     cli_write_scenario(stdout, &sc);
     tt_scenario_free(&sc);
     return EXIT_OK;

@@ -1,6 +1,8 @@
 /* Option values: strict numbers, lists, choices and the rut. */
 #include "values.h"
 
+#include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -110,5 +112,17 @@ int cli_for_each_item(const char *option, const char *list, int split, int (*fn)
         if (!comma)
             return 0;
         p = comma;
+    }
+}
+
+void cli_warn_angle_units(const tt_terrain_entry *e)
+{
+    const double deg = e->soil.phi * 180.0 / M_PI;
+    if (deg > 0.0 && deg < 1.6) {
+        fputs("terratyre: warning: terrain \"", stderr);
+        cli_write_escaped(stderr, e->name);
+        fprintf(stderr, "\": phi = %.6g deg is below 1.6 deg: was it given in radians? The command line "
+                        "and its files take phi in degrees (%.6g rad would be %.4g deg)\n",
+                deg, deg, deg * 180.0 / M_PI);
     }
 }

@@ -4,6 +4,7 @@
 
 #include "terratyre/choice.h"
 #include "terratyre/contact.h"
+#include "terratyre/terrain_library.h"
 
 /* v must name a value of choice id: *out gets it, or the names are said. */
 int cli_choice(const char *option, const char *v, tt_choice_id id, int *out);
@@ -20,6 +21,10 @@ int cli_number_list(const char *option, const char *text, double lo, double hi, 
     "a rutted soil: loaded to depth ZU [m] below the original surface at pressure PU\n"    \
     "[Pa] by a wheel before (terratyre multipass gives both), reloading along Wong's line"
 int cli_rut(const char *text, tt_terrain_state *state);
+
+/* The command line and its files give angles in degrees: a terrain whose
+ * phi is below 1.6 deg (a value given in radians?) is warned of on stderr. */
+void cli_warn_angle_units(const tt_terrain_entry *e);
 
 /* Each comma-separated item of list (or list whole when !split), in turn,
  * to fn; an empty item is an error.  0, or -1 (said). */

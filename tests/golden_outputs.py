@@ -20,7 +20,8 @@ load (within the circle's tolerance).  path_bump_and_soils again on
 2026-12-18, when the contact's depth on a path became the hub's distance
 to the nearest ground point (issue 29: up to 3 mm deeper on the bump),
 and lane_change when its steps began sampling the steer manoeuvre (by
-2e-10, within rtol).  A printed value carries only its
+2e-10, within rtol); the two sweeps when the flags column joined them (the
+numbers unchanged).  A printed value carries only its
 digits: where 1e-12 is finer than one unit in the golden text's last digit,
 that unit is the tolerance (a result moved by 1e-15 can round to the
 neighbouring printed value).  A change meant to alter results regenerates

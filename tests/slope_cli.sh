@@ -47,11 +47,13 @@ else
 fi
 
 # on a slope: the soil carries W cos(alpha), the net pull is DP - W sin(alpha)
-row=$("$tt" sinkage --load 5000 --slip 0.4 --slope 20 --csv | grep -v '^#' | tail -1)
+row=$("$tt" sinkage --load 5000 --slip 0.4 --slope 20 --csv | grep -v '^#')
 if /usr/bin/python3 -c "
-import math, sys
-f = sys.argv[1].split(',')
-W, DP, slope, normal, grade, net = float(f[7]), float(f[8]), float(f[23]), float(f[24]), float(f[25]), float(f[26])
+import csv, io, math, sys
+f = {k: float(v) for k, v in next(csv.DictReader(io.StringIO(sys.argv[1]))).items()
+     if k in ('W_N', 'DP_N', 'slope_deg', 'normal_load_N', 'grade_resistance_N', 'net_pull_N')}
+W, DP, slope, normal = f['W_N'], f['DP_N'], f['slope_deg'], f['normal_load_N']
+grade, net = f['grade_resistance_N'], f['net_pull_N']
 a = math.radians(20)
 sys.exit(not (slope == 20 and abs(normal - 5000 * math.cos(a)) < 1e-6 and abs(W - normal) < 1e-6 * normal
               and abs(grade - 5000 * math.sin(a)) < 1e-6 and abs(net - (DP - grade)) < 1e-6))" "$row"; then

@@ -140,8 +140,22 @@ TT_API tt_status tt_contact_distribution_at(const tt_terrain *soil, const tt_tyr
                                             tt_stress_sample *samples, tt_contact *out, tt_error *err);
 
 /* Tractive efficiency DP (1 - i) r / M for driving slip; 0 where it is not
- * defined (M <= 0 or i < 0). */
+ * defined (M <= 0 or i < 0); NaN when M or DP is (tt_sinkage_unanswered). */
 TT_API double tt_tractive_efficiency(const tt_contact *contact, double slip, double radius);
+
+/* Answers a user should not trust blindly (tt_contact_flags). */
+enum {
+    TT_FLAG_EXIT_CAPPED = 1u << 0,       /* the exit angle was capped at the entry angle */
+    TT_FLAG_EFFICIENCY_ABOVE_1 = 1u << 1 /* the capped elastic return gives back more work than
+                                          * the wheel put in (docs/model_options.md) */
+};
+
+/* The flags of a contact at slip on a wheel of radius [m]. */
+TT_API unsigned tt_contact_flags(const tt_contact *contact, double slip, double radius);
+
+/* The flags as text for tables: "" for none, else their names
+ * ("exit_capped", "efficiency_above_1") joined by ';' (a static string). */
+TT_API const char *tt_contact_flags_text(unsigned flags);
 
 #ifdef __cplusplus
 }

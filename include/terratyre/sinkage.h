@@ -18,6 +18,12 @@ typedef struct tt_sinkage {
     double max_load_sinkage; /* hub sinkage where max_load was found [m] */
 } tt_sinkage;
 
+/* An immobilised answer's values that do not exist made NaN: z0 and the
+ * contact's forces, angles and lengths at the limit (the limit itself is
+ * the model's setting, not an answer); evaluations, max_load and
+ * max_load_sinkage stay.  For tables and bindings that report one. */
+TT_API void tt_sinkage_unanswered(tt_sinkage *s);
+
 /* Smallest hub sinkage z0 with W(z0, slip) = load [N].
  *
  * Returns TT_OK with out->z0; or TT_IMMOBILISED when no z0 up to the

@@ -301,7 +301,7 @@ def distribution(terrain, tyre=None, model=None, *, sinkage, slip=0.0, points=18
              for a, b in zip(z.ravel(), s.ravel())]
     shape = z.shape
     stresses = {k: np.stack([p[0][k] for p in parts]).reshape(shape + (int(points),)) for k in parts[0][0]}
-    forces = {k: np.array([p[1][k] for p in parts], dtype=object if k == "status" else float).reshape(shape)
+    forces = {k: np.array([p[1][k] for p in parts], dtype=object if k in ("status", "flags") else float).reshape(shape)
               for k in parts[0][1]}
     return stresses, forces
 

@@ -14,16 +14,16 @@
 
 enum { COL_LOAD, COL_SLIP, COL_Z0, COL_SOIL, COL_W, COL_DP, COL_M, COL_H, COL_RC, COL_EFF, COL_TF, COL_TR,
        COL_TM, COL_RSTAR, COL_DEFL, COL_LEN, COL_AREA, COL_PASSES, COL_EVALS, COL_MAXLOAD, COL_FY, COL_MZ,
-       COL_BULLDOZING, COL_BETA, COL_COUNT };
+       COL_BULLDOZING, COL_BETA, COL_FLAGS, COL_COUNT };
 static const char *const column_names[COL_COUNT] = {
     "load_N", "slip", "z0_m", "soil_sinkage_m", "W_N", "DP_N", "M_Nm", "thrust_N", "compaction_N",
     "efficiency", "theta_f_deg", "theta_r_deg", "theta_m_deg", "r_star_m", "deflection_m",
     "contact_length_m", "contact_area_m2", "passes", "evaluations", "max_load_N", "Fy_N", "Mz_Nm",
-    "bulldozing_N", "slip_angle_deg"};
+    "bulldozing_N", "slip_angle_deg", "flags"};
 
 /* The column names and status words as interned strings, made once at
  * import: a scalar call builds its dict without making new strings. */
-static PyObject *column_keys[COL_COUNT], *status_key, *status_words[3];
+static PyObject *column_keys[COL_COUNT], *status_key, *status_words[3], *flag_words[4];
 
 int native_contact_init(void)
 {
@@ -34,6 +34,9 @@ int native_contact_init(void)
     for (int k = 0; k < 3; ++k)
         if (!(status_words[k] = PyUnicode_InternFromString(words[k])))
             return -1;
+    for (unsigned k = 0; k < 4; ++k)
+        if (!(flag_words[k] = PyUnicode_InternFromString(tt_contact_flags_text(k))))
+            return -1;
     return (status_key = PyUnicode_InternFromString("status")) ? 0 : -1;
 }
 
@@ -42,13 +45,20 @@ static PyObject *status_object(tt_status st)
     return status_words[st == TT_OK ? 0 : st == TT_IMMOBILISED ? 1 : 2];
 }
 
+/* The flags column's text (COL_FLAGS holds tt_contact_flags). */
+static PyObject *flags_object(double flags)
+{
+    return flag_words[(unsigned)flags & 3u];
+}
+
 static void fill_row(double *row, double load, double slip, double beta, double z0, const tt_contact *c, int evals,
                      double max_load, double radius)
 {
     const double v[COL_COUNT] = {load, slip, z0, c->soil_sinkage, c->W, c->DP, c->M, c->thrust, c->compaction,
                                  tt_tractive_efficiency(c, slip, radius), c->theta_f * DEG, c->theta_r * DEG,
                                  c->theta_m * DEG, c->r_star, c->deflection, c->contact_length, c->contact_area,
-                                 c->passes, evals, max_load, c->Fy, c->Mz, c->bulldozing, beta * DEG};
+                                 c->passes, evals, max_load, c->Fy, c->Mz, c->bulldozing, beta * DEG,
+                                 isnan(z0) ? 0.0 : (double)tt_contact_flags(c, slip, radius)};
     memcpy(row, v, sizeof v);
 }
 
@@ -70,6 +80,8 @@ static tt_status evaluate_one(const inputs *in, call_kind kind, double a, double
     }
     tt_sinkage s;
     const tt_status st = tt_sinkage_solve_kin(&in->soil, &in->tyre, &in->model, &kin, a, 0.0, &s, err);
+    if (st == TT_IMMOBILISED) /* NaN for what does not exist, as the CLI leaves it empty */
+        tt_sinkage_unanswered(&s);
     if (st >= 0)
         fill_row(row, a, slip, beta, s.z0, &s.contact, s.evaluations, s.max_load, in->tyre.radius);
     return st;
@@ -79,7 +91,9 @@ static PyObject *scalar_result(const double *row, tt_status st)
 {
     PyObject *d = _PyDict_NewPresized(COL_COUNT + 1);
     for (int k = 0; d && k < COL_COUNT; ++k) {
-        PyObject *v = k == COL_PASSES || k == COL_EVALS ? PyLong_FromLong((long)row[k]) : PyFloat_FromDouble(row[k]);
+        PyObject *v = k == COL_FLAGS                         ? (Py_INCREF(flags_object(row[k])), flags_object(row[k]))
+                      : k == COL_PASSES || k == COL_EVALS ? PyLong_FromLong((long)row[k])
+                                                          : PyFloat_FromDouble(row[k]);
         if (!v || PyDict_SetItem(d, column_keys[k], v) != 0)
             Py_CLEAR(d);
         Py_XDECREF(v);
@@ -182,9 +196,21 @@ static int make_columns(const broadcast *b, PyArrayObject **cols, double **data)
 static PyObject *result_dict(PyArrayObject **cols, const tt_status *st, const broadcast *b)
 {
     PyObject *result = _PyDict_NewPresized(COL_COUNT + 1);
-    for (int k = 0; result && k < COL_COUNT; ++k)
+    for (int k = 0; result && k < COL_FLAGS; ++k)
         if (PyDict_SetItem(result, column_keys[k], (PyObject *)cols[k]) != 0)
             Py_CLEAR(result);
+    PyArrayObject *flags = result ? (PyArrayObject *)PyArray_SimpleNew(b->nd, b->dims, NPY_OBJECT) : NULL;
+    if (flags) {
+        PyObject **dst = PyArray_DATA(flags);
+        const double *bits = PyArray_DATA(cols[COL_FLAGS]);
+        for (npy_intp i = 0; i < b->n; ++i) {
+            dst[i] = flags_object(bits[i]);
+            Py_INCREF(dst[i]);
+        }
+    }
+    if (result && (!flags || PyDict_SetItem(result, column_keys[COL_FLAGS], (PyObject *)flags) != 0))
+        Py_CLEAR(result);
+    Py_XDECREF(flags);
     PyArrayObject *status = result ? (PyArrayObject *)PyArray_SimpleNew(b->nd, b->dims, NPY_OBJECT) : NULL;
     if (status) {
         PyObject **dst = PyArray_DATA(status);

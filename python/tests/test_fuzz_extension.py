@@ -49,8 +49,22 @@ def random_value(rng, centre):
     return a
 
 
+# an immobilised row's values that do not exist are NaN (empty in the CLI's CSV)
+UNANSWERED = ("z0_m", "soil_sinkage_m", "W_N", "DP_N", "M_Nm", "thrust_N", "compaction_N", "efficiency",
+              "theta_f_deg", "theta_r_deg", "theta_m_deg", "r_star_m", "deflection_m", "contact_length_m",
+              "contact_area_m2", "Fy_N", "Mz_Nm", "bulldozing_N")
+
+
 def finite_numbers(result):
-    """Every number of a result is finite (immobilised rows included)."""
+    """Every number of a result is finite, but for what an immobilised row
+    does not have, which is NaN there and only there."""
+    if isinstance(result, dict) and "status" in result and "z0_m" in result:
+        stuck = np.asarray(result["status"]) == "immobilised"
+        for k in (k for k in UNANSWERED if k in result):
+            v = np.asarray(result[k], dtype=float)
+            if not (np.isnan(v[stuck]).all() and np.isfinite(v[~stuck]).all()):
+                return False
+        result = {k: v for k, v in result.items() if k not in UNANSWERED}
     items = result.values() if isinstance(result, dict) else result
     for v in items:
         if isinstance(v, (dict, tuple, list)):

@@ -41,8 +41,10 @@ def assert_same_as_cli(result, row, index=()):
         if column in ("terrain", "stage"):
             continue
         value = result[column][index] if index != () else result[column]
-        if column == "status":
-            assert value == text
+        if column in ("status", "flags"):
+            assert value == text, column
+        elif text == "":  # a value that does not exist (an immobilised row): NaN in Python
+            assert math.isnan(value), column
         else:
             assert printed(column, value) == text, column
 
@@ -369,3 +371,29 @@ def test_gradeability_is_the_cli_gradeability():
     assert tt.gradeability("Snow 2", None, tt.Model("wong-reece"), weight=5493.6)["status"] == "immobilised"
     with pytest.raises(tt.InputError, match="slip_max = 1"):
         tt.gradeability("LETE sand", weight=5000, slip_max=1.0)
+
+
+def test_answers_not_to_trust_blindly_are_flagged_and_missing_ones_are_nan():
+    """The README's first case returns more work than the wheel put in (the
+    capped elastic return): flagged in CSV, JSON and Python.  An immobilised
+    row has no sinkage or forces: empty in CSV, null in JSON, NaN in Python."""
+    import json
+
+    args = ["sinkage", "--load", "5493.6", "--slip", "0"]
+    row = cli_rows(*args, "--csv")[0]
+    assert float(row["efficiency"]) > 1 and row["flags"] == "exit_capped;efficiency_above_1"
+    done = subprocess.run([CLI, "--format", "json", "--header", "none", *args], capture_output=True, text=True,
+                          env=CLI_ENV)
+    assert json.loads(done.stdout.splitlines()[-1])["flags"] == "exit_capped;efficiency_above_1"
+    assert tt.sinkage("LETE sand", load=5493.6, slip=0.0)["flags"] == "exit_capped;efficiency_above_1"
+    assert "efficiency_above_1" not in tt.sinkage("LETE sand", load=5493.6, slip=0.3)["flags"]
+    stuck = ["sinkage", "--terrain", "Sandy loam 6", "--load", "9000"]
+    row = cli_rows(*stuck, "--csv")[0]
+    assert row["status"] == "immobilised" and row["z0_m"] == row["W_N"] == row["DP_N"] == row["efficiency"] == ""
+    assert float(row["max_load_N"]) > 0
+    done = subprocess.run([CLI, "--format", "json", "--header", "none", *stuck], capture_output=True, text=True,
+                          env=CLI_ENV)
+    record = json.loads(done.stdout.splitlines()[-1])
+    assert record["z0_m"] is None and record["DP_N"] is None and record["max_load_N"] > 0
+    r = tt.sinkage("Sandy loam 6", load=9000.0)
+    assert r["status"] == "immobilised" and math.isnan(r["z0_m"]) and math.isnan(r["DP_N"]) and r["max_load_N"] > 0

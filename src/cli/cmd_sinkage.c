@@ -78,6 +78,8 @@ int cmd_sinkage(int argc, char **argv, int dry_run)
         cli_free(&c);
         return st == TT_ERR_NONFINITE ? EXIT_MODEL : EXIT_USAGE;
     }
+    if (st == TT_IMMOBILISED)
+        tt_sinkage_unanswered(&res);
     double extra[CLI_LATERAL_VALUES + CLI_SLOPE_VALUES];
     int extras = 0;
     if (o.wheel.has_slip_angle) {

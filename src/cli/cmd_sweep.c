@@ -254,6 +254,8 @@ static int sweep_chain(void *ctx, int job, FILE *f, char *msg, size_t size)
         } else {
             st = tt_sinkage_solve_kin(&c->terrains[t].soil, &c->tyre, &c->models[m], &kin, normal_load, guess,
                                       &sink, &err);
+            if (st == TT_IMMOBILISED)
+                tt_sinkage_unanswered(&sink);
             row.contact = &sink.contact;
             row.z0 = sink.z0;
             row.evaluations = sink.evaluations;

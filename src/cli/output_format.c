@@ -87,10 +87,15 @@ static void json_string(FILE *f, const char *s)
     fputc('"', f);
 }
 
-/* A field as JSON: a number when the whole field is one, else a string. */
+/* A field as JSON: a number when the whole field is one, null when it is
+ * empty (a value that does not exist), else a string. */
 static void json_value(FILE *f, const char *s)
 {
     char *end;
+    if (!*s) {
+        fputs("null", f);
+        return;
+    }
     if (*s && strspn(s, "0123456789+-.eE") == strlen(s) && (strtod(s, &end), *end == '\0')) {
         fputs(s, f);
         return;

@@ -14,29 +14,47 @@ void cli_write_columns(FILE *f, const char *extra)
           "status, hub sinkage z0 [m], soil sinkage [m], W [N], DP [N], M [N m], thrust [N], "
           "compaction resistance [N], tractive efficiency [-], theta_f [deg], theta_r [deg], "
           "theta_m [deg], r* [m], tyre deflection [m], contact length [m], contact area [m^2], "
-          "pneumatic passes, contact evaluations, largest load within the sinkage limit [N]\n",
+          "pneumatic passes, contact evaluations, largest load within the sinkage limit [N], flags "
+          "(exit_capped: the exit angle capped at the entry angle; efficiency_above_1: the capped elastic "
+          "return gives back more work than the wheel put in); an immobilised row leaves empty what does "
+          "not exist\n",
           f);
     fputs("terrain,stage,load_N,slip,status,z0_m,soil_sinkage_m,W_N,DP_N,M_Nm,thrust_N,"
           "compaction_N,efficiency,theta_f_deg,theta_r_deg,theta_m_deg,r_star_m,deflection_m,"
-          "contact_length_m,contact_area_m2,passes,evaluations,max_load_N",
+          "contact_length_m,contact_area_m2,passes,evaluations,max_load_N,flags",
           f);
     fprintf(f, "%s\n", extra ? extra : "");
+}
+
+/* ",value" in the format, or "," alone for a value that does not exist */
+static void field(FILE *f, const char *format, double v)
+{
+    fputc(',', f);
+    if (!isnan(v))
+        fprintf(f, format, v);
 }
 
 void cli_write_row(FILE *f, const cli_row *row, double radius)
 {
     const tt_contact *c = row->contact;
+    const int answered = !isnan(row->z0);
     escape_csv(f, row->terrain);
-    fprintf(f,
-            ",%s,%.10g,%.10g,%s,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.6g,%.8g,%.8g,"
-            "%.8g,%.10g,%.6g,%.8g,%.8g,%d,%d,%.10g",
-            row->stage, row->load, row->slip, row->status, row->z0,
-            c->soil_sinkage, c->W, c->DP, c->M, c->thrust, c->compaction,
-            tt_tractive_efficiency(c, row->slip, radius), c->theta_f * DEG, c->theta_r * DEG,
-            c->theta_m * DEG, c->r_star, c->deflection, c->contact_length, c->contact_area,
-            c->passes, row->evaluations, row->max_load);
+    fprintf(f, ",%s,%.10g,%.10g,%s", row->stage, row->load, row->slip, row->status);
+    const double ten[] = {row->z0, c->soil_sinkage, c->W, c->DP, c->M, c->thrust, c->compaction};
+    for (size_t k = 0; k < sizeof ten / sizeof ten[0]; ++k)
+        field(f, "%.10g", ten[k]);
+    field(f, "%.6g", tt_tractive_efficiency(c, row->slip, radius));
+    field(f, "%.8g", c->theta_f * DEG);
+    field(f, "%.8g", c->theta_r * DEG);
+    field(f, "%.8g", c->theta_m * DEG);
+    field(f, "%.10g", c->r_star);
+    field(f, "%.6g", c->deflection);
+    field(f, "%.8g", c->contact_length);
+    field(f, "%.8g", c->contact_area);
+    fprintf(f, ",%d,%d,%.10g,%s", c->passes, row->evaluations, row->max_load,
+            answered ? tt_contact_flags_text(tt_contact_flags(c, row->slip, radius)) : "");
     for (int k = 0; k < row->extra_count; ++k)
-        fprintf(f, ",%.10g", row->extra[k]);
+        field(f, "%.10g", row->extra[k]);
     fputc('\n', f);
 }
 
@@ -46,6 +64,11 @@ void cli_print_result(FILE *f, const cli_row *row, double radius)
     fprintf(f, "terrain            %s (stage %s)\n", row->terrain, row->stage);
     fprintf(f, "status             %s\n", row->status);
     fprintf(f, "slip               %.6g\n", row->slip);
+    if (isnan(row->z0)) {
+        fprintf(f, "load balance       none within the sinkage limit (%d contact evaluations)\n", row->evaluations);
+        fprintf(f, "largest load       %.6g N within the sinkage limit\n", row->max_load);
+        return;
+    }
     fprintf(f, "hub sinkage z0     %.6g m\n", row->z0);
     fprintf(f, "soil sinkage       %.6g m\n", c->soil_sinkage);
     fprintf(f, "vertical load W    %.6g N\n", c->W);
@@ -54,6 +77,9 @@ void cli_print_result(FILE *f, const cli_row *row, double radius)
     fprintf(f, "gross thrust       %.6g N\n", c->thrust);
     fprintf(f, "compaction resist. %.6g N\n", c->compaction);
     fprintf(f, "tractive eff.      %.4g\n", tt_tractive_efficiency(c, row->slip, radius));
+    if (tt_contact_flags(c, row->slip, radius) & TT_FLAG_EFFICIENCY_ABOVE_1)
+        fprintf(f, "flag               efficiency_above_1: the capped elastic return gives back more work "
+                   "than the wheel put in\n");
     fprintf(f, "entry angle        %.4f deg\n", c->theta_f * DEG);
     fprintf(f, "exit angle         %.4f deg%s\n", c->theta_r * DEG,
             c->exit_capped ? " (capped at the entry angle)" : "");
@@ -64,8 +90,6 @@ void cli_print_result(FILE *f, const cli_row *row, double radius)
                 c->deflection, c->passes, c->converged ? "converged" : "NOT converged");
     if (row->evaluations > 1)
         fprintf(f, "load balance       %d contact evaluations\n", row->evaluations);
-    if (row->max_load > 0.0 && row->status[0] == 'i')
-        fprintf(f, "largest load       %.6g N within the sinkage limit\n", row->max_load);
     const char *name = row->extra_names;
     for (int k = 0; k < row->extra_count && name && *name == ','; ++k) {
         const char *end = strchr(name + 1, ',');

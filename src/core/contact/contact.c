@@ -363,7 +363,21 @@ tt_status tt_contact_distribution_at(const tt_terrain *soil, const tt_tyre *tyre
 
 double tt_tractive_efficiency(const tt_contact *contact, double slip, double radius)
 {
+    if (isnan(contact->M) || isnan(contact->DP)) /* an answer that does not exist */
+        return NAN;
     if (!(contact->M > 0.0) || slip < 0.0)
         return 0.0;
     return contact->DP * (1.0 - slip) * radius / contact->M;
+}
+
+unsigned tt_contact_flags(const tt_contact *contact, double slip, double radius)
+{
+    return (contact->exit_capped ? TT_FLAG_EXIT_CAPPED : 0u) |
+           (tt_tractive_efficiency(contact, slip, radius) > 1.0 ? TT_FLAG_EFFICIENCY_ABOVE_1 : 0u);
+}
+
+const char *tt_contact_flags_text(unsigned flags)
+{
+    static const char *const text[4] = {"", "exit_capped", "efficiency_above_1", "exit_capped;efficiency_above_1"};
+    return text[flags & 3u];
 }

@@ -272,3 +272,14 @@ tt_status tt_sinkage_solve_kin(const tt_terrain *soil, const tt_tyre *tyre, cons
     }
     return TT_OK;
 }
+
+void tt_sinkage_unanswered(tt_sinkage *s)
+{
+    tt_contact *c = &s->contact;
+    s->z0 = NAN;
+    c->W = c->DP = c->M = c->thrust = c->compaction = NAN;
+    c->theta_f = c->theta_r = c->theta_m = c->r_star = c->soil_sinkage = NAN;
+    c->contact_length = c->contact_area = c->deflection = NAN;
+    c->Fy = c->Mz = c->bulldozing = NAN;
+    c->exit_capped = 0;
+}

@@ -677,6 +677,8 @@ static void quarter_car_checks(const api *f, const description *d, const char *r
     f->FreeInstance(s);
 }
 
+#include "fmu_harness_hosts.c"
+
 int main(int argc, char **argv)
 {
     if (argc < 2) {
@@ -726,6 +728,7 @@ int main(int argc, char **argv)
     CHECK(strcmp(f.GetVersion(), "2.0") == 0 && strcmp(f.GetTypesPlatform(), "default") == 0, "version, platform");
     walk_variables(&f, &d);
     bad_parameters(&f, &d);
+    host_checks(&f, &d, tyre);
     if (strcmp(d.identifier, "terratyre_tyre") == 0)
         tyre_checks(&f, &d);
     else

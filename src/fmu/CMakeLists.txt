@@ -2,7 +2,7 @@
 foreach(model tyre quarter_car)
   set(id terratyre_${model})
   # the binary: the generic fmi2 functions, the model, and the whole core linked in
-  add_library(${id} MODULE fmu_instance.c fmu_values.c fmu_support.c fmu_${model}.c $<TARGET_OBJECTS:tt_objects>)
+  add_library(${id} MODULE fmu_instance.c fmu_values.c fmu_state.c fmu_support.c fmu_${model}.c $<TARGET_OBJECTS:tt_objects>)
   set_target_properties(${id} PROPERTIES PREFIX "" OUTPUT_NAME ${id}
     LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fmu/${id}/binaries/linux64)
   target_include_directories(${id} PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include
@@ -14,14 +14,14 @@ foreach(model tyre quarter_car)
   target_link_libraries(${id} PRIVATE m)
   target_compile_options(${id} PRIVATE ${TT_GLIBC_FLOOR_OPTION})
   # modelDescription.xml from the same variable table
-  add_executable(${id}_describe fmu_describe.c fmu_instance.c fmu_values.c fmu_support.c fmu_${model}.c)
+  add_executable(${id}_describe fmu_describe.c fmu_instance.c fmu_values.c fmu_state.c fmu_support.c fmu_${model}.c)
   target_include_directories(${id}_describe PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${id}_describe PRIVATE terratyre_static)
   set(stage ${PROJECT_BINARY_DIR}/fmu/${id})
   # sources/: the core's folders as they are (its includes name them), the
   # io and FMU files beside them, the public headers under terratyre/, and a
   # CMakeLists.txt that builds it
-  set(fmu_c ${TT_CORE_SOURCES} ${TT_IO_SOURCES} src/fmu/fmu_instance.c src/fmu/fmu_values.c src/fmu/fmu_support.c
+  set(fmu_c ${TT_CORE_SOURCES} ${TT_IO_SOURCES} src/fmu/fmu_instance.c src/fmu/fmu_values.c src/fmu/fmu_state.c src/fmu/fmu_support.c
     src/fmu/fmu_${model}.c)
   set(fmu_c_abs "")
   set(fmu_c_names "")

@@ -165,7 +165,7 @@ int main(int argc, char **argv)
                "canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"false\" "
                "maxOutputDerivativeOrder=\"0\" canRunAsynchronuously=\"false\" "
                "canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"false\" "
-               "canGetAndSetFMUstate=\"false\" canSerializeFMUstate=\"false\" "
+               "canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" "
                "providesDirectionalDerivative=\"false\"",
             model->identifier);
     if (argc > 2) { /* the FMI 2.0 source list: every C file in sources/ */

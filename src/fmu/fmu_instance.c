@@ -110,6 +110,7 @@ fmi2Status fmi2EnterInitializationMode(fmi2Component c)
     if (!inst || inst->phase != FMU_INSTANTIATED)
         return fmi2Error;
     inst->phase = FMU_INITIALIZATION;
+    inst->dirty = 1; /* the initial unknowns are computed when first read */
     return fmi2OK;
 }
 
@@ -153,47 +154,6 @@ static fmi2Status unsupported(fmi2Component c, const char *what)
 {
     fmu_log(as_instance(c), fmi2Error, CATEGORY_ERROR, "%s is not supported by this FMU", what);
     return fmi2Error;
-}
-
-fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *s)
-{
-    (void)s;
-    return unsupported(c, "fmi2GetFMUstate");
-}
-
-fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate s)
-{
-    (void)s;
-    return unsupported(c, "fmi2SetFMUstate");
-}
-
-fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *s)
-{
-    (void)s;
-    return unsupported(c, "fmi2FreeFMUstate");
-}
-
-fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate s, size_t *size)
-{
-    (void)s;
-    (void)size;
-    return unsupported(c, "fmi2SerializedFMUstateSize");
-}
-
-fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate s, fmi2Byte b[], size_t size)
-{
-    (void)s;
-    (void)b;
-    (void)size;
-    return unsupported(c, "fmi2SerializeFMUstate");
-}
-
-fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte b[], size_t size, fmi2FMUstate *s)
-{
-    (void)b;
-    (void)size;
-    (void)s;
-    return unsupported(c, "fmi2DeSerializeFMUstate");
 }
 
 fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference u[], size_t nu,

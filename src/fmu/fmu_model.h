@@ -64,6 +64,7 @@ typedef struct fmu_instance {
     int flag[FMU_FLAGS];
     char text[FMU_TEXTS][FMU_TEXT_SIZE];
     int dirty; /* inputs changed since the outputs were computed */
+    char soil_given[64]; /* the last soil.* parameter set ("": none): refused with a library terrain */
     double r_star, r_star_slope; /* the tyre FMU's warm start (tt_contact) */
     tt_quarter_car qc;
     tt_qc_state qstate;

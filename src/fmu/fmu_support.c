@@ -42,10 +42,14 @@ const tt_param_info *fmu_param(const fmu_variable *v, void **object, fmu_instanc
         table = tt_vehicle_params(&count);
         *object = &inst->vehicle;
         break;
-    case FMU_AT_SOIL:
+    case FMU_AT_SOIL: { /* the values in use: the library terrain's when one is chosen */
+        const tt_terrain_entry *e = inst->flag[FMU_FLAG_FROM_LIBRARY]
+                                        ? tt_terrain_library_find(&inst->library, inst->text[FMU_TEXT_TERRAIN])
+                                        : NULL;
         table = tt_terrain_params(&count);
-        *object = &inst->soil;
+        *object = e ? (void *)&e->soil : (void *)&inst->soil;
         break;
+    }
     case FMU_AT_MODEL:
         table = tt_model_params(&count);
         *object = &inst->tmodel;
@@ -75,6 +79,7 @@ void fmu_instance_defaults(fmu_instance *inst)
     inst->terminated = 0;
     inst->ended_at = 0.0;
     inst->dirty = 1;
+    inst->soil_given[0] = '\0';
     inst->r_star = inst->r_star_slope = 0.0;
     inst->model->defaults(inst);
 }
@@ -82,6 +87,13 @@ void fmu_instance_defaults(fmu_instance *inst)
 fmi2Status fmu_resolve(fmu_instance *inst)
 {
     tt_error err;
+    if (inst->flag[FMU_FLAG_FROM_LIBRARY] && inst->soil_given[0]) {
+        fmu_log(inst, fmi2Error, CATEGORY_ERROR,
+                "%s was set, but terrain_from_library is true: the library terrain '%s' gives every soil value; "
+                "set terrain_from_library = false to give them explicitly", inst->soil_given,
+                inst->text[FMU_TEXT_TERRAIN]);
+        return fmi2Error;
+    }
     if (inst->flag[FMU_FLAG_FROM_LIBRARY]) {
         const tt_terrain_entry *e = tt_terrain_library_find(&inst->library, inst->text[FMU_TEXT_TERRAIN]);
         if (!e) {

@@ -46,13 +46,16 @@ static int settable(fmu_instance *inst, const fmu_variable *v)
     return 1;
 }
 
-/* outputs follow the inputs (direct feedthrough for the tyre) */
+/* Outputs follow the inputs (direct feedthrough for the tyre).  In
+ * Initialization Mode they are the initial unknowns: computed from the
+ * parameters and inputs as they stand, as fmi2ExitInitializationMode
+ * will (a master reads the forces at t = 0 there). */
 static fmi2Status refresh(fmu_instance *inst)
 {
     if (inst->dirty && (inst->phase == FMU_STEPPING || inst->phase == FMU_INITIALIZATION)) {
-        if (inst->phase == FMU_INITIALIZATION) /* outputs need resolved parameters */
-            return fmi2OK;
-        const fmi2Status st = inst->model->outputs(inst);
+        fmi2Status st = inst->phase == FMU_INITIALIZATION ? fmu_resolve(inst) : fmi2OK;
+        if (st == fmi2OK)
+            st = inst->phase == FMU_INITIALIZATION ? inst->model->initialize(inst) : inst->model->outputs(inst);
         if (st != fmi2OK)
             return st;
         inst->dirty = 0;
@@ -100,9 +103,14 @@ fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nv
                 fmu_log(inst, fmi2Error, CATEGORY_ERROR, "%s: %s", v->name, err.message);
                 return fmi2Error;
             }
+            if (v->place == FMU_AT_SOIL) { /* the explicit values; reading back gives those in use */
+                if (inst->flag[FMU_FLAG_FROM_LIBRARY] && tt_param_get(info, object) != si)
+                    snprintf(inst->soil_given, sizeof inst->soil_given, "%s", v->name);
+                object = &inst->soil;
+            }
             tt_param_set(info, object, si);
         }
-        if (v->causality == FMU_INPUT)
+        if (v->causality == FMU_INPUT || inst->phase == FMU_INITIALIZATION)
             inst->dirty = 1;
     }
     return fmi2OK;
@@ -141,6 +149,7 @@ fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t
             return fmi2Error;
         }
         tt_param_set(info, object, value[i]);
+        inst->dirty = 1;
     }
     return fmi2OK;
 }
@@ -246,6 +255,7 @@ fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t 
         const fmu_variable *v = variable(inst, vr[i], FMU_STRING);
         if (!v || !settable(inst, v) || !set_text(inst, v, value[i]))
             return fmi2Error;
+        inst->dirty = 1;
     }
     return fmi2OK;
 }

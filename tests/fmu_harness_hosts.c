@@ -1,0 +1,141 @@
+/* What real co-simulation hosts do that the FMI checkers do not (issue
+ * 31), included by fmu_harness.c: outputs read in Initialization Mode,
+ * rollback by state save and restore (and through a serialised buffer
+ * into a new instance), refused foreign or corrupted states, and soil
+ * values that do not apply. */
+
+/* The outputs read between enter and exit of Initialization Mode are the
+ * ones after exit (they were 0 before). */
+static void outputs_in_initialization(const api *f, const description *d, const char *const *names, int count)
+{
+    host_log log = {0};
+    fmi2Component c = instantiate(f, d, "init", &log);
+    CHECK(f->SetupExperiment(c, fmi2False, 0, 0.0, fmi2False, 0) == fmi2OK, "setup experiment");
+    CHECK(f->EnterInitializationMode(c) == fmi2OK, "enter initialisation");
+    double during[16], after[16];
+    for (int k = 0; k < count; ++k)
+        during[k] = get_real(f, c, d, names[k]);
+    CHECK(f->ExitInitializationMode(c) == fmi2OK, "exit initialisation: %s", log.last);
+    for (int k = 0; k < count; ++k) {
+        after[k] = get_real(f, c, d, names[k]);
+        CHECK(during[k] == after[k] && (during[k] != 0.0 || strcmp(names[k], "x") == 0),
+              "%s read in Initialization Mode is %.17g, after it %.17g", names[k], during[k], after[k]);
+    }
+    f->Terminate(c);
+    f->FreeInstance(c);
+}
+
+static void run_for(const api *f, fmi2Component c, double *t, double seconds, double h)
+{
+    for (int k = 0; k < (int)(seconds / h + 0.5); ++k, *t += h)
+        CHECK(f->DoStep(c, *t, h, fmi2True) == fmi2OK, "step at t = %g", *t);
+}
+
+static int same_outputs(const api *f, fmi2Component a, fmi2Component b, const description *d)
+{
+    for (int i = 0; i < d->count; ++i) {
+        if (strcmp(d->vars[i].causality, "output") != 0)
+            continue;
+        double x, y;
+        const fmi2ValueReference vr = d->vars[i].vr;
+        if (f->GetReal(a, &vr, 1, &x) != fmi2OK || f->GetReal(b, &vr, 1, &y) != fmi2OK ||
+            memcmp(&x, &y, sizeof x) != 0) {
+            printf("  %s: %.17g against %.17g\n", d->vars[i].name, x, y);
+            return 0;
+        }
+    }
+    return 1;
+}
+
+/* Run 5 s, save, run 1 s, restore, run 1 s again: the same bits; through
+ * a serialised buffer into a fresh instance: the same bits as a run that
+ * never stopped.  Foreign, truncated and corrupted buffers are refused. */
+static void rollback(const api *f, const description *d)
+{
+    host_log log = {0}, log2 = {0}, log3 = {0};
+    const double h = 0.01;
+    fmi2Component c = instantiate(f, d, "rollback", &log), straight = instantiate(f, d, "straight", &log2);
+    initialise(f, c, &log);
+    initialise(f, straight, &log2);
+    double t = 0.0, t2 = 0.0;
+    run_for(f, c, &t, 5.0, h);
+    run_for(f, straight, &t2, 6.0, h);
+    fmi2FMUstate saved = NULL;
+    CHECK(f->GetFMUstate(c, &saved) == fmi2OK && saved, "fmi2GetFMUstate: %s", log.last);
+    const double t_saved = t;
+    run_for(f, c, &t, 1.0, h);
+    CHECK(same_outputs(f, c, straight, d), "a saved run goes on as an uninterrupted one");
+    CHECK(f->SetFMUstate(c, saved) == fmi2OK, "fmi2SetFMUstate: %s", log.last);
+    t = t_saved;
+    run_for(f, c, &t, 1.0, h);
+    CHECK(same_outputs(f, c, straight, d), "restored at 5 s and run 1 s: the same bits as the first time");
+    size_t size = 0;
+    CHECK(f->SerializedFMUstateSize(c, saved, &size) == fmi2OK && size > 0, "serialised size");
+    fmi2Byte *bytes = malloc(size);
+    CHECK(f->SerializeFMUstate(c, saved, bytes, size) == fmi2OK, "serialise: %s", log.last);
+    f->FreeFMUstate(c, &saved);
+    CHECK(saved == NULL, "fmi2FreeFMUstate clears the handle");
+    f->Terminate(c);
+    f->FreeInstance(c);
+    fmi2Component fresh = instantiate(f, d, "fresh", &log3);
+    initialise(f, fresh, &log3);
+    fmi2FMUstate back = NULL;
+    CHECK(f->DeSerializeFMUstate(fresh, bytes, size, &back) == fmi2OK && back, "deserialise: %s", log3.last);
+    CHECK(f->SetFMUstate(fresh, back) == fmi2OK, "set the deserialised state: %s", log3.last);
+    double t3 = t_saved;
+    run_for(f, fresh, &t3, 1.0, h);
+    CHECK(same_outputs(f, fresh, straight, d), "a state serialised, freed and restored into a new instance "
+                                               "continues bit for bit");
+    fmi2FMUstate refused = NULL;
+    log3.errors = 0;
+    CHECK(f->DeSerializeFMUstate(fresh, bytes, size - 1, &refused) == fmi2Error && !refused &&
+              strstr(log3.last, "truncated"),
+          "a truncated buffer is refused: %s", log3.last);
+    bytes[size / 2] ^= 0x40;
+    CHECK(f->DeSerializeFMUstate(fresh, bytes, size, &refused) == fmi2Error && !refused &&
+              strstr(log3.last, "corrupted"),
+          "a corrupted buffer is refused: %s", log3.last);
+    bytes[size / 2] ^= 0x40;
+    memcpy(bytes, "notours", 7);
+    CHECK(f->DeSerializeFMUstate(fresh, bytes, size, &refused) == fmi2Error && !refused,
+          "a foreign buffer is refused: %s", log3.last);
+    free(bytes);
+    f->FreeFMUstate(fresh, &back);
+    f->Terminate(fresh);
+    f->FreeInstance(fresh);
+    f->Terminate(straight);
+    f->FreeInstance(straight);
+}
+
+/* With a library terrain the soil.* values read back are the terrain's,
+ * and one set to another value is refused at initialisation, not
+ * ignored (setting the value in use, as a host writing every start value
+ * does, is accepted). */
+static void soil_values_that_do_not_apply(const api *f, const description *d)
+{
+    host_log log = {0};
+    fmi2Component c = instantiate(f, d, "soil", &log);
+    set_string(f, c, d, "terrain", "Dry sand");
+    CHECK(get_real(f, c, d, "soil.c") == 1040.0 && get_real(f, c, d, "soil.phi") == 28.0,
+          "Dry sand's c and phi are read back (%g Pa, %g deg), not LETE sand's", get_real(f, c, d, "soil.c"),
+          get_real(f, c, d, "soil.phi"));
+    set_real(f, c, d, "soil.c", 1500.0);
+    CHECK(f->SetupExperiment(c, fmi2False, 0, 0.0, fmi2False, 0) == fmi2OK, "setup experiment");
+    CHECK(f->EnterInitializationMode(c) == fmi2OK, "enter initialisation");
+    CHECK(f->ExitInitializationMode(c) == fmi2Error && strstr(log.last, "soil.c was set"),
+          "soil.c set with a library terrain is refused: %s", log.last);
+    f->FreeInstance(c);
+}
+
+static void host_checks(const api *f, const description *d, int tyre)
+{
+    static const char *const tyre_outputs[] = {"Fz", "Fx", "r_star"};
+    static const char *const car_outputs[] = {"v", "omega", "applied_torque", "x"};
+    if (tyre)
+        outputs_in_initialization(f, d, tyre_outputs, 3);
+    else
+        outputs_in_initialization(f, d, car_outputs, 4);
+    if (!tyre)
+        rollback(f, d);
+    soil_values_that_do_not_apply(f, d);
+}

@@ -53,27 +53,29 @@ const tt_param_info *tt_model_params(size_t *count)
 
 tt_model tt_model_stage(tt_stage stage)
 {
-    tt_model m = {
-        .pressure = TT_PRESSURE_WONG_REECE,
-        .exit = TT_EXIT_RETURN,
-        .theta_m = TT_THETA_M_TOTAL,
-        .base_shear = TT_BASE_SHEAR_JANOSI,
-        .tread = 1,
-        .pneumatic = 1,
-        .pneumatic_passes = 0,
-        .lambda = 0.0,
-        .pneumatic_tol = 1e-9,
-        .pneumatic_max_passes = 60,
-        .nodes = 20,
-        .sinkage_limit = 0.5,
-        .sinkage_tol = 1e-10,
-        .math = TT_MATH_AUTO,
-        .braking = TT_BRAKING_SLIP_LAW,
-        .exit_angle = 0.0,
-        .max_stress_angle = 0.0,
-        .lateral_shear = TT_LATERAL_SHEAR_ISOTROPIC,
-        .bulldozing = TT_BULLDOZING_MOBILISED,
-    };
+    /* zeroed whole, padding included, so copies of it (an FMU's saved
+     * state and its checksum) hold only defined bytes */
+    tt_model m;
+    memset(&m, 0, sizeof m);
+    m.pressure = TT_PRESSURE_WONG_REECE;
+    m.exit = TT_EXIT_RETURN;
+    m.theta_m = TT_THETA_M_TOTAL;
+    m.base_shear = TT_BASE_SHEAR_JANOSI;
+    m.tread = 1;
+    m.pneumatic = 1;
+    m.pneumatic_passes = 0;
+    m.lambda = 0.0;
+    m.pneumatic_tol = 1e-9;
+    m.pneumatic_max_passes = 60;
+    m.nodes = 20;
+    m.sinkage_limit = 0.5;
+    m.sinkage_tol = 1e-10;
+    m.math = TT_MATH_AUTO;
+    m.braking = TT_BRAKING_SLIP_LAW;
+    m.exit_angle = 0.0;
+    m.max_stress_angle = 0.0;
+    m.lateral_shear = TT_LATERAL_SHEAR_ISOTROPIC;
+    m.bulldozing = TT_BULLDOZING_MOBILISED;
     switch (stage) {
     case TT_STAGE_FRONT:
         m.pressure = TT_PRESSURE_BEKKER_FRONT;

@@ -36,6 +36,7 @@ typedef struct var {
     char name[64], causality[16], variability[16], type[16], start[128];
     unsigned vr;
     int has_start;
+    double min, max; /* -inf, inf when not declared */
 } var;
 
 typedef struct description {
@@ -80,10 +81,16 @@ static void on_start(void *data, const XML_Char *el, const XML_Char **attr)
                                 strcmp(el, "Boolean") == 0 || strcmp(el, "String") == 0)) {
         var *v = &d->vars[d->count - 1];
         snprintf(v->type, sizeof v->type, "%s", el);
+        v->min = -INFINITY;
+        v->max = INFINITY;
         for (int i = 0; attr[i]; i += 2)
             if (strcmp(attr[i], "start") == 0) {
                 v->has_start = 1;
                 snprintf(v->start, sizeof v->start, "%s", attr[i + 1]);
+            } else if (strcmp(attr[i], "min") == 0) {
+                v->min = strtod(attr[i + 1], NULL);
+            } else if (strcmp(attr[i], "max") == 0) {
+                v->max = strtod(attr[i + 1], NULL);
             }
     } else if (strcmp(el, "Outputs") == 0) {
         d->in_outputs = 1;

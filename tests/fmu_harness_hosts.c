@@ -127,6 +127,58 @@ static void soil_values_that_do_not_apply(const api *f, const description *d)
     f->FreeInstance(c);
 }
 
+/* Every numeric input and parameter declares min and max, and they are
+ * the ranges enforced: each bound is accepted, the next value out refused. */
+static void declared_ranges(const api *f, const description *d)
+{
+    for (int i = 0; i < d->count; ++i) {
+        const var *v = &d->vars[i];
+        if (strcmp(v->causality, "output") == 0 || strcmp(v->type, "Real") != 0)
+            continue;
+        CHECK(isfinite(v->min) || isfinite(v->max), "%s declares its range", v->name);
+        for (int side = 0; side < 2; ++side) {
+            const double bound = side ? v->max : v->min;
+            if (!isfinite(bound))
+                continue;
+            host_log log = {0};
+            fmi2Component c = instantiate(f, d, "range", &log);
+            /* beyond by a hair (a unit's conversion makes the last few
+             * shown values round alike) */
+            const double beyond = bound + (side ? 1.0 : -1.0) * fmax(fabs(bound) * 1e-12, 1e-300);
+            CHECK(f->SetReal(c, &v->vr, 1, &bound) == fmi2OK, "%s = its declared %s %.17g is accepted: %s",
+                  v->name, side ? "max" : "min", bound, log.last);
+            CHECK(f->SetReal(c, &v->vr, 1, &beyond) == fmi2Error, "%s = %.17g, beyond its declared %s, is refused",
+                  v->name, beyond, side ? "max" : "min");
+            f->FreeInstance(c);
+        }
+    }
+}
+
+/* The GUID is a UUID; unknown status kinds are fmi2Discard; a stop time is
+ * honoured; a gap between steps is refused however far the start time. */
+static void conformance(const api *f, const description *d)
+{
+    unsigned a, b, c4, e;
+    unsigned long long tail;
+    CHECK(sscanf(d->guid, "{%8x-%4x-%4x-%4x-%12llx}", &a, &b, &c4, &e, &tail) == 5 && (c4 >> 12) == 8 &&
+              strlen(d->guid) == 38,
+          "the GUID %s is a UUID (version 8, hashed from the interface)", d->guid);
+    host_log log = {0};
+    fmi2Component c = instantiate(f, d, "status", &log);
+    fmi2Status status;
+    fmi2Integer count;
+    CHECK(f->GetStatus(c, fmi2DoStepStatus, &status) == fmi2Discard, "fmi2GetStatus: fmi2Discard");
+    CHECK(f->GetIntegerStatus(c, fmi2DoStepStatus, &count) == fmi2Discard, "fmi2GetIntegerStatus: fmi2Discard");
+    CHECK(f->SetupExperiment(c, fmi2False, 0, 1.7e9, fmi2True, 1.7e9 + 0.05) == fmi2OK, "a far start time");
+    CHECK(f->EnterInitializationMode(c) == fmi2OK && f->ExitInitializationMode(c) == fmi2OK, "initialised");
+    CHECK(f->DoStep(c, 1.7e9 + 0.9, 0.01, fmi2True) == fmi2Error && strstr(log.last, "is not the current time"),
+          "from t = 1.7e9 s a step that skips 0.9 s is refused: %s", log.last);
+    CHECK(f->DoStep(c, 1.7e9, 0.01, fmi2True) == fmi2OK, "a step from the current time: %s", log.last);
+    CHECK(f->DoStep(c, 1.7e9 + 0.01, 0.1, fmi2True) == fmi2Error && strstr(log.last, "stop time"),
+          "a step past the stop time is refused: %s", log.last);
+    f->FreeInstance(c);
+}
+
 static void host_checks(const api *f, const description *d, int tyre)
 {
     static const char *const tyre_outputs[] = {"Fz", "Fx", "r_star"};
@@ -138,4 +190,6 @@ static void host_checks(const api *f, const description *d, int tyre)
     if (!tyre)
         rollback(f, d);
     soil_values_that_do_not_apply(f, d);
+    declared_ranges(f, d);
+    conformance(f, d);
 }

@@ -543,7 +543,9 @@ static void kinematics_entry_point(void **state)
     tt_error err;
     kin.slip_angle = 2.0;
     assert_int_equal(tt_contact_evaluate(soil, &tyre, &model, &kin, &a, &err), TT_ERR_DOMAIN);
-    assert_non_null(strstr(err.message, "outside (-90, 90) deg"));
+    assert_non_null(strstr(err.message, "outside [-89.9, 89.9] deg"));
+    kin.slip_angle = 89.95 * M_PI / 180.0; /* the one range of the library, the CLI, Python and the FMU */
+    assert_int_equal(tt_contact_evaluate(soil, &tyre, &model, &kin, &a, &err), TT_ERR_DOMAIN);
     kin.slip_angle = 0.0;
     kin.ground_slope = 0.1;
     assert_int_equal(tt_contact_evaluate(soil, &tyre, &model, &kin, &a, &err), TT_ERR_INVALID);

@@ -139,6 +139,10 @@ TT_API tt_status tt_contact_distribution_at(const tt_terrain *soil, const tt_tyr
                                             const tt_model *model, const tt_kinematics *kin, size_t count,
                                             tt_stress_sample *samples, tt_contact *out, tt_error *err);
 
+/* The largest slip angle the contact takes [deg], either way: the same in
+ * the library, the command line, Python and the FMUs. */
+#define TT_SLIP_ANGLE_MAX_DEG 89.9
+
 /* Tractive efficiency DP (1 - i) r / M for driving slip; 0 where it is not
  * defined (M <= 0 or i < 0); NaN when M or DP is (tt_sinkage_unanswered). */
 TT_API double tt_tractive_efficiency(const tt_contact *contact, double slip, double radius);

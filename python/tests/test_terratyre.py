@@ -397,3 +397,15 @@ def test_answers_not_to_trust_blindly_are_flagged_and_missing_ones_are_nan():
     assert record["z0_m"] is None and record["DP_N"] is None and record["max_load_N"] > 0
     r = tt.sinkage("Sandy loam 6", load=9000.0)
     assert r["status"] == "immobilised" and math.isnan(r["z0_m"]) and math.isnan(r["DP_N"]) and r["max_load_N"] > 0
+
+
+def test_one_slip_angle_range_everywhere():
+    """89.9 deg is the largest slip angle in the library, the CLI, Python and
+    the FMU (whose slip_angle declares max 1.5690509975 rad)."""
+    ok = tt.contact("LETE sand", sinkage=0.03, slip=0.1, slip_angle=math.radians(89.9))
+    assert math.isfinite(ok["Fy_N"])
+    with pytest.raises(tt.InputError, match=r"outside \[-89.9, 89.9\] deg"):
+        tt.contact("LETE sand", sinkage=0.03, slip=0.1, slip_angle=math.radians(89.95))
+    done = subprocess.run([CLI, "contact", "--sinkage", "0.03", "--slip-angle", "89.95"], capture_output=True,
+                          text=True, env=CLI_ENV)
+    assert done.returncode == 2 and "89.9" in done.stderr

@@ -149,7 +149,7 @@ typedef struct cli_row {
     "slip angle beta [deg] (ISO 8855: from the wheel's heading to its velocity, > 0 when\n" \
     "it moves to the left); adds the columns slip_angle_deg, Fy_N (lateral force, left\n"  \
     "positive), Mz_Nm (aligning moment) and bulldozing_N (the side wall's part of Fy)"
-#define CLI_SLIP_ANGLE_MAX 89.9
+#define CLI_SLIP_ANGLE_MAX TT_SLIP_ANGLE_MAX_DEG
 /* The lateral columns of a contact at slip angle beta [deg]. */
 void cli_lateral_values(double beta_deg, const tt_contact *contact, double *values);
 

@@ -1,11 +1,13 @@
 /* Writes modelDescription.xml for fmu_this_model from its variable table
  * and the start values of a default instance.  Run at build time.
  * Usage: <identifier>_describe OUTPUT.xml */
+#include <float.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "fmu_model.h"
+#include "fmu_support.h"
 #include "terratyre/terratyre.h"
 
 static const struct {
@@ -50,6 +52,7 @@ static void write_units(FILE *f, const fmu_model *model)
         if (!used)
             continue;
         fprintf(f, "    <Unit name=\"%s\"><BaseUnit", units[u].name);
+        const int angle = strcmp(units[u].name, "rad") == 0;
         if (units[u].kg)
             fprintf(f, " kg=\"%d\"", units[u].kg);
         if (units[u].m)
@@ -60,7 +63,7 @@ static void write_units(FILE *f, const fmu_model *model)
             fprintf(f, " rad=\"%d\"", units[u].rad);
         if (units[u].factor != 1)
             fprintf(f, " factor=\"%.17g\"", units[u].factor);
-        fprintf(f, "/></Unit>\n");
+        fprintf(f, angle ? "/><DisplayUnit name=\"deg\" factor=\"57.295779513082323\"/></Unit>\n" : "/></Unit>\n");
     }
     fprintf(f, "  </UnitDefinitions>\n");
 }
@@ -89,6 +92,50 @@ static void write_start(FILE *f, fmu_instance *inst, const fmu_variable *v, fmi2
     }
 }
 
+/* The shown value nearest to shown, moving toward the inside, that the
+ * parameter's check accepts: an open bound, or one the unit conversion
+ * (deg to rad) rounds outside. */
+static double accepted_inside(const tt_param_info *info, double shown, double toward)
+{
+    double x = shown, step = fmax(fabs(shown) * DBL_EPSILON, DBL_TRUE_MIN);
+    tt_error err;
+    for (int k = 0; k < 2200 && tt_param_check(info, tt_param_from_shown(info, x), &err) != TT_OK; ++k) {
+        x = shown + copysign(step, toward);
+        step *= 2.0;
+    }
+    return x;
+}
+
+/* min="..." max="..." as fmi2SetReal and fmi2SetInteger enforce them: an
+ * instance slot's [lo, hi], or the parameter table's range in the shown
+ * unit (each the value nearest the bound that is accepted). */
+static void write_range(FILE *f, fmu_instance *inst, const fmu_variable *v)
+{
+    double lo = -INFINITY, hi = INFINITY;
+    if (v->place == FMU_AT_REAL) {
+        lo = v->lo;
+        hi = v->hi;
+    } else if (v->type == FMU_REAL || v->type == FMU_INTEGER) {
+        void *object = NULL;
+        const tt_param_info *info = fmu_param(v, &object, inst);
+        if (!info)
+            return;
+        lo = isfinite(info->lo) ? tt_param_to_shown(info, info->lo) : -INFINITY;
+        hi = isfinite(info->hi) ? tt_param_to_shown(info, info->hi) : INFINITY;
+        if (v->type == FMU_INTEGER) {
+            lo = info->flags & TT_PARAM_LO_OPEN ? floor(lo) + 1.0 : lo;
+            hi = info->flags & TT_PARAM_HI_OPEN ? ceil(hi) - 1.0 : hi;
+        } else {
+            lo = isfinite(lo) ? accepted_inside(info, lo, 1.0) : lo;
+            hi = isfinite(hi) ? accepted_inside(info, hi, -1.0) : hi;
+        }
+    }
+    if (isfinite(lo))
+        fprintf(f, v->type == FMU_INTEGER ? " min=\"%.0f\"" : " min=\"%.17g\"", lo);
+    if (isfinite(hi))
+        fprintf(f, v->type == FMU_INTEGER ? " max=\"%.0f\"" : " max=\"%.17g\"", hi);
+}
+
 static void write_variables(FILE *f, const fmu_model *model, fmu_instance *inst)
 {
     static const char *const type_names[] = {"Real", "Integer", "Boolean", "String"};
@@ -106,10 +153,12 @@ static void write_variables(FILE *f, const fmu_model *model, fmu_instance *inst)
         fprintf(f, " description=\"");
         xml_text(f, v->description);
         fprintf(f, "\">\n      <%s", type_names[v->type]);
-        if (v->causality != FMU_OUTPUT)
+        if (v->causality != FMU_OUTPUT) {
             write_start(f, inst, v, (fmi2ValueReference)i);
+            write_range(f, inst, v);
+        }
         if (v->type == FMU_REAL && v->unit)
-            fprintf(f, " unit=\"%s\"", v->unit);
+            fprintf(f, " unit=\"%s\"%s", v->unit, strcmp(v->unit, "rad") == 0 ? " displayUnit=\"deg\"" : "");
         fprintf(f, "/>\n    </ScalarVariable>\n");
     }
     /* Outputs: direct feedthrough lists the inputs; otherwise none (an empty
@@ -143,7 +192,9 @@ int main(int argc, char **argv)
     }
     const fmu_model *model = &fmu_this_model;
     const fmi2CallbackFunctions cb = {no_log, calloc, free, NULL, NULL};
-    fmu_instance *inst = fmi2Instantiate("describe", fmi2CoSimulation, model->guid, "", &cb, fmi2False, fmi2False);
+    char guid[FMU_GUID_SIZE];
+    fmu_guid(model, guid);
+    fmu_instance *inst = fmi2Instantiate("describe", fmi2CoSimulation, guid, "", &cb, fmi2False, fmi2False);
     if (!inst) {
         fprintf(stderr, "cannot instantiate %s\n", model->identifier);
         return 1;
@@ -155,7 +206,7 @@ int main(int argc, char **argv)
     }
     fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     fprintf(f, "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"%s\" guid=\"%s\" description=\"", model->identifier,
-            model->guid);
+            guid);
     xml_text(f, model->description);
     fprintf(f, "\" author=\"terratyre\" copyright=\"Copyright (c) 2026 the terratyre authors\" "
                "license=\"MIT (documentation/LICENSE.txt)\" version=\"%s\" generationTool=\"terratyre %s\" "

@@ -3,6 +3,7 @@
  * what these FMUs do not offer.  Every instance is self-contained (no
  * globals): two instances with different parameters run side by side.
  * Getting and setting variables: fmu_values.c. */
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -53,9 +54,11 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
         fmu_log(&probe, fmi2Error, CATEGORY_ERROR, "%s is a Co-Simulation FMU only", fmu_this_model.identifier);
         return NULL;
     }
-    if (!fmuGUID || strcmp(fmuGUID, fmu_this_model.guid) != 0) {
+    char guid[FMU_GUID_SIZE];
+    fmu_guid(&fmu_this_model, guid);
+    if (!fmuGUID || strcmp(fmuGUID, guid) != 0) {
         fmu_log(&probe, fmi2Error, CATEGORY_ERROR, "GUID %s does not match %s", fmuGUID ? fmuGUID : "(null)",
-                fmu_this_model.guid);
+                guid);
         return NULL;
     }
     fmu_instance *inst = functions->allocateMemory(1, sizeof *inst);
@@ -101,6 +104,7 @@ fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fm
         return fmi2Error;
     }
     inst->time = startTime;
+    inst->stop_time = stopTimeDefined ? stopTime : INFINITY;
     return fmi2OK;
 }
 
@@ -211,12 +215,21 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2R
                 communicationStepSize, currentCommunicationPoint);
         return fmi2Error;
     }
-    /* FMI 2.0: each step starts where the last one ended */
-    const double slack = 1e-9 * fmax(1.0, fabs(inst->time));
+    /* FMI 2.0: each step starts where the last one ended; the slack is
+     * relative to the step (and a few ulps of the time), so a far start
+     * time cannot hide a gap */
+    const double slack = fmax(1e-6 * communicationStepSize, 64.0 * DBL_EPSILON * fmax(1.0, fabs(inst->time)));
     if (fabs(currentCommunicationPoint - inst->time) > slack) {
         fmu_log(inst, fmi2Error, CATEGORY_ERROR,
                 "communication point t = %.17g s is not the current time %.17g s (steps must follow "
                 "each other without gaps or going back)", currentCommunicationPoint, inst->time);
+        return fmi2Error;
+    }
+    const double end = currentCommunicationPoint + communicationStepSize;
+    if (end > inst->stop_time + slack) {
+        fmu_log(inst, fmi2Error, CATEGORY_ERROR,
+                "a step to t = %.17g s goes past the stop time %.17g s given to fmi2SetupExperiment", end,
+                inst->stop_time);
         return fmi2Error;
     }
     const fmi2Status st = inst->model->step(inst, currentCommunicationPoint, communicationStepSize);
@@ -236,18 +249,27 @@ fmi2Status fmi2CancelStep(fmi2Component c)
     return unsupported(c, "fmi2CancelStep (steps are never asynchronous)");
 }
 
+/* A status kind this FMU does not provide: fmi2Discard (FMI 2.0, 2.1.7). */
+static fmi2Status no_status(fmi2Component c, const char *what)
+{
+    fmu_log(as_instance(c), fmi2Discard, CATEGORY_EVENTS, "%s: this status kind is not provided", what);
+    return fmi2Discard;
+}
+
 fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status *value)
 {
     (void)s;
     (void)value;
-    return unsupported(c, "fmi2GetStatus");
+    return c ? no_status(c, "fmi2GetStatus") : fmi2Error;
 }
 
 fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real *value)
 {
     fmu_instance *inst = as_instance(c);
-    if (!inst || s != fmi2LastSuccessfulTime)
-        return unsupported(c, "this fmi2GetRealStatus kind");
+    if (!inst || !value)
+        return fmi2Error;
+    if (s != fmi2LastSuccessfulTime)
+        return no_status(c, "fmi2GetRealStatus");
     *value = inst->time;
     return fmi2OK;
 }
@@ -256,14 +278,16 @@ fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind s, fmi2Int
 {
     (void)s;
     (void)value;
-    return unsupported(c, "fmi2GetIntegerStatus");
+    return c ? no_status(c, "fmi2GetIntegerStatus") : fmi2Error;
 }
 
 fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean *value)
 {
     fmu_instance *inst = as_instance(c);
-    if (!inst || s != fmi2Terminated)
-        return unsupported(c, "this fmi2GetBooleanStatus kind");
+    if (!inst || !value)
+        return fmi2Error;
+    if (s != fmi2Terminated)
+        return no_status(c, "fmi2GetBooleanStatus");
     *value = inst->terminated ? fmi2True : fmi2False;
     return fmi2OK;
 }
@@ -272,6 +296,5 @@ fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2Stri
 {
     (void)s;
     (void)value;
-    return unsupported(c, "fmi2GetStringStatus");
+    return c ? no_status(c, "fmi2GetStringStatus") : fmi2Error;
 }
-

@@ -52,6 +52,7 @@ typedef struct fmu_instance {
     int logging;
     fmu_phase phase;
     double time;
+    double stop_time;    /* fmi2SetupExperiment's stop time [s] (INFINITY: none) */
     int terminated;      /* the model ended the run (immobilised) */
     double ended_at;     /* the time of the state the model ended with [s] */
     tt_terrain_library library;
@@ -71,7 +72,7 @@ typedef struct fmu_instance {
 } fmu_instance;
 
 typedef struct fmu_model {
-    const char *identifier, *guid, *description;
+    const char *identifier, *description; /* the GUID is derived from the interface: fmu_guid */
     const fmu_variable *variables;
     size_t count;
     double stop_time, step_size; /* the DefaultExperiment */

@@ -149,7 +149,6 @@ static fmi2Status step(fmu_instance *inst, double t, double h)
 
 const fmu_model fmu_this_model = {
     "terratyre_quarter_car",
-    "{8d1e5b7c-2a4f-4e63-b0c9-terratyre-qcar-0.1.0}",
     "terratyre quarter car on an off-road tyre in soft terrain: coupled vertical and horizontal dynamics "
     "driven by an applied torque (MODEL.md 11)",
     variables,

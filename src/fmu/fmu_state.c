@@ -37,7 +37,7 @@ static void capture(const fmu_instance *inst, saved_state *s)
     memcpy(s->magic, STATE_MAGIC, sizeof s->magic);
     s->version = STATE_VERSION;
     s->payload = sizeof(fmu_instance);
-    snprintf(s->guid, sizeof s->guid, "%s", inst->model->guid);
+    fmu_guid(inst->model, s->guid);
     s->values = *inst;
     /* what belongs to this process, not to the state */
     memset(&s->values.cb, 0, sizeof s->values.cb);
@@ -88,8 +88,10 @@ fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *state)
 /* A state this FMU made: its magic, version, payload size and GUID. */
 static int ours(fmu_instance *inst, const saved_state *s, const char *what)
 {
+    char guid[FMU_GUID_SIZE];
+    fmu_guid(inst->model, guid);
     if (memcmp(s->magic, STATE_MAGIC, sizeof s->magic) != 0 || s->version != STATE_VERSION ||
-        s->payload != sizeof(fmu_instance) || strncmp(s->guid, inst->model->guid, sizeof s->guid) != 0) {
+        s->payload != sizeof(fmu_instance) || strncmp(s->guid, guid, sizeof s->guid) != 0) {
         fmu_log(inst, fmi2Error, CATEGORY_ERROR,
                 "%s: not a state of this FMU (%s, state format %u, %zu bytes): it was made by another FMU, "
                 "another version, or it is corrupted", what, inst->model->identifier, STATE_VERSION,

@@ -1,11 +1,14 @@
 /* What the FMI functions, the models and the describer share: the log,
  * a variable's place in the core's parameter tables, the defaults and the
  * resolution of the instance's settings into the core's structs. */
+#include <math.h>
 #include <stdarg.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "fmu_support.h"
+#include "terratyre/version.h"
 
 void fmu_log(fmu_instance *inst, fmi2Status status, const char *category, const char *fmt, ...)
 {
@@ -76,6 +79,7 @@ void fmu_instance_defaults(fmu_instance *inst)
     snprintf(inst->text[FMU_TEXT_WHEEL_TORQUE], FMU_TEXT_SIZE, "shear");
     inst->flag[FMU_FLAG_FROM_LIBRARY] = 1;
     inst->time = 0.0;
+    inst->stop_time = INFINITY;
     inst->terminated = 0;
     inst->ended_at = 0.0;
     inst->dirty = 1;
@@ -131,4 +135,31 @@ fmi2Status fmu_get_real(fmu_instance *inst, const fmu_variable *v, double *out)
         return fmi2Error;
     *out = tt_param_to_shown(info, tt_param_get(info, object));
     return fmi2OK;
+}
+
+static uint64_t fnv(uint64_t h, const char *text)
+{
+    for (const unsigned char *p = (const unsigned char *)text; *p; ++p)
+        h = (h ^ *p) * 1099511628211ull;
+    return (h ^ 0xffu) * 1099511628211ull; /* a field separator */
+}
+
+void fmu_guid(const fmu_model *model, char guid[FMU_GUID_SIZE])
+{
+    uint64_t a = 1469598103934665603ull, b = 0x84222325cbf29ce4ull;
+    char field[512];
+    snprintf(field, sizeof field, "%s|%s|%d", model->identifier, TERRATYRE_VERSION, model->direct_feedthrough);
+    a = fnv(a, field);
+    b = fnv(b, field);
+    for (size_t i = 0; i < model->count; ++i) {
+        const fmu_variable *v = &model->variables[i];
+        snprintf(field, sizeof field, "%s|%d|%d|%d|%s|%d|%s|%.17g|%.17g", v->name, (int)v->type, (int)v->causality,
+                 (int)v->place, v->key ? v->key : "", v->slot, v->unit ? v->unit : "", v->lo, v->hi);
+        a = fnv(a, field);
+        b = fnv(b, field);
+    }
+    b = (b & ~0xc000000000000000ull) | 0x8000000000000000ull; /* RFC 9562 variant */
+    a = (a & ~0xf000ull) | 0x8000ull;                           /* version 8 */
+    snprintf(guid, FMU_GUID_SIZE, "{%08x-%04x-%04x-%04x-%012llx}", (unsigned)(a >> 32), (unsigned)((a >> 16) & 0xffffu),
+             (unsigned)(a & 0xffffu), (unsigned)(b >> 48), (unsigned long long)(b & 0xffffffffffffull));
 }

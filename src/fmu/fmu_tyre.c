@@ -11,6 +11,8 @@ enum {
     FY, MZ, SLIP_ANGLE, LATERAL_SPEED, SLIP_ANGLE_OUT
 };
 
+#define BETA_MAX (TT_SLIP_ANGLE_MAX_DEG * M_PI / 180.0) /* [rad] */
+
 static const fmu_variable variables[] = {
     FMU_TERRAIN_TYRE_STAGE_VARIABLES,
     {"use_hub_height", FMU_BOOLEAN, FMU_PARAMETER, FMU_AT_FLAG, NULL, FMU_FLAG_USE_HEIGHT, NULL,
@@ -29,7 +31,7 @@ static const fmu_variable variables[] = {
     FMU_OUT("r_star", R_STAR, "m", "substitute-circle radius of the pneumatic tyre (r when rigid)"),
     FMU_OUT("thrust", THRUST, "N", "gross thrust"),
     /* steering (docs/steering.md), ISO 8855 wheel axes: x heading, y left, z up */
-    FMU_IN("slip_angle", SLIP_ANGLE, "rad", -1.5, 1.5,
+    FMU_IN("slip_angle", SLIP_ANGLE, "rad", -BETA_MAX, BETA_MAX,
            "slip angle beta from the wheel's heading to the hub's velocity, > 0 moving left"),
     {"use_lateral_speed", FMU_BOOLEAN, FMU_PARAMETER, FMU_AT_FLAG, NULL, FMU_FLAG_USE_LATERAL_SPEED, NULL,
      "true: the slip angle is atan(lateral_speed / |speed|) (speed at least the vehicle's slip speed); "
@@ -55,8 +57,11 @@ static fmi2Status outputs(fmu_instance *inst)
     const double z0 = inst->flag[FMU_FLAG_USE_HEIGHT] ? r - inst->real[HUB_HEIGHT] : inst->real[HUB_SINKAGE];
     const double slip_speed = tt_vehicle_default().slip_speed;
     const double slip = tt_slip_from_speeds(inst->real[SPEED], inst->real[OMEGA], r, slip_speed);
+    /* from the lateral speed: held within the contact's range (a wheel
+     * sliding sideways much faster than it rolls) */
     const double beta = inst->flag[FMU_FLAG_USE_LATERAL_SPEED]
-                            ? atan(inst->real[LATERAL_SPEED] / fmax(fabs(inst->real[SPEED]), slip_speed))
+                            ? fmax(-BETA_MAX, fmin(BETA_MAX, atan(inst->real[LATERAL_SPEED] /
+                                                                  fmax(fabs(inst->real[SPEED]), slip_speed))))
                             : inst->real[SLIP_ANGLE];
     for (int k = FZ; k <= THRUST; ++k)
         inst->real[k] = 0.0;
@@ -113,7 +118,6 @@ static fmi2Status step(fmu_instance *inst, double t, double h)
 
 const fmu_model fmu_this_model = {
     "terratyre_tyre",
-    "{3f6c2a1e-7b1d-4d59-9e2f-terratyre-tyre-0.1.0}",
     "terratyre off-road tyre on soft terrain: forces at a given hub sinkage and wheel speeds (MODEL.md 2-10)",
     variables,
     sizeof variables / sizeof variables[0],

@@ -192,8 +192,9 @@ static tt_status shape_setup(const tt_terrain *soil, const tt_tyre *tyre, const 
 static tt_status set_slip_angle(const tt_terrain *soil, const tt_model *model, double beta, tt_shape *s,
                                 tt_error *err)
 {
-    if (!(fabs(beta) < 0.5 * M_PI)) {
-        tt_error_set(err, "slip angle = %g rad (%g deg) is outside (-90, 90) deg", beta, beta * 180.0 / M_PI);
+    if (!(fabs(beta) <= TT_SLIP_ANGLE_MAX_DEG * M_PI / 180.0)) {
+        tt_error_set(err, "slip angle = %g rad (%g deg) is outside [-%g, %g] deg", beta, beta * 180.0 / M_PI,
+                     TT_SLIP_ANGLE_MAX_DEG, TT_SLIP_ANGLE_MAX_DEG);
         return TT_ERR_DOMAIN;
     }
     if (beta == 0.0)

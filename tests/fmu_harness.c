@@ -371,8 +371,9 @@ static void tyre_checks(const api *f, const description *d)
                 direct_tyre(which ? "Dry sand" : "LETE sand", which ? 0.25 : 0.3, inputs[k][0], inputs[k][1],
                             inputs[k][2], warm[which]);
             const double fz = get_real(f, c, d, "Fz"), fx = get_real(f, c, d, "Fx"), my = get_real(f, c, d, "My");
-            CHECK(close_to(fz, ref.W, 1e-12) && close_to(fx, ref.DP, 1e-12) && close_to(my, ref.M, 1e-12),
-                  "instance %c step %d: Fz %.12g vs %.12g, Fx %.12g vs %.12g, My %.12g vs %.12g", 'A' + which, k,
+            /* My in ISO 8855 axes: -M */
+            CHECK(close_to(fz, ref.W, 1e-12) && close_to(fx, ref.DP, 1e-12) && close_to(my, -ref.M, 1e-12),
+                  "instance %c step %d: Fz %.12g vs %.12g, Fx %.12g vs %.12g, My %.12g vs -%.12g", 'A' + which, k,
                   fz, ref.W, fx, ref.DP, my, ref.M);
             CHECK(close_to(get_real(f, c, d, "theta_f"), ref.theta_f, 1e-12), "theta_f");
         }
@@ -584,7 +585,7 @@ static void quarter_car_checks(const api *f, const description *d, const char *r
             tt_qc_output_at(&qc, &mirror, &o, NULL);
             const double pairs[][2] = {{get_real(f, b, d, "v"), o.v}, {get_real(f, b, d, "omega"), o.omega},
                                        {get_real(f, b, d, "hub_sinkage"), o.hub_sinkage}, {get_real(f, b, d, "Fz"), o.Fz},
-                                       {get_real(f, b, d, "Fx"), o.Fx}, {get_real(f, b, d, "My"), o.My}};
+                                       {get_real(f, b, d, "Fx"), o.Fx}, {-get_real(f, b, d, "My"), o.My}};
             for (size_t i = 0; i < sizeof pairs / sizeof pairs[0]; ++i) {
                 worst_direct = fmax(worst_direct, fabs(pairs[i][0] - pairs[i][1]) / fmax(fabs(pairs[i][1]), 1e-300));
                 CHECK(close_to(pairs[i][0], pairs[i][1], 1e-12), "B vs library at t = %g: %.17g vs %.17g", t,
@@ -614,7 +615,9 @@ static void quarter_car_checks(const api *f, const description *d, const char *r
         } cols[] = {{"v", 2}, {"omega", 3}, {"slip", 4}, {"hub_sinkage", 5}, {"body_position", 7},
                     {"Fz", 8}, {"Fx", 9}, {"My", 10}};
         for (size_t i = 0; i < sizeof cols / sizeof cols[0]; ++i) {
-            const double got = get_real(f, a, d, cols[i].name), want = row[cols[i].column];
+            /* My: ISO 8855 in the FMU, the resisting torque in the CLI's CSV */
+            const double sign = strcmp(cols[i].name, "My") == 0 ? -1.0 : 1.0;
+            const double got = sign * get_real(f, a, d, cols[i].name), want = row[cols[i].column];
             const double e = fabs(got - want) / fmax(fabs(want), 1e-6);
             worst = fmax(worst, e);
             CHECK(e <= 1e-6, "t = %g %s: FMU %.12g, simulate %.12g", t, cols[i].name, got, want);

@@ -39,9 +39,10 @@ static const fmu_variable variables[] = {
     FMU_OUT("hub_sinkage", HUB, "m", "hub sinkage (wheel position, down)"),
     FMU_OUT("soil_sinkage", SOIL, "m", "rut depth"),
     FMU_OUT("body_position", BODY, "m", "quarter-car body position, down"),
-    FMU_OUT("Fz", FZ, "N", "vertical soil force on the wheel"),
-    FMU_OUT("Fx", FX, "N", "drawbar pull"),
-    FMU_OUT("My", MY, "N.m", "resisting torque of the soil"),
+    FMU_OUT("Fz", FZ, "N", "force of the soil on the wheel, ISO 8855 z (up)"),
+    FMU_OUT("Fx", FX, "N", "force of the soil on the wheel, ISO 8855 x (forward): the drawbar pull"),
+    FMU_OUT("My", MY, "N.m", "moment of the soil on the wheel about its axle, ISO 8855 y (left): negative "
+                             "against a wheel spinning forward (the CLI's My_Nm with its sign turned)"),
     FMU_OUT("applied_torque", TORQUE, "N.m", "torque applied in the last step"),
     FMU_OUT("theta_f", THETA_F, "rad", "entry angle"),
     FMU_OUT("theta_r", THETA_R, "rad", "exit angle"),
@@ -74,7 +75,7 @@ static fmi2Status outputs(fmu_instance *inst)
     inst->real[BODY] = o.body_position;
     inst->real[FZ] = o.Fz;
     inst->real[FX] = o.Fx;
-    inst->real[MY] = o.My;
+    inst->real[MY] = -o.My; /* ISO 8855, as every output */
     inst->real[TORQUE] = o.torque;
     inst->real[THETA_F] = o.theta_f;
     inst->real[THETA_R] = o.theta_r;

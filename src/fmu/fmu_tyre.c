@@ -21,9 +21,10 @@ static const fmu_variable variables[] = {
     FMU_IN("hub_height", HUB_HEIGHT, "m", -10.0, 20.0, "hub height above the undisturbed surface (with use_hub_height)"),
     FMU_IN("speed", SPEED, "m/s", -1e3, 1e3, "forward speed of the hub v"),
     FMU_IN("omega", OMEGA, "rad/s", -1e4, 1e4, "wheel angular speed"),
-    FMU_OUT("Fz", FZ, "N", "vertical load carried by the soil (up)"),
-    FMU_OUT("Fx", FX, "N", "drawbar pull (forward)"),
-    FMU_OUT("My", MY, "N.m", "soil shear torque about the axle (opposes rotation)"),
+    FMU_OUT("Fz", FZ, "N", "force of the soil on the wheel, ISO 8855 z (up): the load carried"),
+    FMU_OUT("Fx", FX, "N", "force of the soil on the wheel, ISO 8855 x (forward): the drawbar pull"),
+    FMU_OUT("My", MY, "N.m", "moment of the soil on the wheel about its axle, ISO 8855 y (left): -M, negative "
+                             "against a wheel spinning forward"),
     FMU_OUT("slip", SLIP, NULL, "slip ratio [-]"),
     FMU_OUT("soil_sinkage", SOIL_SINKAGE, "m", "rut depth: deepest point of the loaded profile"),
     FMU_OUT("theta_f", THETA_F, "rad", "entry angle"),
@@ -37,8 +38,10 @@ static const fmu_variable variables[] = {
      "true: the slip angle is atan(lateral_speed / |speed|) (speed at least the vehicle's slip speed); "
      "false: the input slip_angle", 0, 0},
     FMU_IN("lateral_speed", LATERAL_SPEED, "m/s", -1e3, 1e3, "lateral speed of the hub v_y, left positive (with use_lateral_speed)"),
-    FMU_OUT("Fy", FY, "N", "lateral force (left positive): lateral shear and side-wall bulldozing"),
-    FMU_OUT("Mz", MZ, "N.m", "aligning moment about the vertical through the hub's foot"),
+    FMU_OUT("Fy", FY, "N", "force of the soil on the wheel, ISO 8855 y (left): lateral shear and side-wall "
+                           "bulldozing"),
+    FMU_OUT("Mz", MZ, "N.m", "moment of the soil on the wheel, ISO 8855 z (up), about the vertical through the "
+                             "hub's foot: the aligning moment"),
     FMU_OUT("slip_angle_used", SLIP_ANGLE_OUT, "rad", "the slip angle the forces were computed at"),
     FMU_PAR("soil.gamma", FMU_AT_SOIL, "gamma", "N/m3", "soil unit weight (side-wall bulldozing)"),
 };
@@ -92,7 +95,7 @@ static fmi2Status outputs(fmu_instance *inst)
     }
     inst->real[FZ] = c.W;
     inst->real[FX] = c.DP;
-    inst->real[MY] = c.M;
+    inst->real[MY] = -c.M; /* ISO 8855, as every output: M_y = -M (docs/steering.md) */
     inst->real[SOIL_SINKAGE] = c.soil_sinkage;
     inst->real[THETA_F] = c.theta_f;
     inst->real[THETA_R] = c.theta_r;

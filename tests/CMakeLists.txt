@@ -171,3 +171,20 @@ foreach(model tyre quarter_car)
               ${PROJECT_BINARY_DIR}/terratyre_${model}.fmu $<TARGET_FILE:terratyre_cli> valgrind)
   endif()
 endforeach()
+
+# the win64 DLLs under wine64 against linux64: one host program built twice
+add_executable(fmu_runner fmu_runner.c)
+target_link_libraries(fmu_runner PRIVATE ${CMAKE_DL_LIBS})
+find_program(TT_WINE64 wine64 PATHS /usr/lib/wine NO_DEFAULT_PATH)
+if(TT_FMU_WIN64 AND TT_WINE64)
+  add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/win64_runner.exe
+    COMMAND ${TT_MINGW_CC} -std=c11 -O2 -Wall -Wextra -Werror -D__USE_MINGW_ANSI_STDIO=1
+            -o ${CMAKE_CURRENT_BINARY_DIR}/win64_runner.exe ${CMAKE_CURRENT_SOURCE_DIR}/fmu_runner.c
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fmu_runner.c ${PROJECT_SOURCE_DIR}/src/fmu/fmi2.h
+    COMMENT "Cross-compiling win64_runner.exe")
+  add_custom_target(fmu_runner_win64 ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/win64_runner.exe)
+  add_test(NAME fmu_windows
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fmu_windows.py $<TARGET_FILE:fmu_runner>
+            ${CMAKE_CURRENT_BINARY_DIR}/win64_runner.exe ${TT_WINE64}
+            ${PROJECT_BINARY_DIR}/terratyre_tyre.fmu ${PROJECT_BINARY_DIR}/terratyre_quarter_car.fmu)
+endif()

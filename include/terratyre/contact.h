@@ -142,6 +142,7 @@ TT_API tt_status tt_contact_distribution_at(const tt_terrain *soil, const tt_tyr
 /* The largest slip angle the contact takes [deg], either way: the same in
  * the library, the command line, Python and the FMUs. */
 #define TT_SLIP_ANGLE_MAX_DEG 89.9
+#define TT_SLIP_ANGLE_MAX_RAD (TT_SLIP_ANGLE_MAX_DEG * 0.017453292519943295769) /* the same [rad] */
 
 /* Tractive efficiency DP (1 - i) r / M for driving slip; 0 where it is not
  * defined (M <= 0 or i < 0); NaN when M or DP is (tt_sinkage_unanswered). */

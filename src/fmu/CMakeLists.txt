@@ -1,4 +1,13 @@
-# The FMI 2.0 Co-Simulation FMUs: terratyre_tyre.fmu and terratyre_quarter_car.fmu
+# The FMI 2.0 Co-Simulation FMUs: terratyre_tyre.fmu and terratyre_quarter_car.fmu,
+# with binaries/linux64 and, where Debian's mingw-w64 is installed (the
+# project's set-up installs it), binaries/win64 cross-compiled from the
+# FMU's own sources/ (not in sanitizer builds: the DLL is the same there)
+find_program(TT_MINGW_CC x86_64-w64-mingw32-gcc)
+set(TT_FMU_WIN64 OFF)
+if(TT_MINGW_CC AND NOT TT_SANITIZE)
+  set(TT_FMU_WIN64 ON)
+endif()
+set(TT_FMU_WIN64 ${TT_FMU_WIN64} PARENT_SCOPE)
 foreach(model tyre quarter_car)
   set(id terratyre_${model})
   # the binary: the generic fmi2 functions, the model, and the whole core linked in
@@ -41,6 +50,16 @@ foreach(model tyre quarter_car)
   file(GLOB fmu_public ${PROJECT_SOURCE_DIR}/include/terratyre/*.h)
   set(FMU_ID ${id})
   configure_file(sources_CMakeLists.txt ${PROJECT_BINARY_DIR}/fmu/${id}_sources_CMakeLists.txt @ONLY)
+  set(win64_commands "")
+  if(TT_FMU_WIN64)
+    set(win ${PROJECT_BINARY_DIR}/fmu/${id}_win64)
+    set(win64_commands
+      COMMAND ${CMAKE_COMMAND} -S ${stage}/sources -B ${win} -DCMAKE_BUILD_TYPE=Release
+              -DCMAKE_TOOLCHAIN_FILE=${CMAKE_CURRENT_SOURCE_DIR}/mingw64_toolchain.cmake > ${win}.log
+      COMMAND ${CMAKE_COMMAND} --build ${win} >> ${win}.log
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${stage}/binaries/win64
+      COMMAND ${CMAKE_COMMAND} -E copy ${win}/${id}.dll ${stage}/binaries/win64/${id}.dll)
+  endif()
   add_custom_command(
     OUTPUT ${PROJECT_BINARY_DIR}/${id}.fmu
     COMMAND ${CMAKE_COMMAND} -E rm -rf ${stage}/sources
@@ -51,6 +70,7 @@ foreach(model tyre quarter_car)
             ${stage}/sources/terratyre
     COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_BINARY_DIR}/fmu/${id}_sources_CMakeLists.txt
             ${stage}/sources/CMakeLists.txt
+    ${win64_commands}
     COMMAND ${id}_describe ${stage}/modelDescription.xml ${fmu_c_names}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${stage}/documentation
     COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/LICENSE ${stage}/documentation/LICENSE.txt
@@ -58,7 +78,7 @@ foreach(model tyre quarter_car)
     COMMAND ${CMAKE_COMMAND} -E chdir ${stage} ${CMAKE_COMMAND} -E tar cf ${PROJECT_BINARY_DIR}/${id}.fmu
             --format=zip modelDescription.xml binaries documentation sources
     DEPENDS ${id} ${id}_describe ${PROJECT_SOURCE_DIR}/LICENSE ${fmu_c_abs} ${fmu_core_h} ${fmu_h} ${fmu_public}
-            ${CMAKE_CURRENT_SOURCE_DIR}/sources_CMakeLists.txt
+            ${CMAKE_CURRENT_SOURCE_DIR}/sources_CMakeLists.txt ${CMAKE_CURRENT_SOURCE_DIR}/mingw64_toolchain.cmake
     COMMENT "Packing ${id}.fmu")
   add_custom_target(${id}_fmu ALL DEPENDS ${PROJECT_BINARY_DIR}/${id}.fmu)
   install(FILES ${PROJECT_BINARY_DIR}/${id}.fmu DESTINATION ${CMAKE_INSTALL_DATADIR}/terratyre/fmu)

@@ -215,7 +215,7 @@ int main(int argc, char **argv)
     fprintf(f, "  <CoSimulation modelIdentifier=\"%s\" needsExecutionTool=\"false\" "
                "canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"false\" "
                "maxOutputDerivativeOrder=\"0\" canRunAsynchronuously=\"false\" "
-               "canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"false\" "
+               "canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" "
                "canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" "
                "providesDirectionalDerivative=\"false\"",
             model->identifier);

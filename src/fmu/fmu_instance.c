@@ -6,6 +6,7 @@
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "fmu_support.h"
@@ -43,7 +44,9 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
 {
     (void)fmuResourceLocation;
     (void)visible;
-    if (!functions || !functions->allocateMemory || !functions->freeMemory)
+    /* canNotUseMemoryManagementFunctions: the core allocates with malloc, so
+     * the instance and its states do too; the host's allocator is not used */
+    if (!functions)
         return NULL;
     fmu_instance probe;
     memset(&probe, 0, sizeof probe);
@@ -61,7 +64,7 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
                 guid);
         return NULL;
     }
-    fmu_instance *inst = functions->allocateMemory(1, sizeof *inst);
+    fmu_instance *inst = calloc(1, sizeof *inst);
     if (!inst)
         return NULL;
     memset(inst, 0, sizeof *inst);
@@ -70,7 +73,7 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     tt_error err;
     if (tt_terrain_library_builtin(&inst->library, &err) != TT_OK) {
         fmu_log(inst, fmi2Error, CATEGORY_ERROR, "%s", err.message);
-        functions->freeMemory(inst);
+        free(inst);
         return NULL;
     }
     fmu_instance_defaults(inst);
@@ -85,8 +88,7 @@ void fmi2FreeInstance(fmi2Component c)
     if (!inst)
         return;
     tt_terrain_library_free(&inst->library);
-    const fmi2CallbackFreeMemory release = inst->cb.freeMemory;
-    release(inst);
+    free(inst);
 }
 
 fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fmi2Real tolerance,

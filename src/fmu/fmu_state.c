@@ -7,6 +7,7 @@
  * refused. */
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "fmu_support.h"
@@ -74,7 +75,7 @@ fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *state)
     fmu_instance *inst = (fmu_instance *)c;
     if (!inst || !state)
         return fmi2Error;
-    saved_state *s = *state ? (saved_state *)*state : inst->cb.allocateMemory(1, sizeof *s);
+    saved_state *s = *state ? (saved_state *)*state : calloc(1, sizeof *s);
     if (!s) {
         fmu_log(inst, fmi2Error, CATEGORY_ERROR, "fmi2GetFMUstate: out of memory for a state of %zu bytes",
                 sizeof *s);
@@ -116,7 +117,7 @@ fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *state)
     if (!inst || !state)
         return fmi2Error;
     if (*state)
-        inst->cb.freeMemory(*state);
+        free(*state);
     *state = NULL;
     return fmi2OK;
 }
@@ -163,16 +164,16 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte bytes[], size
                 "buffer is corrupted");
         return fmi2Error;
     }
-    saved_state *s = inst->cb.allocateMemory(1, sizeof *s);
+    saved_state *s = calloc(1, sizeof *s);
     if (!s)
         return fmi2Error;
     memcpy(s, bytes, sizeof *s);
     if (!ours(inst, s, "fmi2DeSerializeFMUstate")) {
-        inst->cb.freeMemory(s);
+        free(s);
         return fmi2Error;
     }
     if (*state)
-        inst->cb.freeMemory(*state);
+        free(*state);
     *state = s;
     return fmi2OK;
 }

@@ -11,7 +11,7 @@ enum {
     FY, MZ, SLIP_ANGLE, LATERAL_SPEED, SLIP_ANGLE_OUT
 };
 
-#define BETA_MAX (TT_SLIP_ANGLE_MAX_DEG * M_PI / 180.0) /* [rad] */
+#define BETA_MAX TT_SLIP_ANGLE_MAX_RAD
 
 static const fmu_variable variables[] = {
     FMU_TERRAIN_TYRE_STAGE_VARIABLES,

@@ -1,4 +1,5 @@
 #include "terratyre/config_file.h"
+#include "base/text_copy.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -433,7 +434,7 @@ tt_status tt_config_parse(const char *text, const char *path, tt_config *out, tt
 {
     tt_config c;
     memset(&c, 0, sizeof c);
-    c.path = strdup(path ? path : "<text>");
+    c.path = tt_text_copy(path ? path : "<text>");
     tt_config_table *table = c.path ? add_table(&c, "", 0, 1) : NULL;
     if (!table) {
         if (err)

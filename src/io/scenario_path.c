@@ -1,6 +1,7 @@
 /* A scenario's [path] section: the ground's slope and profile and the
  * soil patches along it (terratyre/path.h). */
 #include "scenario_path.h"
+#include "base/constants.h"
 
 #include "referenced_file.h"
 
@@ -19,7 +20,7 @@
 
 static const tt_param_info path_params[] = {
     {"slope", "rad", PFIELD(slope), -1.5690509975429023, 1.5690509975429023, 0,
-     "ground slope, uphill positive (|slope| <= 89.9 deg)", "deg", 180.0 / M_PI},
+     "ground slope, uphill positive (|slope| <= 89.9 deg)", "deg", 180.0 / TT_PI},
     {"start", "m", PFIELD(path.start), -1e7, 1e7, 0, "where the profile's shape begins", NULL, 0},
     {"length", "m", PFIELD(path.length), 0.0, 1e7, TT_PARAM_LO_OPEN,
      "the shape's length (rut: width; sine: wavelength)", NULL, 0},
@@ -57,7 +58,7 @@ static tt_status profile_point(char *s, const char *path, int line, double x_pre
     if (!isnan(x_prev) && !(fabs(*hv - h_prev) <= MAX_SLOPE * (*xv - x_prev))) {
         tt_error_set(err, "%s:%d: the height changes by %g m over %g m (%.3g deg): "
                  "the wheel meets the ground as a local slope only up to 45 deg", path, line, *hv - h_prev,
-                 *xv - x_prev, atan(fabs(*hv - h_prev) / (*xv - x_prev)) * 180.0 / M_PI);
+                 *xv - x_prev, atan(fabs(*hv - h_prev) / (*xv - x_prev)) * 180.0 / TT_PI);
         return TT_ERR_DOMAIN;
     }
     return TT_OK;

@@ -1,6 +1,7 @@
 /* A torque series: the CSV of time and torque a scenario's [torque]
  * file = "..." names, or the text given inline. */
 #include "torque_series.h"
+#include "base/text_copy.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -115,7 +116,7 @@ tt_status tt_scenario_parse_series(tt_scenario *sc, const char *series, const ch
                                    tt_error *err)
 {
     tt_status st = TT_OK;
-    char *text = strdup(series);
+    char *text = tt_text_copy(series);
     if (!text) {
         if (err)
             snprintf(err->message, sizeof err->message, "%s: out of memory", path);

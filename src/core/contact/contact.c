@@ -2,6 +2,7 @@
  * maximum-stress angle), the rigid or pneumatic resultants, and the
  * public entry points (MODEL.md sections 4-9). */
 #include <math.h>
+#include "base/constants.h"
 #include <string.h>
 
 #include "base/error.h"
@@ -26,7 +27,7 @@ double tt_slip_from_skid(double skid)
  * whose root is acos(cos(d) / kappa) - d with d = pi/4 - phi/2. */
 double tt_towed_theta_m(double phi, double kappa)
 {
-    const double d = M_PI / 4 - phi / 2;
+    const double d = TT_PI / 4 - phi / 2;
     return acos(cos(d) / kappa) - d;
 }
 
@@ -192,8 +193,8 @@ static tt_status shape_setup(const tt_terrain *soil, const tt_tyre *tyre, const 
 static tt_status set_slip_angle(const tt_terrain *soil, const tt_model *model, double beta, tt_shape *s,
                                 tt_error *err)
 {
-    if (!(fabs(beta) <= TT_SLIP_ANGLE_MAX_DEG * M_PI / 180.0)) {
-        tt_error_set(err, "slip angle = %g rad (%g deg) is outside [-%g, %g] deg", beta, beta * 180.0 / M_PI,
+    if (!(fabs(beta) <= TT_SLIP_ANGLE_MAX_DEG * TT_PI / 180.0)) {
+        tt_error_set(err, "slip angle = %g rad (%g deg) is outside [-%g, %g] deg", beta, beta * 180.0 / TT_PI,
                      TT_SLIP_ANGLE_MAX_DEG, TT_SLIP_ANGLE_MAX_DEG);
         return TT_ERR_DOMAIN;
     }
@@ -354,7 +355,7 @@ tt_status tt_contact_distribution_at(const tt_terrain *soil, const tt_tyre *tyre
         for (size_t k = 0; k < sizeof values / sizeof values[0]; ++k)
             if (!isfinite(values[k])) {
                 tt_error_set(err, "the stress at theta = %.6g deg is not finite (the terrain's values "
-                                  "give pressures beyond double precision)", theta * 180.0 / M_PI);
+                                  "give pressures beyond double precision)", theta * 180.0 / TT_PI);
                 return TT_ERR_NONFINITE;
             }
     }

@@ -1,4 +1,5 @@
 #include "terratyre/model.h"
+#include "base/constants.h"
 
 #include <math.h>
 #include <stddef.h>
@@ -21,7 +22,7 @@ TT_CHOICE_TABLE(tt_choice_lateral_shear, TT_LATERAL_SHEAR_LIST, "lateral_shear",
 TT_CHOICE_TABLE(tt_choice_bulldozing, TT_BULLDOZING_LIST, "bulldozing", "side-wall bulldozing under a slip angle")
 
 #define FIELD(name) offsetof(tt_model, name)
-#define DEG (180.0 / M_PI)
+#define DEG (180.0 / TT_PI)
 
 static const tt_param_info params[] = {
     {"lambda", "-", FIELD(lambda), 0.0, 1.0, 0, "rear sinkage ratio for the lambda exit angle",
@@ -38,9 +39,9 @@ static const tt_param_info params[] = {
      "largest hub sinkage as a fraction of the radius", NULL, 0},
     {"sinkage_tol", "-", FIELD(sinkage_tol), 1e-15, 1e-2, 0,
      "load balance: relative tolerance on W", NULL, 0},
-    {"exit_angle", "rad", FIELD(exit_angle), 0.0, M_PI / 2, 0,
+    {"exit_angle", "rad", FIELD(exit_angle), 0.0, TT_PI / 2, 0,
      "fixed exit angle theta_r for exit = angle", "deg", DEG},
-    {"max_stress_angle", "rad", FIELD(max_stress_angle), -M_PI / 2, M_PI / 2, 0,
+    {"max_stress_angle", "rad", FIELD(max_stress_angle), -TT_PI / 2, TT_PI / 2, 0,
      "fixed angle of maximum stress theta_m for theta_m = fixed", "deg", DEG},
 };
 

@@ -15,6 +15,7 @@
  * modulus K_b (K isotropic, Ky independent); that is continuous through
  * beta = 0 and Ishigami's at large beta. */
 #include <math.h>
+#include "base/constants.h"
 
 #include "base/error.h"
 #include "contact/side_wall.h"
@@ -29,7 +30,7 @@ tt_status tt_side_wall_setup(tt_shape *s, const tt_terrain *soil, tt_error *err)
                           "gives as %g: give gamma > 0, or bulldozing = none", soil->gamma);
         return TT_ERR_INVALID;
     }
-    const double xc = M_PI / 4 - soil->phi / 2, cot_xc = 1.0 / tan(xc);
+    const double xc = TT_PI / 4 - soil->phi / 2, cot_xc = 1.0 / tan(xc);
     const double d1 = cot_xc + tan(xc + soil->phi);
     const double d2 = cot_xc + cot_xc * cot_xc * tan(soil->phi);
     s->bd_c = d1 * soil->c;

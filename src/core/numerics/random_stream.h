@@ -5,6 +5,7 @@
 #define TT_CORE_RANDOM_STREAM_H
 
 #include <math.h>
+#include "base/constants.h"
 #include <stdint.h>
 
 #define TT_RANDOM_GAMMA 0x9E3779B97F4A7C15ull
@@ -36,7 +37,7 @@ static inline uint64_t tt_random_stream(uint64_t seed, uint64_t a, uint64_t b)
 static inline double tt_random_normal(uint64_t *state)
 {
     const double u = 1.0 - tt_random_uniform(state), v = tt_random_uniform(state);
-    return sqrt(-2.0 * log(u)) * cos(2.0 * M_PI * v);
+    return sqrt(-2.0 * log(u)) * cos(2.0 * TT_PI * v);
 }
 
 #endif

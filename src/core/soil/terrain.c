@@ -1,4 +1,5 @@
 #include "terratyre/terrain.h"
+#include "base/constants.h"
 
 #include <math.h>
 #include <stddef.h>
@@ -7,7 +8,7 @@
 #include "base/error.h"
 #include "soil/pressure_law.h"
 
-#define DEG (180.0 / M_PI)
+#define DEG (180.0 / TT_PI)
 #define FIELD(name) offsetof(tt_terrain, name)
 
 static const tt_param_info params[] = {
@@ -21,7 +22,7 @@ static const tt_param_info params[] = {
     {"gamma", "N/m^3", FIELD(gamma), 0.0, INFINITY, TT_PARAM_OPTIONAL,
      "soil unit weight (read by the reece law and by side-wall bulldozing)", NULL, 0},
     {"c", "Pa", FIELD(c), 0.0, INFINITY, 0, "cohesion", NULL, 0},
-    {"phi", "rad", FIELD(phi), 0.0, M_PI / 2, TT_PARAM_LO_OPEN | TT_PARAM_HI_OPEN,
+    {"phi", "rad", FIELD(phi), 0.0, TT_PI / 2, TT_PARAM_LO_OPEN | TT_PARAM_HI_OPEN,
      "angle of internal friction", "deg", DEG},
     {"K", "m", FIELD(K), 0.0, INFINITY, TT_PARAM_LO_OPEN, "Janosi shear deformation modulus", NULL,
      0},

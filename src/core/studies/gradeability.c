@@ -2,6 +2,7 @@
  * slip at a normal load, and the slope where it equals the grade
  * resistance. */
 #include "terratyre/gradeability.h"
+#include "base/constants.h"
 
 #include <math.h>
 #include <string.h>
@@ -11,7 +12,7 @@
 
 #define GRID_STEP 0.05
 #define SLIP_TOL 1e-7 /* [-] */
-#define SLOPE_MAX (89.9 * M_PI / 180.0)
+#define SLOPE_MAX (89.9 * TT_PI / 180.0)
 
 typedef struct pull_at {
     const tt_terrain *soil;

@@ -1,6 +1,7 @@
 /* One cell of a mobility map (terratyre/map_cell.h): the go rule at the
  * cell's slope, and the cell's soil drawn from its scatter. */
 #include "terratyre/map_cell.h"
+#include "base/constants.h"
 
 #include <float.h>
 #include <math.h>
@@ -9,7 +10,7 @@
 #include "base/error.h"
 #include "numerics/random_stream.h"
 
-#define SLOPE_LIMIT (89.9 * M_PI / 180.0)
+#define SLOPE_LIMIT (89.9 * TT_PI / 180.0)
 #define DRAWS_PER_VALUE 64
 
 static tt_status check_vehicle(const tt_cell_vehicle *v, double slope, tt_error *err)

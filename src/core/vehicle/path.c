@@ -1,5 +1,6 @@
 /* The ground along the path (terratyre/path.h). */
 #include "terratyre/path.h"
+#include "base/constants.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -116,8 +117,8 @@ void tt_path_height(const tt_path *p, double x, double *h, double *dh)
         return;
     case TT_PROFILE_SINE:
         if (u >= 0.0) {
-            *h = H * sin(2.0 * M_PI * u);
-            *dh = H * 2.0 * M_PI / p->length * cos(2.0 * M_PI * u);
+            *h = H * sin(2.0 * TT_PI * u);
+            *dh = H * 2.0 * TT_PI / p->length * cos(2.0 * TT_PI * u);
         }
         return;
     default:
@@ -133,13 +134,13 @@ void tt_path_height(const tt_path *p, double x, double *h, double *dh)
     case TT_PROFILE_BUMP:
     case TT_PROFILE_RUT: {
         const double sign = p->kind == TT_PROFILE_RUT ? -1.0 : 1.0;
-        *h = sign * 0.5 * H * (1.0 - cos(2.0 * M_PI * u));
-        *dh = sign * 0.5 * H * 2.0 * M_PI / p->length * sin(2.0 * M_PI * u);
+        *h = sign * 0.5 * H * (1.0 - cos(2.0 * TT_PI * u));
+        *dh = sign * 0.5 * H * 2.0 * TT_PI / p->length * sin(2.0 * TT_PI * u);
         return;
     }
     case TT_PROFILE_STEP:
-        *h = 0.5 * H * (1.0 - cos(M_PI * u));
-        *dh = 0.5 * H * M_PI / p->length * sin(M_PI * u);
+        *h = 0.5 * H * (1.0 - cos(TT_PI * u));
+        *dh = 0.5 * H * TT_PI / p->length * sin(TT_PI * u);
         return;
     case TT_PROFILE_RAMP:
         *h = H * u;
@@ -224,7 +225,7 @@ tt_status tt_path_validate(const tt_path *p, double max_slope, tt_error *err)
         if (!(fabs(dh) <= max_slope)) {
             tt_error_set(err, "the profile is %.3g deg steep at x = %g m; the wheel meets the ground as a local "
                               "slope only up to %.3g deg",
-                         atan(fabs(dh)) * 180.0 / M_PI, x, atan(max_slope) * 180.0 / M_PI);
+                         atan(fabs(dh)) * 180.0 / TT_PI, x, atan(max_slope) * 180.0 / TT_PI);
             return TT_ERR_DOMAIN;
         }
     }

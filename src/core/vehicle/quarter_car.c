@@ -4,6 +4,7 @@
  * states, so the energy books are closed by the same integrator that moves
  * the car. */
 #include "terratyre/quarter_car.h"
+#include "base/constants.h"
 
 #include <math.h>
 #include <string.h>
@@ -35,7 +36,7 @@ tt_status tt_quarter_car_validate(const tt_quarter_car *qc, tt_error *err)
         tt_error_set(err, "unknown quarter-car mode or wheel torque setting");
         return TT_ERR_INVALID;
     }
-    if (!(fabs(qc->ground_slope) < 0.5 * M_PI)) {
+    if (!(fabs(qc->ground_slope) < 0.5 * TT_PI)) {
         tt_error_set(err, "ground slope = %g rad must lie within (-pi/2, pi/2)", qc->ground_slope);
         return TT_ERR_INVALID;
     }

@@ -1,6 +1,7 @@
 /* The single-track vehicle: parameters, the axles' forces, the equations
  * of motion (terratyre/single_track.h). */
 #include "vehicle/single_track_model.h"
+#include "base/constants.h"
 
 #include <math.h>
 #include <stddef.h>
@@ -26,9 +27,9 @@ static const tt_param_info params[] = {
     {"torque_front", "N m", FIELD(torque_front), -1e7, 1e7, 0, "drive torque on the front axle", NULL, 0},
     {"torque_rear", "N m", FIELD(torque_rear), -1e7, 1e7, 0, "drive torque on the rear axle", NULL, 0},
     {"steer", "rad", FIELD(steer), -1.2, 1.2, 0, "steering angle of the front wheels, left positive", "deg",
-     180.0 / M_PI},
+     180.0 / TT_PI},
     {"steer_amplitude", "rad", FIELD(steer_amplitude), -1.2, 1.2, 0,
-     "lane change: amplitude of one sine period of steer", "deg", 180.0 / M_PI},
+     "lane change: amplitude of one sine period of steer", "deg", 180.0 / TT_PI},
     {"steer_start", "s", FIELD(steer_start), 0.0, 1e9, 0, "lane change: its start", NULL, 0},
     {"steer_period", "s", FIELD(steer_period), 0.0, 1e9, 0, "lane change: its period (0: none)", NULL, 0},
 };
@@ -53,7 +54,7 @@ tt_status tt_single_track_validate(const tt_single_track *st, tt_error *err)
         return s;
     if (fabs(st->steer) + fabs(st->steer_amplitude) > 1.2) {
         tt_error_set(err, "steer %g deg and steer_amplitude %g deg together reach beyond 68.75 deg",
-                     st->steer * 180.0 / M_PI, st->steer_amplitude * 180.0 / M_PI);
+                     st->steer * 180.0 / TT_PI, st->steer_amplitude * 180.0 / TT_PI);
         return TT_ERR_INVALID;
     }
     return TT_OK;
@@ -64,7 +65,7 @@ double tt_single_track_steer(const tt_single_track *st, double t)
     const double into = t - st->steer_start;
     if (!(st->steer_period > 0.0) || into < 0.0 || into > st->steer_period)
         return st->steer;
-    return st->steer + st->steer_amplitude * sin(2.0 * M_PI * into / st->steer_period);
+    return st->steer + st->steer_amplitude * sin(2.0 * TT_PI * into / st->steer_period);
 }
 
 /* One axle at wheel-frame speeds (vx, vy) and spin omega: the load balance

@@ -24,6 +24,19 @@ cmake --build "$work/build" -j"$(nproc)" >/dev/null
 cp "$work/build/$id.so" "$work/fmu/binaries/linux64/$id.so"
 echo "ok: built $id.so from sources/ alone"
 bash "$(dirname "$0")/symbol_floor.sh" "$work/build/$id.so"
+# strict ISO C, as an importer's own compile line would be: no M_PI, no
+# strdup, no warning; and FMI2_FUNCTION_PREFIX for linking a source FMU in
+files=$(sed -n 's/.*<File name="\([^"]*\)".*/\1/p' "$work/fmu/modelDescription.xml" | sed "s|^|$work/fmu/sources/|")
+# shellcheck disable=SC2086
+cc -std=c99 -pedantic -Wall -Werror -O2 -fPIC -shared -I"$work/fmu/sources" -o "$work/c99.so" $files -lm
+echo "ok: sources/ build with cc -std=c99 -pedantic -Wall -Werror"
+# shellcheck disable=SC2086
+cc -std=c11 -O2 -c -DFMI2_FUNCTION_PREFIX=tt_ -I"$work/fmu/sources" -o "$work/prefixed.o" "$work/fmu/sources/fmu_instance.c"
+if nm "$work/prefixed.o" | grep -q ' T tt_fmi2Instantiate$' && ! nm "$work/prefixed.o" | grep -q ' T fmi2Instantiate$'; then
+    echo "ok: FMI2_FUNCTION_PREFIX=tt_ names the functions tt_fmi2..."
+else
+    echo "FAIL: FMI2_FUNCTION_PREFIX does not prefix the functions"; exit 1
+fi
 extra=()
 if [[ "$id" == *quarter_car* ]]; then
     "$tt" simulate --integrator rk4 --output-interval 0.01 -o "$work/reference.csv" 2>/dev/null

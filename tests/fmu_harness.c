@@ -729,6 +729,11 @@ int main(int argc, char **argv)
     for (int i = 0; i < d.output_deps_count; ++i)
         CHECK(strcmp(d.output_deps[i], tyre ? inputs : "") == 0, "output %d depends on '%s', expected '%s'", i,
               d.output_deps[i], tyre ? inputs : "");
+    snprintf(path, sizeof path, "%s/documentation/index.html", dir);
+    FILE *index = fopen(path, "r");
+    CHECK(index != NULL, "documentation/index.html is in the FMU");
+    if (index)
+        fclose(index);
     snprintf(path, sizeof path, "%s/binaries/linux64/%s.so", dir, d.identifier);
     api f;
     if (!load(&f, path)) {

@@ -56,7 +56,7 @@ foreach(model tyre quarter_car)
     set(win64_commands
       COMMAND ${CMAKE_COMMAND} -S ${stage}/sources -B ${win} -DCMAKE_BUILD_TYPE=Release
               -DCMAKE_TOOLCHAIN_FILE=${CMAKE_CURRENT_SOURCE_DIR}/mingw64_toolchain.cmake > ${win}.log
-      COMMAND ${CMAKE_COMMAND} --build ${win} >> ${win}.log
+      COMMAND ${CMAKE_COMMAND} -E env MAKEFLAGS= ${CMAKE_COMMAND} --build ${win} -j 2 >> ${win}.log
       COMMAND ${CMAKE_COMMAND} -E make_directory ${stage}/binaries/win64
       COMMAND ${CMAKE_COMMAND} -E copy ${win}/${id}.dll ${stage}/binaries/win64/${id}.dll)
   endif()
@@ -71,8 +71,8 @@ foreach(model tyre quarter_car)
     COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_BINARY_DIR}/fmu/${id}_sources_CMakeLists.txt
             ${stage}/sources/CMakeLists.txt
     ${win64_commands}
-    COMMAND ${id}_describe ${stage}/modelDescription.xml ${fmu_c_names}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${stage}/documentation
+    COMMAND ${id}_describe ${stage}/modelDescription.xml ${fmu_c_names}
     COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/LICENSE ${stage}/documentation/LICENSE.txt
     COMMAND ${CMAKE_COMMAND} -E remove -f ${PROJECT_BINARY_DIR}/${id}.fmu
     COMMAND ${CMAKE_COMMAND} -E chdir ${stage} ${CMAKE_COMMAND} -E tar cf ${PROJECT_BINARY_DIR}/${id}.fmu

@@ -184,6 +184,40 @@ static void write_variables(FILE *f, const fmu_model *model, fmu_instance *inst)
     fprintf(f, "    </InitialUnknowns>\n  </ModelStructure>\n");
 }
 
+/* documentation/index.html beside modelDescription.xml (FMI 2.0 2.4):
+ * what the FMU is, its variables, and how to build it from sources/. */
+static int write_index(const char *xml_path, const fmu_model *model, const char *guid)
+{
+    char path[4096];
+    const char *slash = strrchr(xml_path, '/');
+    snprintf(path, sizeof path, "%.*sdocumentation/index.html", slash ? (int)(slash - xml_path + 1) : 0, xml_path);
+    FILE *f = fopen(path, "w");
+    if (!f) {
+        perror(path);
+        return 1;
+    }
+    fprintf(f, "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>%s</title></head><body>\n<h1>%s</h1>\n<p>",
+            model->identifier, model->identifier);
+    xml_text(f, model->description);
+    fprintf(f, "</p>\n<p>terratyre %s, GUID %s. FMI 2.0 Co-Simulation; binaries for linux64 and win64, and the C "
+               "sources (<code>sources/</code>, with a CMakeLists.txt). Every force and moment output is the soil's "
+               "action on the wheel in ISO 8855 wheel axes (x forward, y left, z up). An importer that compiles "
+               "<code>sources/</code> itself puts that folder on the include path and links the C maths library "
+               "(<code>-lm</code>); FMI2_FUNCTION_PREFIX prefixes the function names for static linking.</p>\n",
+            TERRATYRE_VERSION, guid);
+    fprintf(f, "<table border=\"1\"><tr><th>name</th><th>causality</th><th>unit</th><th>description</th></tr>\n");
+    static const char *const causalities[] = {"parameter", "input", "output"};
+    for (size_t i = 0; i < model->count; ++i) {
+        const fmu_variable *v = &model->variables[i];
+        fprintf(f, "<tr><td>%s</td><td>%s</td><td>%s</td><td>", v->name, causalities[v->causality],
+                v->unit ? v->unit : "");
+        xml_text(f, v->description);
+        fprintf(f, "</td></tr>\n");
+    }
+    fprintf(f, "</table>\n<p>Licence: see LICENSE.txt beside this file.</p>\n</body></html>\n");
+    return fclose(f) == 0 ? 0 : 1;
+}
+
 int main(int argc, char **argv)
 {
     if (argc < 2) {
@@ -242,5 +276,6 @@ int main(int argc, char **argv)
     write_variables(f, model, inst);
     fprintf(f, "</fmiModelDescription>\n");
     fmi2FreeInstance(inst);
-    return fclose(f) == 0 ? 0 : 1;
+    const int failed = fclose(f) != 0;
+    return failed || write_index(argv[1], model, guid) != 0 ? 1 : 0;
 }

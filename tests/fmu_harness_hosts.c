@@ -179,6 +179,57 @@ static void conformance(const api *f, const description *d)
     f->FreeInstance(c);
 }
 
+static double tyre_at(const api *f, fmi2Component c, const description *d, double v, double omega, double vy,
+                      const char *output)
+{
+    set_real(f, c, d, "speed", v);
+    set_real(f, c, d, "omega", omega);
+    set_real(f, c, d, "lateral_speed", vy);
+    return get_real(f, c, d, output);
+}
+
+/* A wheel rolling backward is the forward one turned by 180 degrees: F_x,
+ * F_y and M_y change sign, F_z and M_z do not.  A spinning wheel sliding
+ * sideways through v = 0: forces bounded and continuous (F_y was 0 at
+ * v = 0 and -4 279 N at 0.01 m/s: kappa tan(beta) vanished with v). */
+static void low_speed_and_reversing(const api *f, const description *d)
+{
+    host_log log = {0};
+    fmi2Component c = instantiate(f, d, "reversing", &log);
+    const fmi2ValueReference lat = vr_of(d, "use_lateral_speed");
+    const fmi2Boolean on = fmi2True;
+    CHECK(f->SetBoolean(c, &lat, 1, &on) == fmi2OK, "lateral-speed mode");
+    initialise(f, c, &log);
+    set_real(f, c, d, "hub_sinkage", 0.04);
+    static const char *const odd[] = {"Fx", "Fy", "My"}, *const even[] = {"Fz", "Mz"};
+    for (int k = 0; k < 3; ++k) {
+        const double fwd = tyre_at(f, c, d, 1.0, 2.5, 0.2, odd[k]), back = tyre_at(f, c, d, -1.0, -2.5, -0.2, odd[k]);
+        CHECK(fwd != 0.0 && close_to(back, -fwd, 1e-9), "backward %s = %.12g, forward %.12g: mirrored", odd[k], back,
+              fwd);
+    }
+    for (int k = 0; k < 2; ++k) {
+        const double fwd = tyre_at(f, c, d, 1.0, 2.5, 0.2, even[k]), back = tyre_at(f, c, d, -1.0, -2.5, -0.2, even[k]);
+        CHECK(close_to(back, fwd, 1e-9), "backward %s = %.12g, forward %.12g: the same", even[k], back, fwd);
+    }
+    double last = NAN, largest = 0.0, jump = 0.0, at0 = NAN;
+    for (int i = -20; i <= 20; ++i) {
+        const double fy = tyre_at(f, c, d, 0.001 * i, 2.5, 0.1, "Fy");
+        largest = fmax(largest, fabs(fy));
+        if (!isnan(last))
+            jump = fmax(jump, fabs(fy - last));
+        if (i == 0)
+            at0 = fy;
+        last = fy;
+        CHECK(isfinite(fy), "F_y finite at v = %g", 0.001 * i);
+    }
+    printf("  spinning at 2.5 rad/s, sliding sideways at 0.1 m/s: F_y %.6g N at v = 0, largest %.6g N, largest "
+           "change per 1 mm/s %.4g N\n", at0, largest, jump);
+    CHECK(fabs(at0) > 0.2 * largest && jump < 0.1 * largest,
+          "F_y through v = 0 is continuous and not 0 at standstill (%.6g N there, steps up to %.4g N of %.6g)", at0,
+          jump, largest);
+    f->FreeInstance(c);
+}
+
 static void host_checks(const api *f, const description *d, int tyre)
 {
     static const char *const tyre_outputs[] = {"Fz", "Fx", "r_star"};
@@ -192,4 +243,6 @@ static void host_checks(const api *f, const description *d, int tyre)
     soil_values_that_do_not_apply(f, d);
     declared_ranges(f, d);
     conformance(f, d);
+    if (tyre)
+        low_speed_and_reversing(f, d);
 }

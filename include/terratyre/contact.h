@@ -95,6 +95,13 @@ typedef struct tt_kinematics {
     const tt_terrain_state *terrain_state; /* a rutted soil, or NULL for virgin soil */
     double r_star_slope; /* with r_star_guess, that answer's r_star_slope [-] (<= 0; 0 for
                           * none): the warm start then takes a Newton step */
+    /* With has_lateral_slip, the lateral sliding rate v_y / (r omega) [-] in
+     * place of kappa tan(beta): the same above the regularisation speed, and
+     * right through v = 0, where a spinning wheel sliding sideways has
+     * kappa = 0 but still slides (docs/steering.md).  beta still sets the
+     * side wall's attack and the lateral shear's direction. */
+    double lateral_slip;
+    int has_lateral_slip;
 } tt_kinematics;
 
 /* Kinematics at hub sinkage z0 [m] and slip [-], everything else neutral. */

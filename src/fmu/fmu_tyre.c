@@ -54,24 +54,52 @@ static void defaults(fmu_instance *inst)
     inst->real[OMEGA] = 2.5;
 }
 
+/* The contact at the inputs of a wheel rolling forward (speed >= 0 or
+ * omega >= 0); *sign is -1 when the inputs were mirrored from a wheel
+ * rolling backward (both negative): turned by 180 degrees about the
+ * vertical, its speeds and spin change sign, and so do F_x, F_y and M_y,
+ * while F_z and M_z stay. */
+static fmi2Status forward_contact(fmu_instance *inst, double z0, tt_contact *c, double *slip, double *beta,
+                                  double *sign)
+{
+    const double r = inst->tyre.radius, slip_speed = tt_vehicle_default().slip_speed;
+    *sign = inst->real[SPEED] < 0.0 && inst->real[OMEGA] < 0.0 ? -1.0 : 1.0;
+    const double v = *sign * inst->real[SPEED], omega = *sign * inst->real[OMEGA];
+    const double vy = *sign * inst->real[LATERAL_SPEED];
+    *slip = tt_slip_from_speeds(v, omega, r, slip_speed);
+    tt_kinematics kin = tt_kinematics_at(z0, *slip);
+    if (inst->flag[FMU_FLAG_USE_LATERAL_SPEED]) {
+        /* the angle held within the contact's range; the sliding rate from
+         * the speeds themselves, so a spinning wheel sliding sideways at
+         * standstill still slides (kappa tan(beta) would be 0 there) */
+        *beta = fmax(-BETA_MAX, fmin(BETA_MAX, atan(vy / fmax(fabs(v), slip_speed))));
+        kin.has_lateral_slip = fabs(r * omega) > 0.0;
+        kin.lateral_slip = kin.has_lateral_slip ? vy / (r * omega) : 0.0;
+    } else {
+        *beta = inst->real[SLIP_ANGLE];
+    }
+    kin.slip_angle = *beta;
+    kin.r_star_guess = inst->r_star;
+    kin.r_star_slope = inst->r_star > 0.0 ? inst->r_star_slope : 0.0;
+    tt_error err;
+    const tt_status st = tt_contact_evaluate(&inst->terrain.soil, &inst->tyre, &inst->tmodel, &kin, c, &err);
+    if (st < 0) {
+        fmu_log(inst, fmi2Error, "logStatusError", "%s", err.message);
+        return fmi2Error;
+    }
+    return fmi2OK;
+}
+
 static fmi2Status outputs(fmu_instance *inst)
 {
     const double r = inst->tyre.radius;
     const double z0 = inst->flag[FMU_FLAG_USE_HEIGHT] ? r - inst->real[HUB_HEIGHT] : inst->real[HUB_SINKAGE];
-    const double slip_speed = tt_vehicle_default().slip_speed;
-    const double slip = tt_slip_from_speeds(inst->real[SPEED], inst->real[OMEGA], r, slip_speed);
-    /* from the lateral speed: held within the contact's range (a wheel
-     * sliding sideways much faster than it rolls) */
-    const double beta = inst->flag[FMU_FLAG_USE_LATERAL_SPEED]
-                            ? fmax(-BETA_MAX, fmin(BETA_MAX, atan(inst->real[LATERAL_SPEED] /
-                                                                  fmax(fabs(inst->real[SPEED]), slip_speed))))
-                            : inst->real[SLIP_ANGLE];
     for (int k = FZ; k <= THRUST; ++k)
         inst->real[k] = 0.0;
     inst->real[FY] = inst->real[MZ] = 0.0;
-    inst->real[SLIP] = slip;
-    inst->real[SLIP_ANGLE_OUT] = beta;
     inst->real[R_STAR] = r;
+    inst->real[SLIP] = tt_slip_from_speeds(inst->real[SPEED], inst->real[OMEGA], r, tt_vehicle_default().slip_speed);
+    inst->real[SLIP_ANGLE_OUT] = inst->flag[FMU_FLAG_USE_LATERAL_SPEED] ? 0.0 : inst->real[SLIP_ANGLE];
     if (!(z0 > 0.0))
         return fmi2OK; /* in the air */
     if (z0 > r) {
@@ -79,29 +107,24 @@ static fmi2Status outputs(fmu_instance *inst)
         return fmi2Error;
     }
     tt_contact c;
-    tt_error err;
-    tt_kinematics kin = tt_kinematics_at(z0, slip);
-    kin.slip_angle = beta;
-    kin.r_star_guess = inst->r_star;
-    kin.r_star_slope = inst->r_star > 0.0 ? inst->r_star_slope : 0.0;
-    const tt_status st = tt_contact_evaluate(&inst->terrain.soil, &inst->tyre, &inst->tmodel, &kin, &c, &err);
-    if (st < 0) {
-        fmu_log(inst, fmi2Error, "logStatusError", "%s", err.message);
+    double slip, beta, sign;
+    if (forward_contact(inst, z0, &c, &slip, &beta, &sign) != fmi2OK)
         return fmi2Error;
-    }
     if (c.r_star > r) {
         inst->r_star = c.r_star;
         inst->r_star_slope = c.r_star_slope;
     }
+    inst->real[SLIP] = slip;
+    inst->real[SLIP_ANGLE_OUT] = beta;
     inst->real[FZ] = c.W;
-    inst->real[FX] = c.DP;
-    inst->real[MY] = -c.M; /* ISO 8855, as every output: M_y = -M (docs/steering.md) */
+    inst->real[FX] = sign * c.DP;
+    inst->real[MY] = -sign * c.M; /* ISO 8855, as every output: M_y = -M (docs/steering.md) */
     inst->real[SOIL_SINKAGE] = c.soil_sinkage;
     inst->real[THETA_F] = c.theta_f;
     inst->real[THETA_R] = c.theta_r;
     inst->real[R_STAR] = c.r_star;
-    inst->real[THRUST] = c.thrust;
-    inst->real[FY] = c.Fy;
+    inst->real[THRUST] = sign * c.thrust;
+    inst->real[FY] = sign * c.Fy;
     inst->real[MZ] = c.Mz;
     return fmi2OK;
 }

@@ -221,9 +221,15 @@ static tt_status evaluate(const tt_terrain *soil, const tt_tyre *tyre, const tt_
                      kin->r_star_slope);
         return TT_ERR_INVALID;
     }
+    if (kin->has_lateral_slip && !isfinite(kin->lateral_slip)) {
+        tt_error_set(err, "lateral slip v_y / (r omega) = %g must be finite", kin->lateral_slip);
+        return TT_ERR_INVALID;
+    }
     tt_status st = shape_setup(soil, tyre, model, kin->terrain_state, z0, slip, s, err);
     if (st == TT_OK)
         st = set_slip_angle(soil, model, kin->slip_angle, s, err);
+    s->lateral_given = kin->has_lateral_slip;
+    s->lateral_rate = kin->lateral_slip;
     if (st != TT_OK)
         return st;
     tt_resultants res;
@@ -276,7 +282,7 @@ static tt_status evaluate(const tt_terrain *soil, const tt_tyre *tyre, const tt_
 
 tt_kinematics tt_kinematics_at(double z0, double slip)
 {
-    const tt_kinematics kin = {z0, slip, 0.0, 0.0, 0.0, NULL, 0.0};
+    const tt_kinematics kin = {z0, slip, 0.0, 0.0, 0.0, NULL, 0.0, 0.0, 0};
     return kin;
 }
 

@@ -49,6 +49,9 @@ typedef struct tt_shape {
     int lateral;
     int isotropic;         /* lateral_shear = isotropic */
     double tan_beta;       /* signed */
+    int lateral_given;     /* 1: the lateral sliding rate v_y / (r omega) is given, in lateral_rate;
+                            * 0: it is kappa tan(beta) */
+    double lateral_rate;
     double Ky;             /* lateral Janosi modulus [m] (independent) */
     int side_wall;         /* tt_bulldozing; TT_BULLDOZING_NONE without a slip angle */
     double bd_c, bd_g;     /* Hegedus: R_b(h) = bd_c h + bd_g h^2 [N/m] */

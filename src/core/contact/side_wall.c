@@ -61,7 +61,9 @@ void tt_side_wall_nodes(const tt_shape *s, int n, tt_nodes *q)
     double m[TT_STRESS_CAP], ay[TT_STRESS_CAP];
     for (int i = 0; i < n; ++i) {
         m[i] = 1.0;
-        ay[i] = s->locked ? 0.0 : s->kappa * (s->theta_f - q->theta[i]) * s->tan_beta; /* the lateral arc */
+        ay[i] = s->locked          ? 0.0 /* the lateral arc */
+                : s->lateral_given ? (s->theta_f - q->theta[i]) * s->lateral_rate
+                                   : s->kappa * (s->theta_f - q->theta[i]) * s->tan_beta;
     }
     if (s->side_wall == TT_BULLDOZING_MOBILISED)
         tt_janosi_factors(s, ay, s->isotropic ? s->K : s->Ky, m, NULL, n); /* the lateral shear's; 1 when locked */

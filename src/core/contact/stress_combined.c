@@ -31,7 +31,8 @@ static void slip_arcs(const tt_shape *s, int n, const tt_nodes *q, double *ax, d
             ay[i] = s->tan_beta;
         } else {
             ax[i] = tt_slip_arc(s, q->theta[i], q->sn[i]);
-            ay[i] = s->kappa * (s->theta_f - q->theta[i]) * s->tan_beta;
+            ay[i] = s->lateral_given ? (s->theta_f - q->theta[i]) * s->lateral_rate
+                                     : s->kappa * (s->theta_f - q->theta[i]) * s->tan_beta;
         }
     }
 }

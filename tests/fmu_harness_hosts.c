@@ -4,23 +4,27 @@
  * into a new instance), refused foreign or corrupted states, and soil
  * values that do not apply. */
 
-/* The outputs read between enter and exit of Initialization Mode are the
- * ones after exit (they were 0 before). */
+/* Every output read between enter and exit of Initialization Mode is the
+ * one after exit, and the named ones are not 0 there (they were 0 before). */
 static void outputs_in_initialization(const api *f, const description *d, const char *const *names, int count)
 {
     host_log log = {0};
     fmi2Component c = instantiate(f, d, "init", &log);
     CHECK(f->SetupExperiment(c, fmi2False, 0, 0.0, fmi2False, 0) == fmi2OK, "setup experiment");
     CHECK(f->EnterInitializationMode(c) == fmi2OK, "enter initialisation");
-    double during[16], after[16];
-    for (int k = 0; k < count; ++k)
-        during[k] = get_real(f, c, d, names[k]);
+    double during[128];
+    for (int i = 0; i < d->count; ++i)
+        if (strcmp(d->vars[i].causality, "output") == 0)
+            during[i] = get_real(f, c, d, d->vars[i].name);
     CHECK(f->ExitInitializationMode(c) == fmi2OK, "exit initialisation: %s", log.last);
-    for (int k = 0; k < count; ++k) {
-        after[k] = get_real(f, c, d, names[k]);
-        CHECK(during[k] == after[k] && (during[k] != 0.0 || strcmp(names[k], "x") == 0),
-              "%s read in Initialization Mode is %.17g, after it %.17g", names[k], during[k], after[k]);
-    }
+    for (int i = 0; i < d->count; ++i)
+        if (strcmp(d->vars[i].causality, "output") == 0) {
+            const double after = get_real(f, c, d, d->vars[i].name);
+            CHECK(memcmp(&during[i], &after, sizeof after) == 0, "%s read in Initialization Mode is %.17g, after "
+                  "it %.17g", d->vars[i].name, during[i], after);
+        }
+    for (int k = 0; k < count; ++k)
+        CHECK(get_real(f, c, d, names[k]) != 0.0, "%s is not 0 at t = 0", names[k]);
     f->Terminate(c);
     f->FreeInstance(c);
 }
@@ -233,11 +237,11 @@ static void low_speed_and_reversing(const api *f, const description *d)
 static void host_checks(const api *f, const description *d, int tyre)
 {
     static const char *const tyre_outputs[] = {"Fz", "Fx", "r_star"};
-    static const char *const car_outputs[] = {"v", "omega", "applied_torque", "x"};
+    static const char *const car_outputs[] = {"v", "omega", "applied_torque"};
     if (tyre)
         outputs_in_initialization(f, d, tyre_outputs, 3);
     else
-        outputs_in_initialization(f, d, car_outputs, 4);
+        outputs_in_initialization(f, d, car_outputs, 3);
     if (!tyre)
         rollback(f, d);
     soil_values_that_do_not_apply(f, d);

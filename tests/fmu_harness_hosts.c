@@ -40,7 +40,7 @@ static int same_outputs(const api *f, fmi2Component a, fmi2Component b, const de
     for (int i = 0; i < d->count; ++i) {
         if (strcmp(d->vars[i].causality, "output") != 0)
             continue;
-        double x, y;
+        double x = NAN, y = NAN;
         const fmi2ValueReference vr = d->vars[i].vr;
         if (f->GetReal(a, &vr, 1, &x) != fmi2OK || f->GetReal(b, &vr, 1, &y) != fmi2OK ||
             memcmp(&x, &y, sizeof x) != 0) {

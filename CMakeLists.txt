@@ -93,20 +93,25 @@ add_custom_command(
 
 set(TT_IO_SOURCES src/io/config_values.c src/io/config_file.c src/io/terrain_entry.c src/io/terrain_library.c src/io/referenced_file.c src/io/torque_series.c src/io/scenario_file.c src/io/scenario_path.c ${TT_EMBEDDED_TERRAINS})
 
-# The library: core + io, as one object set for the shared and static builds
-# (hidden visibility: the shared library exports only what TT_API marks)
-add_library(tt_objects OBJECT ${TT_CORE_SOURCES} ${TT_IO_SOURCES})
-set_target_properties(tt_objects PROPERTIES POSITION_INDEPENDENT_CODE ON C_VISIBILITY_PRESET hidden)
-# the libm symbol versions of glibc 2.17 on x86-64, so the FMUs load on older systems
+# The library: core + io, as object sets (hidden visibility: the shared
+# library exports only what TT_API marks).  tt_objects, for the shared
+# library and the FMUs, binds libm to the symbol versions of glibc 2.17 on
+# x86-64, so those binaries load on older systems; tt_objects_static, for
+# libterratyre.a, does not, since a fully static program has only the
+# default versions to link against.
 set(TT_GLIBC_FLOOR_OPTION "")
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set(TT_GLIBC_FLOOR_OPTION -include ${CMAKE_CURRENT_SOURCE_DIR}/src/core/base/glibc_floor.h)
-  target_compile_options(tt_objects PRIVATE ${TT_GLIBC_FLOOR_OPTION})
 endif()
-target_include_directories(tt_objects PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
-  $<INSTALL_INTERFACE:include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/core ${CMAKE_CURRENT_SOURCE_DIR}/src/io)
+foreach(objects tt_objects tt_objects_static)
+  add_library(${objects} OBJECT ${TT_CORE_SOURCES} ${TT_IO_SOURCES})
+  set_target_properties(${objects} PROPERTIES POSITION_INDEPENDENT_CODE ON C_VISIBILITY_PRESET hidden)
+  target_include_directories(${objects} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+    $<INSTALL_INTERFACE:include>
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/core ${CMAKE_CURRENT_SOURCE_DIR}/src/io)
+endforeach()
+target_compile_options(tt_objects PRIVATE ${TT_GLIBC_FLOOR_OPTION})
 
 # The core alone, linked with nothing but libm: the build checks that the
 # core needs nothing else (tests/core_alone.c links against it)
@@ -116,7 +121,7 @@ target_include_directories(terratyre_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
 target_link_libraries(terratyre_core PUBLIC m)
 
 add_library(terratyre SHARED $<TARGET_OBJECTS:tt_objects>)
-add_library(terratyre_static STATIC $<TARGET_OBJECTS:tt_objects>)
+add_library(terratyre_static STATIC $<TARGET_OBJECTS:tt_objects_static>)
 set_target_properties(terratyre PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 set_target_properties(terratyre_static PROPERTIES OUTPUT_NAME terratyre)
 foreach(lib terratyre terratyre_static)

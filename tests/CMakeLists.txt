@@ -141,6 +141,16 @@ add_executable(library_example ${PROJECT_SOURCE_DIR}/examples/library_example.c)
 target_link_libraries(library_example PRIVATE terratyre_static)
 add_test(NAME library_example COMMAND library_example)
 set_tests_properties(library_example PROPERTIES PASS_REGULAR_EXPRESSION "sinks the hub 0\\.0[0-9]+ m")
+# a fully static program links against libterratyre.a and runs (the glibc
+# symbol pinning is the shared library's and the FMUs' alone); not under
+# the sanitizers, whose runtimes do not link statically
+if(NOT TT_SANITIZE AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  add_executable(library_example_static ${PROJECT_SOURCE_DIR}/examples/library_example.c)
+  target_link_libraries(library_example_static PRIVATE terratyre_static)
+  target_link_options(library_example_static PRIVATE -static)
+  add_test(NAME library_example_static COMMAND library_example_static)
+  set_tests_properties(library_example_static PROPERTIES PASS_REGULAR_EXPRESSION "sinks the hub 0\\.0[0-9]+ m")
+endif()
 if(NOT TT_SANITIZE)
   add_test(NAME library_example_valgrind
     COMMAND valgrind --quiet --error-exitcode=3 --leak-check=full --errors-for-leak-kinds=all

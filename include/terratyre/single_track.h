@@ -110,6 +110,14 @@ typedef int (*tt_st_row_fn)(void *ctx, const tt_st_state *state);
  * the last time reached.  TT_IMMOBILISED when an axle cannot carry its load
  * within the sinkage limit.  evaluations (may be NULL) counts the
  * right-hand sides. */
+/* One row of a single-track run, as `terratyre simulate` writes it and
+ * terratyre.simulate returns it: the column names (TT_ST_COLUMNS of them,
+ * units in the names, angles in degrees) and the values of state s with
+ * its report r (tt_st_report_at). */
+#define TT_ST_COLUMNS 26
+TT_API const char *const *tt_st_column_names(void);
+TT_API void tt_st_row_values(const tt_st_state *s, const tt_st_report *r, double values[TT_ST_COLUMNS]);
+
 TT_API tt_status tt_st_run(const tt_st_setup *setup, tt_st_state *state, double t_end, double every, double rtol,
                            tt_st_row_fn row, void *ctx, long *evaluations, tt_error *err);
 

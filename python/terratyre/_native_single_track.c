@@ -5,14 +5,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-enum { ST_COLUMNS = 26 };
-/* the CLI's single-track CSV columns (tests/python check they agree) */
-static const char *const st_names[ST_COLUMNS] = {
-    "t_s", "X_m", "Y_m", "psi_deg", "u_mps", "v_mps", "r_radps", "steer_deg", "ay_mps2", "omega_front_radps",
-    "omega_rear_radps", "slip_front", "slip_rear", "beta_front_deg", "beta_rear_deg", "z0_front_m", "z0_rear_m",
-    "Fx_front_N", "Fx_rear_N", "Fy_front_N", "Fy_rear_N", "Mz_front_Nm", "Mz_rear_Nm", "W_torque_J", "kinetic_J",
-    "E_soil_J"};
-
 typedef struct st_rows {
     const tt_st_setup *setup;
     native_rows rows;
@@ -27,11 +19,8 @@ static int add_row(void *ctx, const tt_st_state *s)
     r->failed = tt_st_report_at(r->setup, s, &o, &r->err);
     if (r->failed != TT_OK)
         return 1;
-    const double v[ST_COLUMNS] = {
-        s->t, s->x, s->y, s->psi * DEG, s->u, s->v, s->r, o.steer * DEG, o.lateral_acceleration, s->omega_front,
-        s->omega_rear, o.front.slip, o.rear.slip, o.front.slip_angle * DEG, o.rear.slip_angle * DEG, o.front.z0,
-        o.rear.z0, o.front.Fx, o.rear.Fx, o.front.Fy, o.rear.Fy, o.front.Mz, o.rear.Mz, s->work_in,
-        o.kinetic_energy, s->dissipated};
+    double v[TT_ST_COLUMNS];
+    tt_st_row_values(s, &o, v);
     if (native_rows_add(&r->rows, v) != 0) {
         r->failed = TT_ERR_CAPACITY;
         snprintf(r->err.message, sizeof r->err.message, "out of memory for the rows");
@@ -45,7 +34,7 @@ PyObject *simulate_single_track(tt_scenario *sc)
     tt_st_setup setup;
     tt_st_state state;
     tt_scenario_single_track(sc, &setup, &state);
-    st_rows rows = {&setup, {ST_COLUMNS, NULL, 0, 0}, TT_OK, {""}};
+    st_rows rows = {&setup, {TT_ST_COLUMNS, NULL, 0, 0}, TT_OK, {""}};
     tt_error err;
     tt_status st;
     long evaluations = 0;
@@ -64,7 +53,7 @@ PyObject *simulate_single_track(tt_scenario *sc)
         raise_model(err.message);
         return NULL;
     }
-    PyObject *cols = native_rows_columns(&rows.rows, st_names);
+    PyObject *cols = native_rows_columns(&rows.rows, tt_st_column_names());
     if (!cols)
         return NULL;
     const char *word = st == TT_OK ? "ok" : st == TT_IMMOBILISED ? "immobilised" : "not-converged";

@@ -21,11 +21,18 @@ static void write_header(FILE *f, const tt_scenario *sc)
           "# columns: t [s], X [m], Y [m], yaw psi [deg], u [m/s], v [m/s], yaw rate r [rad/s], steer [deg], "
           "lateral acceleration [m/s^2], omega front, rear [rad/s], slip front, rear [-], slip angle front, "
           "rear [deg], hub sinkage front, rear [m], F_x front, rear [N], F_y front, rear [N], M_z front, rear "
-          "[N m], work of the torques [J], kinetic energy [J], soil loss [J]\n"
-          "t_s,X_m,Y_m,psi_deg,u_mps,v_mps,r_radps,steer_deg,ay_mps2,omega_front_radps,omega_rear_radps,"
-          "slip_front,slip_rear,beta_front_deg,beta_rear_deg,z0_front_m,z0_rear_m,Fx_front_N,Fx_rear_N,"
-          "Fy_front_N,Fy_rear_N,Mz_front_Nm,Mz_rear_Nm,W_torque_J,kinetic_J,E_soil_J\n",
+          "[N m], work of the torques [J], kinetic energy [J], soil loss [J]\n",
           f);
+    const char *const *names = tt_st_column_names();
+    for (int k = 0; k < TT_ST_COLUMNS; ++k)
+        fprintf(f, "%s%s", k ? "," : "", names[k]);
+    fputc('\n', f);
+}
+
+/* steer, slips and slip angles carry 8 digits, the rest 10 */
+static int eight_digits(int column)
+{
+    return column == 7 || (column >= 11 && column <= 14);
 }
 
 typedef struct writer {
@@ -44,13 +51,11 @@ static int write_row(void *ctx, const tt_st_state *s)
     w->failed = tt_st_report_at(w->setup, s, &o, &w->err);
     if (w->failed != TT_OK)
         return 1;
-    fprintf(w->f,
-            "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.8g,%.10g,%.10g,%.10g,%.8g,%.8g,%.8g,%.8g,%.10g,%.10g,"
-            "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n",
-            s->t, s->x, s->y, s->psi * DEG, s->u, s->v, s->r, o.steer * DEG, o.lateral_acceleration, s->omega_front,
-            s->omega_rear, o.front.slip, o.rear.slip, o.front.slip_angle * DEG, o.rear.slip_angle * DEG,
-            o.front.z0, o.rear.z0, o.front.Fx, o.rear.Fx, o.front.Fy, o.rear.Fy, o.front.Mz, o.rear.Mz,
-            s->work_in, o.kinetic_energy, s->dissipated);
+    double values[TT_ST_COLUMNS];
+    tt_st_row_values(s, &o, values);
+    for (int k = 0; k < TT_ST_COLUMNS; ++k)
+        fprintf(w->f, eight_digits(k) ? "%s%.8g" : "%s%.10g", k ? "," : "", values[k]);
+    fputc('\n', w->f);
     w->last = *s;
     cli_progress("simulate", ++w->done, w->total);
     return 0;

@@ -150,3 +150,26 @@ tt_status tt_st_rhs(const tt_st_setup *s, double t, const double *y, double *dy,
     }
     return TT_OK;
 }
+
+static const char *const column_names[TT_ST_COLUMNS] = {
+    "t_s", "X_m", "Y_m", "psi_deg", "u_mps", "v_mps", "r_radps", "steer_deg", "ay_mps2", "omega_front_radps",
+    "omega_rear_radps", "slip_front", "slip_rear", "beta_front_deg", "beta_rear_deg", "z0_front_m", "z0_rear_m",
+    "Fx_front_N", "Fx_rear_N", "Fy_front_N", "Fy_rear_N", "Mz_front_Nm", "Mz_rear_Nm", "W_torque_J", "kinetic_J",
+    "E_soil_J"};
+
+const char *const *tt_st_column_names(void)
+{
+    return column_names;
+}
+
+void tt_st_row_values(const tt_st_state *s, const tt_st_report *r, double values[TT_ST_COLUMNS])
+{
+    const double deg = 180.0 / TT_PI;
+    const double v[TT_ST_COLUMNS] = {
+        s->t, s->x, s->y, s->psi * deg, s->u, s->v, s->r, r->steer * deg, r->lateral_acceleration, s->omega_front,
+        s->omega_rear, r->front.slip, r->rear.slip, r->front.slip_angle * deg, r->rear.slip_angle * deg,
+        r->front.z0, r->rear.z0, r->front.Fx, r->rear.Fx, r->front.Fy, r->rear.Fy, r->front.Mz, r->rear.Mz,
+        s->work_in, r->kinetic_energy, s->dissipated};
+    for (int k = 0; k < TT_ST_COLUMNS; ++k)
+        values[k] = v[k];
+}

@@ -522,9 +522,11 @@ def fit(data, fit, terrain, tyre=None, model=None, *, kind=None, columns=None, s
     bad = [k for k in asked if k not in _FIT_TARGETS]
     if bad:
         raise InputError(f"sigma: {bad[0]!r} is not a target ({', '.join(_FIT_TARGETS)})")
-    asked = [_real(f"sigma {k}", asked[k]) if k in asked else math.nan for k in _FIT_TARGETS]
-    if any(not (v > 0) for v in asked if not math.isnan(v)):
-        raise InputError(f"sigma: every standard deviation must be positive, not {sigma!r}")
+    given = {k: _real(f"sigma {k}", v) for k, v in asked.items()}
+    bad = [k for k, v in given.items() if not (0 < v < math.inf)]
+    if bad:
+        raise InputError(f"sigma {bad[0]} = {given[bad[0]]!r}: a standard deviation is a positive finite number")
+    asked = [given.get(k, math.nan) for k in _FIT_TARGETS]
     raw = _native.fit(t._packed, y._packed, m._packed, _fit_table(data, kind, columns), keys, loss,
                       float(loss_scale), int(starts), int(seed), int(max_iterations), int(bool(absolute_sigma)),
                       int(bootstrap), int(bool(cross_validate)), asked)

@@ -98,5 +98,8 @@ def test_python_refuses_targets_it_cannot_weigh():
         tt.fit(rows, ["kphi", "c"], "LETE sand", tyre, tt.Model("wong-reece"))
     with pytest.raises(tt.InputError, match="not a target"):
         tt.fit(rows, ["kphi"], "LETE sand", tyre, sigma={"pull": 1.0})
+    for bad in (math.nan, -1.0, math.inf):  # a NaN was once taken as "not given"
+        with pytest.raises(tt.InputError, match="positive finite"):
+            tt.fit(rows, ["kphi"], "LETE sand", tyre, sigma={"DP": bad})
     with pytest.raises(tt.InputError, match="no column 'my_pull'"):
         tt.fit(rows, ["kphi"], "LETE sand", tyre, columns={"DP": "my_pull"})

@@ -91,7 +91,7 @@ add_custom_command(
   DEPENDS ${PROJECT_SOURCE_DIR}/data/terrains.toml ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
   COMMENT "Embedding data/terrains.toml")
 
-set(TT_IO_SOURCES src/io/config_values.c src/io/config_file.c src/io/terrain_entry.c src/io/terrain_library.c src/io/referenced_file.c src/io/torque_series.c src/io/scenario_file.c src/io/scenario_path.c ${TT_EMBEDDED_TERRAINS})
+set(TT_IO_SOURCES src/io/config_values.c src/io/config_file.c src/io/terrain_entry.c src/io/terrain_library.c src/io/referenced_file.c src/io/torque_series.c src/io/scenario_file.c src/io/scenario_path.c src/io/setup_sections.c src/io/fitted_record.c ${TT_EMBEDDED_TERRAINS})
 
 # The library: core + io, as object sets (hidden visibility: the shared
 # library exports only what TT_API marks).  tt_objects, for the shared

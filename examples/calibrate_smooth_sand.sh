@@ -36,6 +36,6 @@ echo "== six values, phi too: what the data can and cannot tell apart"
     --name "Smooth sand fitted with phi" -o "$out/fitted_with_phi.toml"
 
 echo "== prediction with its 95 % band at a load the trials did not have (30 N)"
-"$tt" sweep --terrain-file "$out/fitted.toml" --terrain "Smooth sand fitted" "${wheel[@]}" --load 30 \
+"$tt" sweep --fitted "$out/fitted.toml" --load 30 \
     --slip -1:0.9:0.02 --uncertainty linear -o "$out/prediction_30N.csv" --plot "$out/prediction_30N.png"
 echo "results in $out/"

@@ -111,6 +111,8 @@ add_test(NAME scipy_fit_reference
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scipy_fit_reference.py $<TARGET_FILE:terratyre_cli>)
 add_test(NAME fit_cli
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fit_cli.sh $<TARGET_FILE:terratyre_cli> ${PROJECT_SOURCE_DIR})
+add_test(NAME fitted_record
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fitted_record.sh $<TARGET_FILE:terratyre_cli> ${PROJECT_SOURCE_DIR})
 # slopes: level ground unchanged, the gradeability against the quarter car on the slope
 add_test(NAME slope_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slope_cli.sh $<TARGET_FILE:terratyre_cli>)
 add_test(NAME signals

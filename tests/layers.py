@@ -41,7 +41,7 @@ PUBLIC = {
     "path.h": "vehicle", "quarter_car.h": "vehicle", "single_track.h": "vehicle",
     "fit.h": "fit",
     "terratyre.h": "catalogue",
-    "config_file.h": "io", "terrain_library.h": "io", "scenario.h": "io",
+    "config_file.h": "io", "terrain_library.h": "io", "scenario.h": "io", "fitted.h": "io",
 }
 # generated sources: the layer of what generates them
 GENERATED = {"gauss_table.c": "src/core/numerics/gauss_table.c", "embedded_terrains.c": "src/io/embedded_terrains.c"}

@@ -122,6 +122,15 @@ TT_API const char *tt_bulldozing_name(tt_bulldozing b);
 /* Numeric fields of tt_model with ranges (enums and switches are not in it). */
 TT_API const tt_param_info *tt_model_params(size_t *count);
 
+/* The named switches of tt_model (pressure, exit, theta_m, base_shear,
+ * braking, math, lateral_shear, bulldozing): each an int-sized enum at
+ * offset, named by tt_choice(id); tread and pneumatic are the two flags. */
+typedef struct tt_model_switch {
+    tt_choice_id id;
+    size_t offset;
+} tt_model_switch;
+TT_API const tt_model_switch *tt_model_switches(size_t *count);
+
 /* Sets the switches a setting implies when the switch itself was not
  * given (exit_given, theta_m_given: 0): lambda != 0 gives exit = lambda,
  * exit_angle != 0 exit = angle, max_stress_angle != 0 theta_m = fixed, and

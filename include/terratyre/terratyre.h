@@ -4,6 +4,7 @@
 
 #include "terratyre/contact.h"
 #include "terratyre/fit.h"
+#include "terratyre/fitted.h"
 #include "terratyre/gradeability.h"
 #include "terratyre/map_cell.h"
 #include "terratyre/model.h"

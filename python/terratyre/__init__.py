@@ -121,6 +121,23 @@ def terrains(file=None):
     return [Terrain._from_record(r) for r in _library(file)]
 
 
+def fitted(file):
+    """The set-up of a fitted record (``terratyre fit -o FILE``): ``(terrain, tyre, model)``.
+
+    The record carries the terrain it fitted and the tyre and model its wheel
+    rows were predicted with, so that ``contact(*fitted(FILE), ...)`` repeats
+    the fit's set-up exactly (the CLI's ``--fitted FILE``).  Change the tyre
+    with ``Tyre(**{**tyre.values, "lug_height": 0.005})`` and the model with
+    ``Model(model.stage, **{**model.options, "tread": True})``.  A record
+    without its set-up (a plain terrain file, or one written before records
+    carried it) raises InputError.
+    """
+    record = _native.fitted(os.fspath(file))
+    settings = {("lambda_" if k == "lambda" else k): v for k, v in record["settings"].items()}
+    return (Terrain._from_record(record["terrain"]), Tyre(**record["tyre"]),
+            Model(record["stage"], **record["switches"], **settings))
+
+
 class Tyre:
     """The tyre: the library's defaults with keyword overrides in SI
     (radius, width, lug_height, lug_fraction, lug_friction, stiffness)."""
@@ -535,5 +552,5 @@ def fit(data, fit, terrain, tyre=None, model=None, *, kind=None, columns=None, s
 
 __all__ = ["Error", "InputError", "ModelError", "Terrain", "Tyre", "Model", "terrains", "contact", "sinkage",
            "distribution", "simulate", "Simulation", "QuarterCar", "slip_from_skid", "fit", "FitResult", "gradeability",
-           "max_drawbar_pull", "CHOICES",
+           "max_drawbar_pull", "CHOICES", "fitted",
            "__version__"]

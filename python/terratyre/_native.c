@@ -25,6 +25,7 @@ static PyMethodDef methods[] = {
     {"pack_tyre", pack_tyre, METH_VARARGS, "pack_tyre(values) -> bytes"},
     {"pack_model", pack_model, METH_VARARGS, "pack_model(stage, switches, settings) -> bytes"},
     {"library", library, METH_VARARGS, "library(path=None) -> list of terrain records"},
+    {"fitted", fitted, METH_VARARGS, "fitted(path) -> the terrain, tyre and model of a fitted record"},
     {"contact", contact, METH_VARARGS, "contact(terrain, tyre, model, sinkage, slip) -> columns"},
     {"sinkage", sinkage, METH_VARARGS, "sinkage(terrain, tyre, model, load, slip) -> columns"},
     {"distribution", distribution, METH_VARARGS, "distribution(terrain, tyre, model, sinkage, slip, points)"},

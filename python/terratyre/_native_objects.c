@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "terratyre/fitted.h"
 #include "terratyre/terrain_library.h"
 
 /* pack_terrain(law, values) -> bytes: values in SI (phi in rad); NaN or
@@ -75,20 +76,8 @@ PyObject *pack_model(PyObject *self, PyObject *args)
     if (lookup_choice(TT_CHOICE_STAGE, stage, &stage_id) != 0)
         return NULL;
     tt_model m = tt_model_stage((tt_stage)stage_id);
-    static const struct {
-        const char *key;
-        tt_choice_id id;
-        size_t offset;
-    } choices[] = {
-        {"pressure", TT_CHOICE_PRESSURE, offsetof(tt_model, pressure)},
-        {"exit", TT_CHOICE_EXIT, offsetof(tt_model, exit)},
-        {"theta_m", TT_CHOICE_THETA_M, offsetof(tt_model, theta_m)},
-        {"base_shear", TT_CHOICE_BASE_SHEAR, offsetof(tt_model, base_shear)},
-        {"braking", TT_CHOICE_BRAKING, offsetof(tt_model, braking)},
-        {"math", TT_CHOICE_MATH, offsetof(tt_model, math)},
-        {"lateral_shear", TT_CHOICE_LATERAL_SHEAR, offsetof(tt_model, lateral_shear)},
-        {"bulldozing", TT_CHOICE_BULLDOZING, offsetof(tt_model, bulldozing)},
-    };
+    size_t switch_count;
+    const tt_model_switch *sw = tt_model_switches(&switch_count);
     PyObject *key, *value;
     Py_ssize_t pos = 0;
     while (PyDict_Next(switches, &pos, &key, &value)) {
@@ -102,15 +91,15 @@ PyObject *pack_model(PyObject *self, PyObject *args)
             continue;
         }
         size_t i = 0;
-        while (i < sizeof choices / sizeof choices[0] && strcmp(choices[i].key, k) != 0)
+        while (i < switch_count && strcmp(tt_choice(sw[i].id)->key, k) != 0)
             ++i;
-        if (i == sizeof choices / sizeof choices[0])
+        if (i == switch_count)
             return raise_input("model has no switch '%s' (known: pressure, exit, theta_m, base_shear, "
                                "braking, math, lateral_shear, bulldozing, tread, pneumatic)", k);
         int v;
-        if (lookup_choice(choices[i].id, value, &v) != 0)
+        if (lookup_choice(sw[i].id, value, &v) != 0)
             return NULL;
-        memcpy((char *)&m + choices[i].offset, &v, sizeof v); /* the enums are ints */
+        memcpy((char *)&m + sw[i].offset, &v, sizeof v); /* the enums are ints */
     }
     size_t count;
     const tt_param_info *p = tt_model_params(&count);
@@ -224,4 +213,62 @@ PyObject *tables(PyObject *self, PyObject *noargs)
         return NULL;
     return Py_BuildValue("{s:N,s:N,s:N,s:N,s:s}", "terrain", param_list(pt, nt), "tyre", param_list(py, ny), "model",
                          param_list(pm, nm), "choices", choices, "version", tt_version());
+}
+
+/* A parameter table's values of object as {key: SI value}. */
+static PyObject *value_dict(const tt_param_info *p, size_t count, const void *object)
+{
+    PyObject *d = PyDict_New();
+    for (size_t i = 0; d && i < count; ++i) {
+        PyObject *v = PyFloat_FromDouble(tt_param_get(&p[i], object));
+        if (!v || PyDict_SetItemString(d, p[i].key, v) != 0)
+            Py_CLEAR(d);
+        Py_XDECREF(v);
+    }
+    return d;
+}
+
+/* fitted(path) -> {terrain: record, tyre: {key: SI}, stage, switches:
+ * {name: choice or bool}, settings: {key: SI}} of a fitted record. */
+PyObject *fitted(PyObject *self, PyObject *args)
+{
+    (void)self;
+    const char *path;
+    if (!PyArg_ParseTuple(args, "s", &path))
+        return NULL;
+    tt_fitted *f = PyMem_Malloc(sizeof *f); /* a terrain entry is large for the stack */
+    if (!f)
+        return PyErr_NoMemory();
+    tt_error err;
+    tt_status st;
+    Py_BEGIN_ALLOW_THREADS
+    st = tt_fitted_load(path, f, &err);
+    Py_END_ALLOW_THREADS
+    if (st != TT_OK) {
+        PyMem_Free(f);
+        return raise_input("%s", err.message);
+    }
+    size_t count;
+    const tt_model_switch *sw = tt_model_switches(&count);
+    PyObject *switches = PyDict_New();
+    for (size_t i = 0; switches && i < count; ++i) {
+        int v;
+        memcpy(&v, (const char *)&f->model + sw[i].offset, sizeof v);
+        const tt_choice_info *c = tt_choice(sw[i].id);
+        PyObject *name = PyUnicode_FromString(tt_choice_name(c, v));
+        if (!name || PyDict_SetItemString(switches, c->key, name) != 0)
+            Py_CLEAR(switches);
+        Py_XDECREF(name);
+    }
+    if (switches && (PyDict_SetItemString(switches, "tread", f->model.tread ? Py_True : Py_False) != 0 ||
+                     PyDict_SetItemString(switches, "pneumatic", f->model.pneumatic ? Py_True : Py_False) != 0))
+        Py_CLEAR(switches);
+    size_t ny, nm;
+    const tt_param_info *py = tt_tyre_params(&ny), *pm = tt_model_params(&nm);
+    PyObject *out = switches ? Py_BuildValue("{s:N,s:N,s:s,s:N,s:N}", "terrain", entry_dict(&f->terrain), "tyre",
+                                             value_dict(py, ny, &f->tyre), "stage", f->stage, "switches", switches,
+                                             "settings", value_dict(pm, nm, &f->model))
+                             : NULL;
+    PyMem_Free(f);
+    return out;
 }

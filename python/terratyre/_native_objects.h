@@ -10,5 +10,6 @@ PyObject *pack_tyre(PyObject *self, PyObject *args);
 PyObject *pack_model(PyObject *self, PyObject *args);
 PyObject *library(PyObject *self, PyObject *args);
 PyObject *tables(PyObject *self, PyObject *noargs);
+PyObject *fitted(PyObject *self, PyObject *args);
 
 #endif

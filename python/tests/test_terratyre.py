@@ -345,6 +345,31 @@ def test_fit_is_the_cli_fit(tmp_path):
     assert tt.sinkage(r.terrain, tt.Tyre(**WHEEL), model, load=23.0, slip=-1.0)["status"] == "ok"
 
 
+def test_fitted_record_gives_the_cli_fitted_set_up(tmp_path):
+    """tt.fitted(FILE) returns the record's terrain, tyre and model: the same
+    rows as the CLI's --fitted FILE, and other rows than the defaults."""
+    record = tmp_path / "fitted.toml"
+    done = subprocess.run([CLI, "fit", "--data", os.path.join(DATA, "single_wheel_smooth_sand.csv"),
+                           "--terrain-file", os.path.join(DATA, "smooth_sand_start.toml"),
+                           "--terrain", "Smooth sand hand-tuned", "--tyre", "radius=0.058", "--tyre", "width=0.05",
+                           "--tyre", "lug_height=0", "--tyre", "lug_friction=0.3", "--stage", "wong-reece",
+                           "--sinkage-limit", "1", "--exit", "lambda", "--lambda", "0.2", "--nodes", "24",
+                           "--fit", "kphi,c", "-o", str(record)], capture_output=True, text=True, env=CLI_ENV)
+    assert done.returncode == 0, done.stderr
+    terrain, tyre, model = tt.fitted(record)
+    assert tyre.radius == 0.058 and model.stage == "wong-reece" and model.options["exit"] == "lambda"
+    assert terrain.provenance["kphi"] == "fitted"
+    slips = np.array([-0.6, 0.0, 0.5])
+    result = tt.sinkage(terrain, tyre, model, load=21.0, slip=slips)
+    for i, slip in enumerate(slips):
+        (row,) = cli_rows("sinkage", "--fitted", str(record), "--load", "21", "--slip", str(slip), "--csv")
+        assert_same_as_cli(result, row, (i,))
+    plain = tt.sinkage(terrain, load=21.0, slip=slips)
+    assert not np.allclose(plain["z0_m"], result["z0_m"])
+    with pytest.raises(tt.InputError, match="a fitted record holds one"):
+        tt.fitted(os.path.join(DATA, "smooth_sand_start.toml"))
+
+
 def test_fit_recovers_a_shear_box_and_refuses_bad_data():
     sig, j = np.meshgrid([1e4, 2e4, 4e4], np.linspace(0.001, 0.045, 12), indexing="ij")
     truth = tt.Terrain("bekker", n=1.1, kc=990, kphi=1.5284e6, c=1040, phi=math.radians(28), K=0.025)

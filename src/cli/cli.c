@@ -75,7 +75,7 @@ enum {
     OPT_TERRAIN = 1, OPT_TERRAIN_FILE, OPT_SET, OPT_TYRE, OPT_MODEL, OPT_STAGE, OPT_PRESSURE, OPT_EXIT,
     OPT_LAMBDA, OPT_THETA_M, OPT_TREAD, OPT_BASE_SHEAR, OPT_PNEUMATIC, OPT_PASSES, OPT_NODES,
     OPT_SINKAGE_LIMIT, OPT_MATH, OPT_OUTPUT, OPT_CSV, OPT_ALLOW_LARGE, OPT_THETA_R, OPT_BRAKING,
-    OPT_LATERAL_SHEAR, OPT_BULLDOZING
+    OPT_LATERAL_SHEAR, OPT_BULLDOZING, OPT_FITTED
 };
 
 /* A row for the numeric setting --theta-m DEG reads (the option itself
@@ -91,6 +91,9 @@ static const cli_option common_rows[] = {
      "sweep and distribution: NAME,NAME,... or all", OPT_TERRAIN},
     {"--terrain-file", "FILE", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL,
      "read the library from FILE instead of the built-in one", OPT_TERRAIN_FILE},
+    {"--fitted", "FILE", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL,
+     "a record of terratyre fit -o: its terrain, tyre and model (--terrain, --set,\n"
+     "--tyre, --stage and the switches change them)", OPT_FITTED},
     {"--set", "KEY=VALUE", CLI_ASSIGN, 0, 0, 0, CLI_TERRAIN_TABLE, NULL,
      "override a terrain value (SI, phi in degrees), on every terrain chosen:", OPT_SET},
     {"tyre", NULL, CLI_HEADING, 0, 0, 0, CLI_NO_TABLE, NULL, "", 0},
@@ -146,6 +149,7 @@ static int take_common(void *ctx, const cli_option *o, const cli_value *v)
     switch (o->id) {
     case OPT_TERRAIN: r->terrain = v->text; break;
     case OPT_TERRAIN_FILE: r->terrain_file = v->text; break;
+    case OPT_FITTED: r->fitted = v->text; break;
     case OPT_SET: r->sets[r->set_count++] = v->text; break;
     case OPT_TYRE: r->tyre[r->tyre_count++] = v->text; break;
     case OPT_MODEL: r->model_sets[r->model_set_count++] = v->text; break;
@@ -381,9 +385,34 @@ int cli_parse(cli *c, int argc, char **argv, const cli_spec *spec)
     return rc < 0 ? EXIT_USAGE : EXIT_OK;
 }
 
+/* --fitted FILE: the record's terrain, tyre and model become the base the
+ * other options change (over a scenario's, for simulate). */
+static int read_fitted(cli *c, const cli_raw *r, cli_base *fitted_base)
+{
+    if (r->terrain_file) {
+        cli_error("--fitted %s and --terrain-file %s both name the terrain file: give one", r->fitted,
+                  r->terrain_file);
+        return -1;
+    }
+    tt_error err;
+    if (tt_fitted_load(r->fitted, &c->fitted, &err) != TT_OK) {
+        cli_error("--fitted: %s", err.message);
+        return -1;
+    }
+    cli_note_input(r->fitted, "--fitted");
+    *fitted_base = (cli_base){&c->fitted.terrain, c->fitted.tyre, c->fitted.model, c->fitted.stage};
+    return 0;
+}
+
 int cli_resolve(cli *c, const cli_raw *rr, const cli_spec *spec, const cli_base *base)
 {
     const cli_raw r = *rr;
+    cli_base fitted_base;
+    if (r.fitted) {
+        if (read_fitted(c, &r, &fitted_base) != 0)
+            return -1;
+        base = &fitted_base;
+    }
     c->tyre = base ? base->tyre : tt_tyre_default();
     if (select_terrains(c, &r, spec, base) != 0 || build_models(c, &r, spec, base) != 0)
         return -1;

@@ -36,6 +36,7 @@ typedef struct cli {
     int help;
     int allow_large;     /* --allow-large: no CLI_MAX_WORK bound */
     int lateral;         /* a slip angle is given: the header names the lateral model */
+    tt_fitted fitted;    /* --fitted FILE: the record's terrain, tyre and model */
 } cli;
 
 /* A command's options and how the common ones resolve. */
@@ -60,7 +61,7 @@ typedef struct cli_spec {
 
 /* The shared options as given, in order (repeatable ones as arrays). */
 typedef struct cli_raw {
-    const char *terrain, *terrain_file, *stage;
+    const char *terrain, *terrain_file, *stage, *fitted;
     const char **sets, **tyre, **model_sets;
     int set_count, tyre_count, model_set_count;
     /* switches applied to every stage's model, -1 when not given */

@@ -124,4 +124,14 @@ void fit_record_write(FILE *f, const fit_options *o, const cli *c, const tt_fit_
             continue;
         fprintf(f, "%s = %.17g\n", params[i].key, tt_param_to_shown(&params[i], v));
     }
+    /* the set-up the wheel rows were predicted with, read back by --fitted */
+    const size_t size = tt_fitted_setup_text(&p->tyre, &p->model, c->model_labels[0], NULL, 0) + 1;
+    char *setup = malloc(size);
+    if (setup) {
+        tt_fitted_setup_text(&p->tyre, &p->model, c->model_labels[0], setup, size);
+        fprintf(f, "# The tyre and model of the fit (--fitted FILE uses them).\n%s", setup);
+    } else {
+        fputs("# (out of memory: the set-up was not written; --fitted will refuse this record)\n", f);
+    }
+    free(setup);
 }

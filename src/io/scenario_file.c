@@ -2,6 +2,7 @@
 
 #include "referenced_file.h"
 #include "scenario_path.h"
+#include "setup_sections.h"
 #include "torque_series.h"
 #include "base/error.h"
 
@@ -90,64 +91,6 @@ void tt_scenario_free(tt_scenario *sc)
     tt_scenario_free_series(sc);
 }
 
-/* every numeric key of table that a description names */
-static tt_status apply_params(const tt_config *config, tt_config_table *table,
-                              const tt_param_info *params, size_t count, void *object,
-                              tt_error *err)
-{
-    for (size_t i = 0; i < count; ++i) {
-        tt_config_entry *e = tt_config_take(table, params[i].key);
-        if (!e)
-            continue;
-        if (e->type != TT_VALUE_NUMBER) {
-            tt_config_error_at(err, config, e->line, e->column, "%s must be a number (%s)",
-                               params[i].key, params[i].unit);
-            return TT_ERR_INVALID;
-        }
-        const double si = tt_param_from_shown(&params[i], e->number);
-        tt_error why;
-        if (tt_param_check(&params[i], si, &why) != TT_OK) {
-            tt_config_error_at(err, config, e->line, e->column, "%s", why.message);
-            return TT_ERR_INVALID;
-        }
-        tt_param_set(&params[i], object, si);
-    }
-    return TT_OK;
-}
-
-/* a string key that must name a value of the choice; *out untouched when absent */
-static tt_status take_choice(const tt_config *config, tt_config_table *table, tt_choice_id id,
-                             int *out, tt_error *err)
-{
-    const tt_choice_info *c = tt_choice(id);
-    tt_config_entry *e = tt_config_take(table, c->key);
-    if (!e)
-        return TT_OK;
-    const int value = e->type == TT_VALUE_STRING ? tt_choice_lookup(c, e->text) : -1;
-    if (value >= 0) {
-        *out = value;
-        return TT_OK;
-    }
-    char names[256];
-    tt_choice_names(c, "\", \"", names, sizeof names);
-    tt_config_error_at(err, config, e->line, e->column, "%s must be one of \"%s\"", c->key, names);
-    return TT_ERR_INVALID;
-}
-
-static tt_status take_bool(const tt_config *config, tt_config_table *table, const char *key,
-                           int *out, tt_error *err)
-{
-    tt_config_entry *e = tt_config_take(table, key);
-    if (!e)
-        return TT_OK;
-    if (e->type != TT_VALUE_BOOL) {
-        tt_config_error_at(err, config, e->line, e->column, "%s must be true or false", key);
-        return TT_ERR_INVALID;
-    }
-    *out = (int)e->number;
-    return TT_OK;
-}
-
 static tt_status read_terrain(const tt_config *config, tt_config_table *t, tt_scenario *sc,
                               tt_error *err)
 {
@@ -211,45 +154,10 @@ static tt_status read_terrain(const tt_config *config, tt_config_table *t, tt_sc
 static tt_status read_model(const tt_config *config, tt_config_table *t, tt_scenario *sc,
                             tt_error *err)
 {
-    int stage = -1;
-    tt_status st = take_choice(config, t, TT_CHOICE_STAGE, &stage, err);
-    if (st != TT_OK)
-        return st;
-    if (stage >= 0) {
-        sc->model = tt_model_stage((tt_stage)stage);
-        snprintf(sc->stage, sizeof sc->stage, "%s", tt_stage_name((tt_stage)stage));
-    }
-    int v[9] = {(int)sc->model.pressure, (int)sc->model.exit, (int)sc->model.theta_m,
-                (int)sc->model.base_shear, (int)sc->wheel_torque, (int)sc->model.math,
-                (int)sc->model.braking, (int)sc->model.lateral_shear, (int)sc->model.bulldozing};
-    const int exit_given = tt_config_take(t, "exit") != NULL;
-    const int theta_m_given = tt_config_take(t, "theta_m") != NULL;
-    if ((st = take_choice(config, t, TT_CHOICE_PRESSURE, &v[0], err)) != TT_OK ||
-        (st = take_choice(config, t, TT_CHOICE_BRAKING, &v[6], err)) != TT_OK ||
-        (st = take_choice(config, t, TT_CHOICE_EXIT, &v[1], err)) != TT_OK ||
-        (st = take_choice(config, t, TT_CHOICE_THETA_M, &v[2], err)) != TT_OK ||
-        (st = take_choice(config, t, TT_CHOICE_BASE_SHEAR, &v[3], err)) != TT_OK ||
-        (st = take_choice(config, t, TT_CHOICE_WHEEL_TORQUE, &v[4], err)) != TT_OK ||
-        (st = take_choice(config, t, TT_CHOICE_MATH, &v[5], err)) != TT_OK ||
-        (st = take_choice(config, t, TT_CHOICE_LATERAL_SHEAR, &v[7], err)) != TT_OK ||
-        (st = take_choice(config, t, TT_CHOICE_BULLDOZING, &v[8], err)) != TT_OK ||
-        (st = take_bool(config, t, "tread", &sc->model.tread, err)) != TT_OK ||
-        (st = take_bool(config, t, "pneumatic", &sc->model.pneumatic, err)) != TT_OK)
-        return st;
-    sc->model.pressure = (tt_pressure_distribution)v[0];
-    sc->model.exit = (tt_exit_angle)v[1];
-    sc->model.theta_m = (tt_theta_m_reference)v[2];
-    sc->model.base_shear = (tt_base_shear)v[3];
-    sc->wheel_torque = (tt_wheel_torque)v[4];
-    sc->model.math = (tt_math)v[5];
-    sc->model.braking = (tt_braking)v[6];
-    sc->model.lateral_shear = (tt_lateral_shear)v[7];
-    sc->model.bulldozing = (tt_bulldozing)v[8];
-    size_t count;
-    const tt_param_info *p = tt_model_params(&count);
-    st = apply_params(config, t, p, count, &sc->model, err);
-    if (st == TT_OK)
-        tt_model_settle_implied(&sc->model, exit_given, theta_m_given);
+    int wheel_torque = (int)sc->wheel_torque;
+    const tt_status st = tt_read_model_section(config, t, &sc->model, sc->stage, sizeof sc->stage,
+                                               &wheel_torque, err);
+    sc->wheel_torque = (tt_wheel_torque)wheel_torque;
     return st;
 }
 
@@ -257,13 +165,13 @@ static tt_status read_torque(const tt_config *config, tt_config_table *t, tt_sce
                              const char *base_dir, tt_error *err)
 {
     int kind = (int)sc->torque.kind;
-    tt_status st = take_choice(config, t, TT_CHOICE_TORQUE_KIND, &kind, err);
+    tt_status st = tt_config_take_choice(config, t, TT_CHOICE_TORQUE_KIND, &kind, err);
     if (st != TT_OK)
         return st;
     sc->torque.kind = (tt_torque_kind)kind;
     size_t torque_count;
     const tt_param_info *torque_params = tt_scenario_torque_params(&torque_count);
-    st = apply_params(config, t, torque_params, torque_count,
+    st = tt_config_apply_params(config, t, torque_params, torque_count,
                       &sc->torque, err);
     if (st != TT_OK)
         return st;
@@ -289,13 +197,13 @@ static tt_status read_run(const tt_config *config, tt_config_table *t, tt_scenar
                           tt_error *err)
 {
     int mode = (int)sc->mode;
-    tt_status st = take_choice(config, t, TT_CHOICE_INTEGRATOR, &sc->adaptive, err);
+    tt_status st = tt_config_take_choice(config, t, TT_CHOICE_INTEGRATOR, &sc->adaptive, err);
     if (st == TT_OK)
-        st = take_choice(config, t, TT_CHOICE_QC_MODE, &mode, err);
+        st = tt_config_take_choice(config, t, TT_CHOICE_QC_MODE, &mode, err);
     if (st != TT_OK)
         return st;
     sc->mode = (tt_qc_mode)mode;
-    return apply_params(config, t, run_params, sizeof run_params / sizeof run_params[0], sc, err);
+    return tt_config_apply_params(config, t, run_params, sizeof run_params / sizeof run_params[0], sc, err);
 }
 
 /* The directory part of path ("" for none), for files named relative to it. */
@@ -329,14 +237,14 @@ static tt_status parse_sections(tt_config *config, tt_scenario *sc, const char *
             st = read_terrain(config, t, sc, err);
         } else if (strcmp(t->name, "tyre") == 0) {
             p = tt_tyre_params(&n);
-            st = apply_params(config, t, p, n, &sc->tyre, err);
+            st = tt_config_apply_params(config, t, p, n, &sc->tyre, err);
         } else if (strcmp(t->name, "model") == 0) {
             st = read_model(config, t, sc, err);
         } else if (strcmp(t->name, "vehicle") == 0) {
             p = tt_vehicle_params(&n);
-            st = apply_params(config, t, p, n, &sc->vehicle, err);
+            st = tt_config_apply_params(config, t, p, n, &sc->vehicle, err);
         } else if (strcmp(t->name, "initial") == 0) {
-            st = apply_params(config, t, initial_params, 2, sc, err);
+            st = tt_config_apply_params(config, t, initial_params, 2, sc, err);
         } else if (strcmp(t->name, "torque") == 0) {
             st = read_torque(config, t, sc, base_dir, err);
         } else if (strcmp(t->name, "run") == 0) {
@@ -344,13 +252,13 @@ static tt_status parse_sections(tt_config *config, tt_scenario *sc, const char *
         } else if (strcmp(t->name, "path") == 0) {
             st = tt_scenario_read_path(config, t, sc, base_dir, err);
         } else if (strcmp(t->name, "map") == 0) {
-            st = apply_params(config, t, map_params, sizeof map_params / sizeof map_params[0], sc, err);
+            st = tt_config_apply_params(config, t, map_params, sizeof map_params / sizeof map_params[0], sc, err);
         } else if (strcmp(t->name, "single_track") == 0) {
             if (!sc->has_single_track)
                 sc->single_track = tt_single_track_default();
             sc->has_single_track = 1;
             p = tt_single_track_params(&n);
-            st = apply_params(config, t, p, n, &sc->single_track, err);
+            st = tt_config_apply_params(config, t, p, n, &sc->single_track, err);
         } else if (t->name[0]) {
             tt_config_error_at(err, config, t->line, 1,
                                "unknown section [%s] (allowed: terrain, tyre, model, vehicle, "

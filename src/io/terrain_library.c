@@ -47,9 +47,11 @@ tt_status tt_terrain_library_parse(const char *text, const char *name, tt_terrai
             assumed = t;
         else if (strcmp(t->name, "terrain") == 0 && t->is_array)
             ++records;
+        else if (!t->is_array && (strcmp(t->name, "tyre") == 0 || strcmp(t->name, "model") == 0))
+            continue; /* a fitted record's set-up, read by tt_fitted_load (terratyre/fitted.h) */
         else if (t->name[0]) {
             tt_config_error_at(err, &config, t->line, 1,
-                               "unknown section %s%s%s (allowed: [assumed], [[terrain]])",
+                               "unknown section %s%s%s (allowed: [assumed], [[terrain]], and a fitted record's [tyre] and [model])",
                                t->is_array ? "[[" : "[", t->name, t->is_array ? "]]" : "]");
             st = TT_ERR_INVALID;
         } else {

@@ -52,6 +52,19 @@ const tt_param_info *tt_model_params(size_t *count)
     return params;
 }
 
+static const tt_model_switch switches[] = {
+    {TT_CHOICE_PRESSURE, FIELD(pressure)},     {TT_CHOICE_EXIT, FIELD(exit)},
+    {TT_CHOICE_THETA_M, FIELD(theta_m)},       {TT_CHOICE_BASE_SHEAR, FIELD(base_shear)},
+    {TT_CHOICE_BRAKING, FIELD(braking)},       {TT_CHOICE_MATH, FIELD(math)},
+    {TT_CHOICE_LATERAL_SHEAR, FIELD(lateral_shear)}, {TT_CHOICE_BULLDOZING, FIELD(bulldozing)},
+};
+
+const tt_model_switch *tt_model_switches(size_t *count)
+{
+    *count = sizeof switches / sizeof switches[0];
+    return switches;
+}
+
 tt_model tt_model_stage(tt_stage stage)
 {
     /* zeroed whole, padding included, so copies of it (an FMU's saved

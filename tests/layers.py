@@ -36,7 +36,7 @@ PUBLIC = {
     "export.h": "base", "status.h": "base", "choice.h": "base", "param.h": "base", "version.h": "base",
     "math_path.h": "numerics",
     "terrain.h": "soil",
-    "tyre.h": "contact", "model.h": "contact", "contact.h": "contact", "sinkage.h": "contact",
+    "tyre.h": "contact", "model.h": "contact", "contact.h": "contact", "sinkage.h": "contact", "contact_row.h": "contact",
     "gradeability.h": "studies", "multipass.h": "studies", "map_cell.h": "studies",
     "path.h": "vehicle", "quarter_car.h": "vehicle", "single_track.h": "vehicle",
     "fit.h": "fit",

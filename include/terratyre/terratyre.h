@@ -3,6 +3,7 @@
 #define TERRATYRE_H
 
 #include "terratyre/contact.h"
+#include "terratyre/contact_row.h"
 #include "terratyre/fit.h"
 #include "terratyre/fitted.h"
 #include "terratyre/gradeability.h"

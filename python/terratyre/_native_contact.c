@@ -10,16 +10,11 @@
 #include <string.h>
 #include <time.h>
 
-/* The CLI's CSV columns. */
-
-enum { COL_LOAD, COL_SLIP, COL_Z0, COL_SOIL, COL_W, COL_DP, COL_M, COL_H, COL_RC, COL_EFF, COL_TF, COL_TR,
-       COL_TM, COL_RSTAR, COL_DEFL, COL_LEN, COL_AREA, COL_PASSES, COL_EVALS, COL_MAXLOAD, COL_FY, COL_MZ,
-       COL_BULLDOZING, COL_BETA, COL_FLAGS, COL_COUNT };
-static const char *const column_names[COL_COUNT] = {
-    "load_N", "slip", "z0_m", "soil_sinkage_m", "W_N", "DP_N", "M_Nm", "thrust_N", "compaction_N",
-    "efficiency", "theta_f_deg", "theta_r_deg", "theta_m_deg", "r_star_m", "deflection_m",
-    "contact_length_m", "contact_area_m2", "passes", "evaluations", "max_load_N", "Fy_N", "Mz_Nm",
-    "bulldozing_N", "slip_angle_deg", "flags"};
+/* The CLI's CSV columns (terratyre/contact_row.h). */
+#define COL_COUNT TT_CONTACT_COLUMNS
+#define COL_FLAGS TT_CONTACT_COLUMN_FLAGS
+#define COL_PASSES TT_CONTACT_COLUMN_PASSES
+#define COL_EVALS TT_CONTACT_COLUMN_EVALUATIONS
 
 /* The column names and status words as interned strings, made once at
  * import: a scalar call builds its dict without making new strings. */
@@ -27,6 +22,7 @@ static PyObject *column_keys[COL_COUNT], *status_key, *status_words[3], *flag_wo
 
 int native_contact_init(void)
 {
+    const char *const *column_names = tt_contact_column_names();
     for (int k = 0; k < COL_COUNT; ++k)
         if (!(column_keys[k] = PyUnicode_InternFromString(column_names[k])))
             return -1;
@@ -51,17 +47,6 @@ static PyObject *flags_object(double flags)
     return flag_words[(unsigned)flags & 3u];
 }
 
-static void fill_row(double *row, double load, double slip, double beta, double z0, const tt_contact *c, int evals,
-                     double max_load, double radius)
-{
-    const double v[COL_COUNT] = {load, slip, z0, c->soil_sinkage, c->W, c->DP, c->M, c->thrust, c->compaction,
-                                 tt_tractive_efficiency(c, slip, radius), c->theta_f * DEG, c->theta_r * DEG,
-                                 c->theta_m * DEG, c->r_star, c->deflection, c->contact_length, c->contact_area,
-                                 c->passes, evals, max_load, c->Fy, c->Mz, c->bulldozing, beta * DEG,
-                                 isnan(z0) ? 0.0 : (double)tt_contact_flags(c, slip, radius)};
-    memcpy(row, v, sizeof v);
-}
-
 typedef enum { CALL_CONTACT, CALL_SINKAGE } call_kind;
 
 /* One element: contact at (sinkage, slip) or the load balance at (load,
@@ -69,22 +54,7 @@ typedef enum { CALL_CONTACT, CALL_SINKAGE } call_kind;
 static tt_status evaluate_one(const inputs *in, call_kind kind, double a, double slip, double beta, double *row,
                               tt_error *err)
 {
-    tt_kinematics kin = tt_kinematics_at(kind == CALL_CONTACT ? a : 0.0, slip);
-    kin.slip_angle = beta;
-    if (kind == CALL_CONTACT) {
-        tt_contact c;
-        const tt_status st = tt_contact_evaluate(&in->soil, &in->tyre, &in->model, &kin, &c, err);
-        if (st >= 0)
-            fill_row(row, c.W, slip, beta, a, &c, 1, c.W, in->tyre.radius);
-        return st;
-    }
-    tt_sinkage s;
-    const tt_status st = tt_sinkage_solve_kin(&in->soil, &in->tyre, &in->model, &kin, a, 0.0, &s, err);
-    if (st == TT_IMMOBILISED) /* NaN for what does not exist, as the CLI leaves it empty */
-        tt_sinkage_unanswered(&s);
-    if (st >= 0)
-        fill_row(row, a, slip, beta, s.z0, &s.contact, s.evaluations, s.max_load, in->tyre.radius);
-    return st;
+    return tt_contact_row(&in->soil, &in->tyre, &in->model, kind == CALL_SINKAGE, a, slip, beta, row, err);
 }
 
 static PyObject *scalar_result(const double *row, tt_status st)
@@ -362,7 +332,7 @@ PyObject *distribution(PyObject *self, PyObject *args)
     if (!cols)
         return NULL;
     double row[COL_COUNT];
-    fill_row(row, c.W, slip, 0.0, z0, &c, 1, c.W, in.tyre.radius);
+    tt_contact_row_values(&c, c.W, slip, 0.0, z0, 1, c.W, in.tyre.radius, row);
     PyObject *forces = scalar_result(row, st);
     if (!forces) {
         Py_DECREF(cols);

@@ -44,7 +44,7 @@ set(TT_CORE_SOIL pressure_law.c terrain.c)
 set(TT_CORE_CONTACT tyre.c model.c shape.c stress.c janosi.c stress_combined.c side_wall.c contact_segments.c
   contact_quadrature.c contact.c pneumatic.c sinkage.c contact_row.c)
 set(TT_CORE_STUDIES gradeability.c map_cell.c multipass.c)
-set(TT_CORE_VEHICLE vehicle.c torque_input.c path.c path_clearance.c quarter_car.c quarter_car_run.c warm_predictor.c
+set(TT_CORE_VEHICLE vehicle.c torque_input.c path.c path_clearance.c quarter_car.c quarter_car_run.c quarter_car_row.c warm_predictor.c
   single_track.c single_track_run.c)
 set(TT_CORE_FIT fit_rows.c fit_setup.c fit.c fit_warnings.c fit_sigma.c fit_resample.c fit_band.c)
 set(TT_CORE_CATALOGUE choices.c)

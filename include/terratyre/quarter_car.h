@@ -280,6 +280,16 @@ TT_API tt_status tt_qc_run_rows(const tt_quarter_car *qc, tt_qc_state *state, do
 TT_API tt_status tt_qc_output_at(const tt_quarter_car *qc, const tt_qc_state *state, tt_qc_output *out,
                           tt_error *err);
 
+/* One row of simulate's time series at the current state, for the
+ * bindings: the CSV's columns (tt_qc_column_names: t_s, x_m, v_mps,
+ * omega_radps, slip, hub_sinkage_m, soil_sinkage_m, body_position_m, Fz_N,
+ * Fx_N, My_Nm, torque_Nm, theta_f_deg, theta_r_deg, efficiency, W_torque_J,
+ * W_gravity_J, kinetic_J, spring_J, E_drag_J, E_damper_J, E_soil_J). */
+enum { TT_QC_COLUMNS = 22 };
+TT_API const char *const *tt_qc_column_names(void);
+TT_API tt_status tt_qc_row_values(const tt_quarter_car *qc, const tt_qc_state *state, double values[TT_QC_COLUMNS],
+                                  tt_error *err);
+
 #ifdef __cplusplus
 }
 #endif

@@ -11,11 +11,7 @@
 #include "_native_single_track.h"
 
 
-enum { SIM_COLUMNS = 22 };
-static const char *const sim_names[SIM_COLUMNS] = {
-    "t_s", "x_m", "v_mps", "omega_radps", "slip", "hub_sinkage_m", "soil_sinkage_m", "body_position_m",
-    "Fz_N", "Fx_N", "My_Nm", "torque_Nm", "theta_f_deg", "theta_r_deg", "efficiency", "W_torque_J",
-    "W_gravity_J", "kinetic_J", "spring_J", "E_drag_J", "E_damper_J", "E_soil_J"};
+#define SIM_COLUMNS TT_QC_COLUMNS
 
 typedef struct sim_rows {
     const tt_quarter_car *qc;
@@ -26,14 +22,10 @@ typedef struct sim_rows {
 
 static int add_sim_row(sim_rows *r, const tt_qc_state *s)
 {
-    tt_qc_output o;
-    r->failed = tt_qc_output_at(r->qc, s, &o, &r->err);
+    double v[SIM_COLUMNS];
+    r->failed = tt_qc_row_values(r->qc, s, v, &r->err);
     if (r->failed != TT_OK)
         return 1;
-    const double v[SIM_COLUMNS] = {o.t, o.x, o.v, o.omega, o.slip, o.hub_sinkage, o.soil_sinkage, o.body_position,
-                                   o.Fz, o.Fx, o.My, o.torque, o.theta_f * DEG, o.theta_r * DEG, o.efficiency,
-                                   s->y[TT_QC_W_TORQUE], s->y[TT_QC_W_GRAVITY], o.kinetic, o.spring,
-                                   s->y[TT_QC_E_DRAG], s->y[TT_QC_E_DAMPER], s->y[TT_QC_E_SOIL]};
     if (native_rows_add(&r->rows, v) != 0) {
         r->failed = TT_ERR_CAPACITY;
         snprintf(r->err.message, sizeof r->err.message, "out of memory for the rows");
@@ -119,7 +111,7 @@ PyObject *simulate(PyObject *self, PyObject *args)
         raise_model(err.message);
         return NULL;
     }
-    PyObject *cols = native_rows_columns(&rows.rows, sim_names);
+    PyObject *cols = native_rows_columns(&rows.rows, tt_qc_column_names());
     if (!cols)
         return NULL;
     const char *word = st == TT_OK ? "ok" : st == TT_IMMOBILISED ? "immobilised" : "not-converged";
@@ -237,7 +229,7 @@ static PyObject *qc_outputs(qc_object *self, PyObject *noargs)
     PyObject *d = PyDict_New();
     for (int k = 0; d && k < SIM_COLUMNS; ++k) {
         PyObject *v = PyFloat_FromDouble(rows.rows.data[k]);
-        if (!v || PyDict_SetItemString(d, sim_names[k], v) != 0)
+        if (!v || PyDict_SetItemString(d, tt_qc_column_names()[k], v) != 0)
             Py_CLEAR(d);
         Py_XDECREF(v);
     }

@@ -134,6 +134,7 @@ endforeach()
 add_subdirectory(src/cli)
 add_subdirectory(bench)
 add_subdirectory(src/fmu)
+add_subdirectory(matlab)
 
 if(TT_BUILD_TESTS)
   enable_testing()

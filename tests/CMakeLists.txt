@@ -200,3 +200,8 @@ if(TT_FMU_WIN64 AND TT_WINE64)
             ${CMAKE_CURRENT_BINARY_DIR}/win64_runner.exe ${TT_WINE64}
             ${PROJECT_BINARY_DIR}/terratyre_tyre.fmu ${PROJECT_BINARY_DIR}/terratyre_quarter_car.fmu)
 endif()
+# The MATLAB/Octave interface under octave-cli (not in sanitizer builds: matlab/CMakeLists.txt)
+if(TARGET terratyre_octave)
+  add_test(NAME octave_interface
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/octave_interface.sh ${PROJECT_BINARY_DIR} $<TARGET_FILE:terratyre_cli>)
+endif()

@@ -19,3 +19,6 @@ echo "wrote out/sweep.csv ($(grep -vc '^#' out/sweep.csv) lines: header + one ro
 echo "first rows:"
 grep -v '^#' out/sweep.csv | head -4 | cut -d, -f1-10
 echo "try: build/terratyre --help, or: /usr/bin/python3 -c 'import terratyre; help(terratyre)'"
+if [ -f build/matlab/terratyre_mex.mex ]; then
+    echo "MATLAB/Octave: addpath('$(pwd)/build/matlab'), then help terratyre.contact (octave-cli here)"
+fi

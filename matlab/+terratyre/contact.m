@@ -31,4 +31,8 @@ function r = contact(terrain, varargin)
 %
 %   See also terratyre.sinkage, terratyre.terrain, terratyre.tyre, terratyre.model.
 r = terratyre_mex('contact', terrain, varargin{:});
+% the words by their codes: one shared string per word, not one per element
+r.status = reshape(r.status_words(r.status + 1), size(r.status));
+r.flags = reshape(r.flag_words(r.flags + 1), size(r.flags));
+r = rmfield(r, {'status_words', 'flag_words'});
 end

@@ -20,4 +20,8 @@ function r = sinkage(terrain, varargin)
 %
 %   See also terratyre.contact, terratyre.gradeability.
 r = terratyre_mex('sinkage', terrain, varargin{:});
+% the words by their codes: one shared string per word, not one per element
+r.status = reshape(r.status_words(r.status + 1), size(r.status));
+r.flags = reshape(r.flag_words(r.flags + 1), size(r.flags));
+r = rmfield(r, {'status_words', 'flag_words'});
 end

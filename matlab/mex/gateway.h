@@ -60,6 +60,13 @@ mxArray *gw_cellstr(mwSize nd, const mwSize *dims, size_t n, const char *(*word)
                     const void *ctx);
 const char *gw_status_word(tt_status st);
 
+/* The gateway's state, freed when the MEX file is cleared (mexAtExit): the
+ * built-in library parsed once (gw_objects.c) and the live QuarterCars
+ * (gw_simulate.c). */
+void gw_free_builtin(void);
+void gw_free_cars(void);
+void gw_free_state(void);
+
 /* The commands (gw_objects.c, gw_contact.c, gw_simulate.c). */
 void gw_terrains(int nlhs, mxArray **plhs, int nrhs, const mxArray **prhs);
 void gw_terrain(int nlhs, mxArray **plhs, int nrhs, const mxArray **prhs);

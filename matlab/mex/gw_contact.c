@@ -106,7 +106,7 @@ static void evaluate(const char *command, int load_balance, mxArray **plhs, int 
     double *col[TT_CONTACT_COLUMNS];
     mxArray *arrays[TT_CONTACT_COLUMNS];
     for (int k = 0; k < TT_CONTACT_COLUMNS; ++k) {
-        arrays[k] = mxCreateNumericArray(e.out_nd, e.out_dims, mxDOUBLE_CLASS, mxREAL);
+        arrays[k] = mxCreateUninitNumericArray(e.out_nd, e.out_dims, mxDOUBLE_CLASS, mxREAL); /* every element is written */
         col[k] = mxGetPr(arrays[k]);
     }
     tt_status *status = mxMalloc((e.n ? e.n : 1) * sizeof *status);
@@ -128,16 +128,29 @@ static void evaluate(const char *command, int load_balance, mxArray **plhs, int 
         for (int k = 0; k < TT_CONTACT_COLUMNS; ++k)
             col[k][i] = row[k];
     }
-    mxArray *out = mxCreateStructMatrix(1, 1, 0, NULL);
-    for (int k = 0; k < TT_CONTACT_COLUMNS; ++k) {
-        mxAddField(out, columns[k]);
-        mxSetField(out, 0, columns[k],
-                   k == TT_CONTACT_COLUMN_FLAGS ? gw_cellstr(e.out_nd, e.out_dims, e.n, flags_at, col[k]) : arrays[k]);
-    }
-    mxDestroyArray(arrays[TT_CONTACT_COLUMN_FLAGS]);
-    mxAddField(out, "status");
-    mxSetField(out, 0, "status", gw_cellstr(e.out_nd, e.out_dims, e.n, status_at, status));
+    /* status and flags as codes with their words: the +terratyre wrapper
+     * indexes the words (one shared string per word, not one per element) */
+    for (size_t i = 0; i < e.n; ++i)
+        col[TT_CONTACT_COLUMN_FLAGS][i] = (double)((unsigned)col[TT_CONTACT_COLUMN_FLAGS][i] & 3u);
+    mxArray *codes = mxCreateNumericArray(e.out_nd, e.out_dims, mxDOUBLE_CLASS, mxREAL);
+    double *code = mxGetPr(codes);
+    for (size_t i = 0; i < e.n; ++i)
+        code[i] = status[i] == TT_OK ? 0 : status[i] == TT_IMMOBILISED ? 1 : 2;
     mxFree(status);
+    const char *fields[TT_CONTACT_COLUMNS + 3];
+    memcpy(fields, columns, sizeof(const char *) * TT_CONTACT_COLUMNS);
+    fields[TT_CONTACT_COLUMNS] = "status";
+    fields[TT_CONTACT_COLUMNS + 1] = "status_words";
+    fields[TT_CONTACT_COLUMNS + 2] = "flag_words";
+    mxArray *out = mxCreateStructMatrix(1, 1, TT_CONTACT_COLUMNS + 3, fields);
+    for (int k = 0; k < TT_CONTACT_COLUMNS; ++k)
+        mxSetFieldByNumber(out, 0, k, arrays[k]);
+    mxSetFieldByNumber(out, 0, TT_CONTACT_COLUMNS, codes);
+    mxSetFieldByNumber(out, 0, TT_CONTACT_COLUMNS + 1, gw_cellstr(2, (const mwSize[]){1, 3}, 3, status_at,
+                                                                  (const tt_status[]){TT_OK, TT_IMMOBILISED,
+                                                                                      TT_NOT_CONVERGED}));
+    mxSetFieldByNumber(out, 0, TT_CONTACT_COLUMNS + 2, gw_cellstr(2, (const mwSize[]){1, 4}, 4, flags_at,
+                                                                  (const double[]){0, 1, 2, 3}));
     mxDestroyArray(zero);
     plhs[0] = out;
 }

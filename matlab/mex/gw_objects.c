@@ -87,17 +87,39 @@ mxArray *gw_terrain_struct(const tt_terrain_entry *e)
     return s;
 }
 
+/* The built-in library, parsed once per load of the MEX file (a scalar
+ * call by name would otherwise parse it each time); freed at unload. */
+static tt_terrain_library builtin;
+
+void gw_free_builtin(void)
+{
+    tt_terrain_library_free(&builtin);
+}
+
+static const tt_terrain_library *builtin_library(void)
+{
+    if (!builtin.entries) {
+        tt_error err;
+        if (tt_terrain_library_builtin(&builtin, &err) != TT_OK)
+            gw_model_error("the built-in terrain library: %s", err.message);
+        mexAtExit(gw_free_state);
+    }
+    return &builtin;
+}
+
 static void library_terrain(const char *name, const char *file, tt_terrain_entry *out)
 {
     tt_terrain_library lib;
     tt_error err;
-    if ((file ? tt_terrain_library_load(file, &lib, &err) : tt_terrain_library_builtin(&lib, &err)) != TT_OK)
+    if (file && tt_terrain_library_load(file, &lib, &err) != TT_OK)
         gw_input_error("%s", err.message);
-    const tt_terrain_entry *e = tt_terrain_library_find(&lib, name);
+    const tt_terrain_library *from = file ? &lib : builtin_library();
+    const tt_terrain_entry *e = tt_terrain_library_find(from, name);
     if (e)
         *out = *e;
-    const size_t n = lib.count;
-    tt_terrain_library_free(&lib);
+    const size_t n = from->count;
+    if (file)
+        tt_terrain_library_free(&lib);
     if (!e)
         gw_input_error("unknown terrain '%s'; terratyre.terrains(%s) lists the %zu names", name, file ? "file" : "",
                        n);
@@ -168,12 +190,14 @@ void gw_terrains(int nlhs, mxArray **plhs, int nrhs, const mxArray **prhs)
     char *file = nrhs > 0 ? gw_text(prhs[0], "the terrain file") : NULL;
     tt_terrain_library lib;
     tt_error err;
-    if ((file ? tt_terrain_library_load(file, &lib, &err) : tt_terrain_library_builtin(&lib, &err)) != TT_OK)
+    if (file && tt_terrain_library_load(file, &lib, &err) != TT_OK)
         gw_input_error("%s", err.message);
-    mxArray *cell = mxCreateCellMatrix((mwSize)lib.count, 1);
-    for (size_t i = 0; i < lib.count; ++i)
-        mxSetCell(cell, (mwIndex)i, gw_terrain_struct(&lib.entries[i]));
-    tt_terrain_library_free(&lib);
+    const tt_terrain_library *from = file ? &lib : builtin_library();
+    mxArray *cell = mxCreateCellMatrix((mwSize)from->count, 1);
+    for (size_t i = 0; i < from->count; ++i)
+        mxSetCell(cell, (mwIndex)i, gw_terrain_struct(&from->entries[i]));
+    if (file)
+        tt_terrain_library_free(&lib);
     plhs[0] = cell;
 }
 

@@ -166,7 +166,7 @@ typedef struct car {
 static car *cars;
 static uint64_t last_id;
 
-static void free_cars(void)
+void gw_free_cars(void)
 {
     while (cars) {
         car *next = cars->next;
@@ -199,8 +199,7 @@ void gw_qc_new(int nlhs, mxArray **plhs, int nrhs, const mxArray **prhs)
     c->integrator = (tt_qc_integrator){sc.adaptive, sc.step, sc.rtol, sc.atol};
     c->h = sc.step;
     c->id = ++last_id;
-    if (!cars)
-        mexAtExit(free_cars);
+    mexAtExit(gw_free_state);
     c->next = cars;
     cars = c;
     plhs[0] = mxCreateNumericMatrix(1, 1, mxUINT64_CLASS, mxREAL);

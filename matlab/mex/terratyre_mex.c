@@ -98,6 +98,12 @@ mxArray *gw_cellstr(mwSize nd, const mwSize *dims, size_t n, const char *(*word)
     return cell;
 }
 
+void gw_free_state(void)
+{
+    gw_free_builtin();
+    gw_free_cars();
+}
+
 static const struct {
     const char *name;
     void (*run)(int, mxArray **, int, const mxArray **);

@@ -141,5 +141,22 @@ expect_error "cross-validation over 10000 conditions of 30000 shear rows" \
     fit --data "$dir/many.csv" --fit c,phi,K --cross-validate -o "$dir/cv.toml"
 expect_error "a sampled band of a million draws" "9\.1e\+07 load balances \(91 rows x 1e\+06 each\)" \
     sweep --terrain-file "$dir/repeats.toml" --terrain repeats --uncertainty samples=1000000 -o "$dir/band.csv"
+# under a slip angle: a column in radians by mistake is warned of, 90 deg or
+# more is refused at its line, F_y asked of a file without it is refused
+angled=$dir/angled.csv
+printf 'slip_angle_deg,slip,load_N,Fx_N,Fy_N,sinkage_m\n0.5,0.2,20,-1,-5,0.03\n0.3,0.4,20,0,-4,0.03\n1.2,0.1,20,-2,-6,0.03\n0.9,0.3,21,-1,-5,0.031\n' >"$angled"
+wheelrows=(fit --terrain "LETE sand" --tyre radius=0.058 --tyre width=0.05 --tyre lug_height=0 --stage wong-reece
+           --sigma DP=1,Fy=1,sinkage=0.001 --fit kphi,c)
+"$tt" "${wheelrows[@]}" --data "$angled" >"$dir/rad.out" 2>"$dir/rad.err" || true
+grep -q "every slip_angle_deg is below 1.6 (largest 1.2): the column is read in degrees" "$dir/rad.err" &&
+    ok "a slip-angle column in radians is warned of" || bad "radians: $(cat "$dir/rad.err" | head -3)"
+sed '3s/^0.3,/95,/' "$angled" >"$dir/ninety.csv"
+expect_error "a slip angle of 95 deg" "ninety.csv:3: slip_angle_deg = 95 deg is outside \[-89.9, 89.9\] deg" \
+    "${wheelrows[@]}" --data "$dir/ninety.csv"
+cut -d, -f1-4,6 "$angled" >"$dir/nofy.csv"
+expect_error "F_y asked of a file without it" "nofy.csv: --targets Fy: no such column in the file" \
+    "${wheelrows[@]}" --data "$dir/nofy.csv" --targets Fy,DP
+expect_error "an unknown cross-validation" "--cross-validate-by 'angle': leave out by condition or slip_angle" \
+    "${wheelrows[@]}" --data "$angled" --cross-validate-by angle
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -113,12 +113,19 @@ class Wheel:
         return tx, ty
 
     def wall(self, t):
-        """The side wall's bulldozing per radian: R_b(h) dx/dtheta, mobilised or full."""
+        """The side wall's bulldozing per radian: R_b(h) dx/dtheta (mobilised, full-horizontal), or
+        Ishigami's published R_b(h) (R - h cos theta) (full)."""
         h = max(0.0, self.depth(t, False))
+        if self.side == "full":
+            return self.rb(h) * (self.rho(t) - h * math.cos(t))
         x = lambda u: self.rho(u) * math.sin(u)
         d = 1e-6
         dx = (x(t + d) - x(t - d)) / (2 * d)
         m = 1.0
+        if self.side == "wall-travel":  # the wall's travel into the soil met at the front
+            modulus = self.K if self.shear == "isotropic" else self.Ky
+            travel = abs((R * math.sin(self.tf) - self.rho(t) * math.sin(t)) * math.tan(self.beta))
+            m = 1 - math.exp(-travel / modulus)
         if self.side == "mobilised":
             modulus = self.K if self.shear == "isotropic" else self.Ky  # the lateral shear's
             m = 1 - math.exp(-R * abs(self.kappa * (self.tf - t) * math.tan(self.beta)) / modulus)
@@ -197,8 +204,8 @@ def run(tool, case):
         args += ["--lateral-shear", "independent"]
     if opts.get("ky"):
         args += ["--set", f"Ky={opts['ky']}"]
-    if opts.get("side") == "full":
-        args += ["--bulldozing", "full"]
+    if opts.get("side"):
+        args += ["--bulldozing", opts["side"]]
     done = subprocess.run(args, capture_output=True, text=True)
     if done.returncode != 0:
         raise RuntimeError(f"{' '.join(args)}: exit {done.returncode}: {done.stderr.strip()}")
@@ -220,6 +227,11 @@ def cases():
         out.append(("contact", terrain, 0.03, 0.3, 20.0, {"shear": "independent", "ky": 0.03}))
         out.append(("contact", terrain, 0.03, -0.2, 8.0, {"shear": "independent"}))
         out.append(("contact", terrain, 0.03, 0.3, 20.0, {"side": "full"}))
+        out.append(("contact", terrain, 0.03, 0.3, 20.0, {"side": "full-horizontal"}))
+        out.append(("contact", terrain, 0.03, 0.3, 20.0, {"side": "wall-travel"}))
+        out.append(("contact", terrain, 0.03, -0.95, 10.0, {"side": "wall-travel"}))
+        out.append(("contact", terrain, 0.03, -0.4, 3.0, {"side": "wall-travel", "full": True}))
+        out.append(("contact", terrain, 0.03, 0.3, 20.0, {"side": "full", "full": True}))
     return out
 
 

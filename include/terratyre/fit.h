@@ -43,7 +43,8 @@ typedef enum tt_fit_loss { TT_FIT_LOSS_LIST(TT_CHOICE_ENUM) } tt_fit_loss;
     X(TT_TARGET_SINKAGE, "sinkage", "hub sinkage z0 [m] (wheel rows with a load)")           \
     X(TT_TARGET_LOAD, "load", "vertical load W [N] (wheel rows with a sinkage)")             \
     X(TT_TARGET_PRESSURE, "pressure", "plate pressure p [Pa] (plate)")                       \
-    X(TT_TARGET_SHEAR, "shear", "shear stress tau [Pa] (shear box)")
+    X(TT_TARGET_SHEAR, "shear", "shear stress tau [Pa] (shear box)")                         \
+    X(TT_TARGET_FY, "Fy", "lateral force F_y [N] (wheel, ISO 8855: left positive)")
 
 typedef enum tt_fit_target { TT_FIT_TARGET_LIST(TT_CHOICE_ENUM) } tt_fit_target;
 #define TT_TARGET_COUNT TT_CHOICE_COUNT_OF(TT_FIT_TARGET_LIST)
@@ -51,7 +52,8 @@ typedef enum tt_fit_target { TT_FIT_TARGET_LIST(TT_CHOICE_ENUM) } tt_fit_target;
 #define TT_FIT_MAX_PARAMS 16
 
 /* One measured row.  Inputs by kind:
- *   wheel: slip, and load (sinkage solved) or, with load NaN, sinkage
+ *   wheel: slip and slip angle, and load (sinkage solved) or, with load
+ *          NaN, sinkage
  *   plate: width and sinkage; unload_from NaN on the loading curve, else
  *          the sinkage z_u [m] where unloading began (Wong's line
  *          p = k z_u^n - (k0 + Au z_u)(z_u - z))
@@ -62,7 +64,8 @@ typedef struct tt_fit_row {
     tt_fit_kind kind;
     int group;           /* test condition, >= 0: cross-validation leaves one group out */
     int line;            /* line in its data file, for messages (0: none) */
-    double slip;         /* [-], wheel, in [-1, 1] */
+    double slip;         /* [-], wheel, in [-1, 1]: of the velocity's part along the heading */
+    double slip_angle;   /* beta [rad], wheel (ISO 8855, terratyre/contact.h); 0 straight ahead */
     double load;         /* [N], wheel */
     double sinkage;      /* [m], wheel (when load is NaN) and plate */
     double width;        /* plate width b [m] */
@@ -73,8 +76,20 @@ typedef struct tt_fit_row {
     double sigma[TT_TARGET_COUNT];
 } tt_fit_row;
 
-/* A row with every input and target NaN and every sigma 1. */
+/* A row with every input and target NaN (the slip angle 0) and every sigma 1. */
 TT_API tt_fit_row tt_fit_row_empty(tt_fit_kind kind);
+
+/* The wheel-frame slip of a run under slip angle beta [rad] from its
+ * measured speeds: the hub's travel speed V [m/s] (the carriage's, along
+ * its travel) and the rim speed r omega [m/s].  Along the heading the hub
+ * moves at V cos(beta): driving 1 - V cos(beta) / (r omega) when r omega >=
+ * V cos(beta), else braking r omega / (V cos(beta)) - 1 (-1 locked); the
+ * same as a slip column formed from V itself (the total speed) only at
+ * beta = 0 (docs/steering.md). */
+TT_API double tt_fit_wheel_frame_slip(double travel_speed, double rim_speed, double slip_angle);
+
+/* A data file's slip angle [deg] as a row's slip angle [rad]. */
+TT_API double tt_fit_slip_angle_rad(double degrees);
 
 /* The columns a fit reads from a data file: the enum name, the key (as in
  * the CLI's --columns KEY=HEADER and terratyre.fit's columns=) and the
@@ -88,16 +103,21 @@ TT_API tt_fit_row tt_fit_row_empty(tt_fit_kind kind);
     X(COL_NORMAL, "normal", "normal_stress_Pa,sigma_Pa,normal")                               \
     X(COL_DISPLACEMENT, "displacement", "displacement_m,j_m,displacement")                    \
     X(COL_GROUP, "group", "condition,group")                                                  \
-    X(COL_DP, "DP", "drawbar_pull_N,DP_N,DP")                                                 \
+    X(COL_SLIP_ANGLE, "slip_angle", "slip_angle_deg,slip_angle")                              \
+    X(COL_TRAVEL_SPEED, "travel_speed", "carriage_speed_m_s,travel_speed_m_s,travel_speed")   \
+    X(COL_RIM_SPEED, "rim_speed", "rim_speed_m_s,rim_speed")                                  \
+    X(COL_DP, "DP", "drawbar_pull_N,DP_N,Fx_N,DP")                                            \
     X(COL_TORQUE, "torque", "torque_Nm,M_Nm,torque")                                          \
     X(COL_PRESSURE, "pressure", "pressure_Pa,p_Pa,pressure")                                  \
     X(COL_SHEAR, "shear", "shear_stress_Pa,tau_Pa,shear")                                     \
-    X(COL_DP_STD, "DP_std", "drawbar_pull_std_N,DP_std_N,DP_std")                             \
+    X(COL_FY, "Fy", "Fy_N,lateral_force_N,Fy")                                                \
+    X(COL_DP_STD, "DP_std", "drawbar_pull_std_N,DP_std_N,Fx_std_N,DP_std")                    \
     X(COL_TORQUE_STD, "torque_std", "torque_std_Nm,M_std_Nm,torque_std")                      \
     X(COL_SINKAGE_STD, "sinkage_std", "sinkage_std_m,sinkage_std")                            \
     X(COL_LOAD_STD, "load_std", "load_std_N,load_std")                                        \
     X(COL_PRESSURE_STD, "pressure_std", "pressure_std_Pa,pressure_std")                       \
-    X(COL_SHEAR_STD, "shear_std", "shear_stress_std_Pa,tau_std_Pa,shear_std")
+    X(COL_SHEAR_STD, "shear_std", "shear_stress_std_Pa,tau_std_Pa,shear_std")                 \
+    X(COL_FY_STD, "Fy_std", "Fy_std_N,Fy_std")
 
 
 /* The table above, for bindings: count entries of key and aliases. */

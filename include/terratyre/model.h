@@ -52,8 +52,16 @@ extern "C" {
 /* Hegedus' bulldozing resistance on the side wall pushed into the soil. */
 #define TT_BULLDOZING_LIST(X)                                                                \
     X(TT_BULLDOZING_MOBILISED, "mobilised", "Hegedus on the side wall, mobilised with the lateral displacement") \
-    X(TT_BULLDOZING_FULL, "full", "Hegedus on the side wall in full at any beta != 0 (Ishigami et al. 2007)") \
-    X(TT_BULLDOZING_NONE, "none", "no side-wall bulldozing")
+    X(TT_BULLDOZING_FULL, "full", "Ishigami et al. 2007 as published: R_b(h) (r - h cos theta) dtheta in full at any beta != 0") \
+    X(TT_BULLDOZING_NONE, "none", "no side-wall bulldozing")                                    \
+    X(TT_BULLDOZING_FULL_HORIZONTAL, "full-horizontal", "Hegedus in full over the strips' horizontal width R cos theta dtheta") \
+    X(TT_BULLDOZING_WALL_TRAVEL, "wall-travel", "Hegedus on the side wall, mobilised by the wall's travel into the soil ahead")
+
+/* The slip that drives a slip-dependent sinkage exponent (bekker-slip)
+ * under a slip angle (docs/steering.md). */
+#define TT_SLIP_SINKAGE_LIST(X)                                                              \
+    X(TT_SLIP_SINKAGE_LONGITUDINAL, "longitudinal", "the slip along the heading alone")     \
+    X(TT_SLIP_SINKAGE_TOTAL, "total", "the slip of the hub's whole velocity against the rim (Pavlov & Johnson)")
 
 /* The report's stages, cumulative. */
 #define TT_STAGE_LIST(X)                                                                     \
@@ -78,6 +86,8 @@ typedef enum tt_lateral_shear { TT_LATERAL_SHEAR_LIST(TT_CHOICE_ENUM) } tt_later
 #define TT_LATERAL_SHEAR_COUNT TT_CHOICE_COUNT_OF(TT_LATERAL_SHEAR_LIST)
 typedef enum tt_bulldozing { TT_BULLDOZING_LIST(TT_CHOICE_ENUM) } tt_bulldozing;
 #define TT_BULLDOZING_COUNT TT_CHOICE_COUNT_OF(TT_BULLDOZING_LIST)
+typedef enum tt_slip_sinkage { TT_SLIP_SINKAGE_LIST(TT_CHOICE_ENUM) } tt_slip_sinkage;
+#define TT_SLIP_SINKAGE_COUNT TT_CHOICE_COUNT_OF(TT_SLIP_SINKAGE_LIST)
 #define TT_STAGE_COUNT TT_CHOICE_COUNT_OF(TT_STAGE_LIST)
 
 typedef struct tt_model {
@@ -100,6 +110,7 @@ typedef struct tt_model {
     double max_stress_angle; /* theta_m [rad] for TT_THETA_M_FIXED, [-pi/2, pi/2] */
     tt_lateral_shear lateral_shear; /* shear under combined slip (read when beta != 0) */
     tt_bulldozing bulldozing;       /* side-wall bulldozing (read when beta != 0) */
+    tt_slip_sinkage slip_sinkage;   /* the slip of a slip-dependent exponent (read when beta != 0) */
 } tt_model;
 
 
@@ -118,12 +129,13 @@ TT_API const char *tt_base_shear_name(tt_base_shear s);
 TT_API const char *tt_braking_name(tt_braking b);
 TT_API const char *tt_lateral_shear_name(tt_lateral_shear s);
 TT_API const char *tt_bulldozing_name(tt_bulldozing b);
+TT_API const char *tt_slip_sinkage_name(tt_slip_sinkage s);
 
 /* Numeric fields of tt_model with ranges (enums and switches are not in it). */
 TT_API const tt_param_info *tt_model_params(size_t *count);
 
 /* The named switches of tt_model (pressure, exit, theta_m, base_shear,
- * braking, math, lateral_shear, bulldozing): each an int-sized enum at
+ * braking, math, lateral_shear, bulldozing, slip_sinkage): each an int-sized enum at
  * offset, named by tt_choice(id); tread and pneumatic are the two flags. */
 typedef struct tt_model_switch {
     tt_choice_id id;

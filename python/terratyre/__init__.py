@@ -151,8 +151,8 @@ class Tyre:
         return f"Tyre({', '.join(f'{k}={v}' for k, v in self.values.items())})"
 
 
-_SWITCHES = ("pressure", "exit", "theta_m", "base_shear", "braking", "math", "lateral_shear", "bulldozing", "tread",
-             "pneumatic")
+_SWITCHES = ("pressure", "exit", "theta_m", "base_shear", "braking", "math", "lateral_shear", "bulldozing",
+             "slip_sinkage", "tread", "pneumatic")
 
 
 class Model:
@@ -396,8 +396,9 @@ def max_drawbar_pull(terrain, tyre=None, model=None, *, load, slip_max=0.9):
     return _native.max_drawbar_pull(t._packed, y._packed, m._packed, _real("load", load), _real("slip_max", slip_max))
 
 
-_FIT_INPUTS = ("slip", "load", "sinkage", "width", "unload_from", "normal", "displacement")
-_FIT_TARGETS = ("DP", "torque", "sinkage", "load", "pressure", "shear")
+_FIT_INPUTS = ("slip", "load", "sinkage", "width", "unload_from", "normal", "displacement", "slip_angle",
+               "travel_speed", "rim_speed")
+_FIT_TARGETS = ("DP", "torque", "sinkage", "load", "pressure", "shear", "Fy")
 _FIT_KINDS = ("wheel", "plate", "shear")
 
 
@@ -493,6 +494,15 @@ def _fit_table(data, kind, columns=None):
     else:  # the CLI's conditions: a wheel's slip, a plate's width, a shear test's normal stress
         key = {"wheel": "slip", "plate": "width", "shear": "normal"}
         labels = [f"{k}|{np.round(cols.get(key[k], nan)[i], 2 if k == 'wheel' else 6)}" for i, k in enumerate(kinds)]
+        if "slip_angle" in cols:  # and the slip angle, to the degree (the slip from the speeds, as the CLI)
+            beta = np.radians(cols["slip_angle"])
+            along = cols.get("travel_speed", nan) * np.cos(beta)
+            rim = cols.get("rim_speed", nan)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                frame = np.where(rim >= along, np.where(rim > 0, 1 - along / rim, 0.0), rim / along - 1)
+            slip = np.where(np.isfinite(frame), frame, cols.get("slip", nan))
+            labels = [f"{lab}|{np.round(slip[i], 2)}|{np.round(cols['slip_angle'][i])}" if kinds[i] == "wheel"
+                      else lab for i, lab in enumerate(labels)]
     group = np.unique(labels, return_inverse=True)[1].astype(float)
     table = [kind_id, group]
     wheel_by_sinkage = np.array([k == "wheel" for k in kinds]) & ~np.isfinite(cols.get("load", nan))
@@ -521,9 +531,12 @@ def fit(data, fit, terrain, tyre=None, model=None, *, kind=None, columns=None, s
     data maps column names to arrays (a dict or a DataFrame, such as the
     shipped CSV read by pandas): slip, load or sinkage for wheel rows; width,
     sinkage, unload_from for plate rows; normal, displacement for shear-box
-    rows; the measured DP, torque, sinkage, load, pressure or shear (NaN
+    rows; the measured DP, torque, sinkage, load, pressure, shear or Fy (NaN
     where a row lacks one) and their KEY_std standard deviations; optionally
-    kind and group.  The CLI's header names are read too (drawbar_pull_N for
+    kind and group.  Under a slip angle: slip_angle in degrees, as in the
+    data files (slip_angle_deg), and with travel_speed and rim_speed
+    [m/s] (carriage_speed_m_s, rim_speed_m_s) the wheel-frame slip is
+    formed from the speeds (docs/steering.md), as the CLI does.  The CLI's header names are read too (drawbar_pull_N for
     DP, load_N, sinkage_m, ...), and columns = {"DP": "my_pull"} names others
     (the CLI's --columns).  sigma = {"DP": 2.0} sets a target's standard
     deviation (the CLI's --sigma); a target without either takes the

@@ -9,7 +9,8 @@
 
 /* The columns of fit()'s row table, in order (terratyre/__init__.py). */
 enum { FIT_KIND, FIT_GROUP, FIT_SLIP, FIT_LOAD, FIT_SINKAGE, FIT_WIDTH, FIT_UNLOAD, FIT_NORMAL, FIT_DISP,
-       FIT_MEASURED, FIT_SIGMA = FIT_MEASURED + TT_TARGET_COUNT, FIT_COLUMNS = FIT_SIGMA + TT_TARGET_COUNT };
+       FIT_SLIP_ANGLE, FIT_TRAVEL_SPEED, FIT_RIM_SPEED, FIT_MEASURED,
+       FIT_SIGMA = FIT_MEASURED + TT_TARGET_COUNT, FIT_COLUMNS = FIT_SIGMA + TT_TARGET_COUNT };
 
 static PyObject *doubles(const double *v, npy_intp n, npy_intp m)
 {
@@ -69,6 +70,22 @@ static int fit_rows_of(PyObject *table, tt_fit_row **rows, size_t *count)
         row->unload_from = r[FIT_UNLOAD];
         row->normal = r[FIT_NORMAL];
         row->displacement = r[FIT_DISP];
+        /* the slip angle in degrees as in the data (NaN: none); with both
+         * speeds, the wheel-frame slip from them, as the CLI forms it */
+        if (!isnan(r[FIT_SLIP_ANGLE])) {
+            row->slip_angle = tt_fit_slip_angle_rad(r[FIT_SLIP_ANGLE]);
+            if (isfinite(r[FIT_TRAVEL_SPEED]) && isfinite(r[FIT_RIM_SPEED])) {
+                if (!(r[FIT_TRAVEL_SPEED] > 0.0) || !(r[FIT_RIM_SPEED] >= 0.0)) {
+                    Py_DECREF(a);
+                    free(*rows);
+                    raise_input("row %zd: travel speed %g m/s and rim speed %g m/s: the travel speed must be "
+                                "positive and the rim speed >= 0", (Py_ssize_t)i, r[FIT_TRAVEL_SPEED],
+                                r[FIT_RIM_SPEED]);
+                    return -1;
+                }
+                row->slip = tt_fit_wheel_frame_slip(r[FIT_TRAVEL_SPEED], r[FIT_RIM_SPEED], row->slip_angle);
+            }
+        }
         for (int t = 0; t < TT_TARGET_COUNT; ++t) {
             row->measured[t] = r[FIT_MEASURED + t];
             row->sigma[t] = r[FIT_SIGMA + t];

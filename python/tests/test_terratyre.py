@@ -370,6 +370,76 @@ def test_fitted_record_gives_the_cli_fitted_set_up(tmp_path):
         tt.fitted(os.path.join(DATA, "smooth_sand_start.toml"))
 
 
+def test_total_slip_drives_the_exponent_under_a_slip_angle():
+    """slip_sinkage = total: under a slip angle the bekker-slip exponent reads
+    the slip of the hub's whole velocity, (r w - |v|) / max(r w, |v|) with
+    |v| / (r w) = kappa / cos(beta) (docs/steering.md), so the contact equals
+    that of a fixed exponent n + n_growth |s_total|; straight ahead nothing
+    changes, bit for bit."""
+    soil = tt.Terrain.library("LETE sand").with_values(law="bekker-slip", n1=0.2, n2=0.6, gamma=15000.0)
+    total = tt.Model("wong-reece", slip_sinkage="total")
+    plain = tt.Model("wong-reece")
+    for slip, deg in ((0.3, 0.0), (0.3, 40.0), (0.0, 30.0), (-0.4, 60.0), (0.6, 75.0)):
+        beta = math.radians(deg)
+        a = tt.contact(soil, model=total, sinkage=0.04, slip=slip, slip_angle=beta)
+        kappa = 1 - slip if slip >= 0 else 1 / (1 + slip)
+        q = kappa / math.cos(beta)
+        s_total = 1 - q if q <= 1 else 1 / q - 1
+        growth = 0.6 if s_total < 0 else 0.2
+        fixed = soil.with_values(law="bekker", n=soil.values["n"] + growth * abs(s_total))
+        b = tt.contact(fixed, model=plain, sinkage=0.04, slip=slip, slip_angle=beta)
+        for k in ("W_N", "DP_N", "M_Nm", "Fy_N", "Mz_Nm"):
+            assert a[k] == pytest.approx(b[k], rel=1e-12, abs=1e-12), (slip, deg, k)
+        if deg == 0.0:
+            c = tt.contact(soil, model=plain, sinkage=0.04, slip=slip)
+            assert all(a[k] == c[k] for k in ("W_N", "DP_N", "M_Nm"))
+        elif slip == 0.3:  # the test can fail: the longitudinal slip alone gives another contact
+            assert tt.contact(soil, model=plain, sinkage=0.04, slip=slip, slip_angle=beta)["W_N"] != a["W_N"]
+
+
+def test_fit_under_a_slip_angle_recovers_its_soil(tmp_path):
+    """Rows made by the model itself at known values, under slip angles, with
+    the speeds a testbed logs (the slip column from the total speed, as the
+    measured file's): the fit recovers the values from DP, F_y and sinkage,
+    and the CLI reads the same file to the same values."""
+    truth = tt.Terrain.library("LETE sand").with_values(law="bekker-slip", kphi=2.0e6, c=900.0, n1=0.15, n2=0.3,
+                                                          gamma=13000.0)
+    tyre, model = tt.Tyre(**WHEEL), tt.Model("wong-reece", sinkage_limit=1.0, slip_sinkage="total")
+    rows = []
+    for deg in (0.0, 20.0, 45.0, 70.0):
+        for slip in (-0.5, -0.2, 0.1, 0.4, 0.7):
+            travel = 0.01
+            along = travel * math.cos(math.radians(deg))
+            rim = along / (1 - slip) if slip >= 0 else along * (1 + slip)
+            r = tt.sinkage(truth, tyre, model, load=20.0, slip=slip, slip_angle=math.radians(deg))
+            total = (rim - travel) / max(rim, travel)
+            rows.append((deg, total, travel, rim, r["DP_N"], r["Fy_N"], r["z0_m"]))
+    path = tmp_path / "angled.csv"
+    with open(path, "w") as f:
+        f.write("slip_angle_deg,slip,load_N,carriage_speed_m_s,rim_speed_m_s,Fx_N,Fy_N,sinkage_m\n")
+        for deg, total, travel, rim, dp, fy, z in rows:
+            f.write(f"{deg!r},{total!r},20,{travel!r},{rim!r},{dp!r},{fy!r},{z!r}\n")
+    import pandas
+    data = pandas.read_csv(path)
+    start = truth.with_values(kphi=1.5e6, c=600.0, n1=0.05)
+    keys = ["kphi", "c", "n1"]
+    fitted = tt.fit(data, keys, start, tyre, model, sigma={"DP": 1.0, "Fy": 1.0, "sinkage": 0.001})
+    for k in keys:
+        assert fitted.values[k] == pytest.approx(truth.values[k], rel=1e-6), k
+    assert fitted.rmse["Fy"] < 1e-6 and set(fitted.rmse) == {"DP", "Fy", "sinkage"}
+    out = tmp_path / "fit.toml"
+    wheel = [a for k, v in WHEEL.items() for a in ("--tyre", f"{k}={v}")]
+    done = subprocess.run([CLI, "fit", "--data", str(path), "--terrain", "LETE sand", "--set", "law=bekker-slip",
+                           "--set", "kphi=1.5e6", "--set", "c=600", "--set", "n1=0.05", "--set", "n2=0.3",
+                           "--set", "gamma=13000", *wheel, "--stage", "wong-reece", "--sinkage-limit", "1",
+                           "--slip-sinkage", "total", "--sigma", "DP=1,Fy=1,sinkage=0.001", "--fit", ",".join(keys),
+                           "-o", str(out)], capture_output=True, text=True, env=CLI_ENV)
+    assert done.returncode == 0, done.stderr
+    cli = tt.fitted(out)[0]
+    for k in keys:
+        assert cli.values[k] == pytest.approx(fitted.values[k], rel=1e-9), k
+
+
 def test_fit_recovers_a_shear_box_and_refuses_bad_data():
     sig, j = np.meshgrid([1e4, 2e4, 4e4], np.linspace(0.001, 0.045, 12), indexing="ij")
     truth = tt.Terrain("bekker", n=1.1, kc=990, kphi=1.5284e6, c=1040, phi=math.radians(28), K=0.025)

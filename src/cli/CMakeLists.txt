@@ -1,6 +1,6 @@
 # everything but main(), shared with the option fuzzer
 add_library(tt_cli_objects OBJECT dispatch.c cli.c messages.c values.c run_header.c wheel_options.c read_files.c result_table.c cmd_terrains.c cmd_contact.c
-  cmd_sinkage.c cmd_sweep.c cmd_distribution.c cmd_simulate.c simulate_single_track.c cmd_check.c cmd_fit.c cmd_gradeability.c cmd_multipass.c fit_data.c fit_data_finish.c fit_groups.c fit_report.c fit_record.c plot_fit.c plot.c plot_figures.c escape.c output_file.c output_format.c options.c
+  cmd_sinkage.c cmd_sweep.c cmd_distribution.c cmd_simulate.c simulate_single_track.c cmd_check.c cmd_fit.c cmd_gradeability.c cmd_multipass.c fit_data.c fit_data_finish.c fit_groups.c fit_report.c fit_rmse.c fit_record.c plot_fit.c plot.c plot_figures.c escape.c output_file.c output_format.c options.c
   parallel.c)
 find_package(Threads REQUIRED)
 target_link_libraries(tt_cli_objects PUBLIC terratyre_static Threads::Threads)

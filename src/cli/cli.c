@@ -75,7 +75,7 @@ enum {
     OPT_TERRAIN = 1, OPT_TERRAIN_FILE, OPT_SET, OPT_TYRE, OPT_MODEL, OPT_STAGE, OPT_PRESSURE, OPT_EXIT,
     OPT_LAMBDA, OPT_THETA_M, OPT_TREAD, OPT_BASE_SHEAR, OPT_PNEUMATIC, OPT_PASSES, OPT_NODES,
     OPT_SINKAGE_LIMIT, OPT_MATH, OPT_OUTPUT, OPT_CSV, OPT_ALLOW_LARGE, OPT_THETA_R, OPT_BRAKING,
-    OPT_LATERAL_SHEAR, OPT_BULLDOZING, OPT_FITTED
+    OPT_LATERAL_SHEAR, OPT_BULLDOZING, OPT_FITTED, OPT_SLIP_SINKAGE
 };
 
 /* A row for the numeric setting --theta-m DEG reads (the option itself
@@ -120,6 +120,9 @@ static const cli_option common_rows[] = {
      "(j_x on K, j_y on the terrain's Ky, as Ishigami)", OPT_LATERAL_SHEAR},
     {"--bulldozing", NULL, CLI_CHOICE, 0, 0, TT_CHOICE_BULLDOZING, CLI_NO_TABLE, NULL,
      "side-wall bulldozing under a slip angle (Hegedus; reads the terrain's gamma)", OPT_BULLDOZING},
+    {"--slip-sinkage", NULL, CLI_CHOICE, 0, 0, TT_CHOICE_SLIP_SINKAGE, CLI_NO_TABLE, NULL,
+     "the slip a slip-dependent exponent (bekker-slip) reads under a slip angle:\n"
+     "longitudinal (the default) or total (the hub's whole velocity against the rim)", OPT_SLIP_SINKAGE},
     {"--passes", "N", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, "pneumatic_passes",
      "pneumatic passes: 0 converges, 3 is the report's loop", OPT_PASSES},
     {"--nodes", "N", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, "nodes", "Gauss-Legendre nodes per contact segment", OPT_NODES},
@@ -174,6 +177,7 @@ static int take_common(void *ctx, const cli_option *o, const cli_value *v)
     case OPT_BRAKING: r->braking = v->choice; break;
     case OPT_LATERAL_SHEAR: r->lateral_shear = v->choice; break;
     case OPT_BULLDOZING: r->bulldozing = v->choice; break;
+    case OPT_SLIP_SINKAGE: r->slip_sinkage = v->choice; break;
     case OPT_BASE_SHEAR: r->base_shear = v->choice; break;
     case OPT_MATH: r->math = v->choice; break;
     case OPT_TREAD: r->tread = v->choice; break;
@@ -309,6 +313,8 @@ static int build_models(cli *c, const cli_raw *r, const cli_spec *spec, const cl
             m->lateral_shear = (tt_lateral_shear)r->lateral_shear;
         if (r->bulldozing >= 0)
             m->bulldozing = (tt_bulldozing)r->bulldozing;
+        if (r->slip_sinkage >= 0)
+            m->slip_sinkage = (tt_slip_sinkage)r->slip_sinkage;
         if (r->math >= 0)
             m->math = (tt_math)r->math;
         if (r->tread >= 0)
@@ -342,7 +348,7 @@ int cli_read(cli *c, cli_raw *r, int argc, char **argv, const cli_spec *spec, co
 {
     memset(r, 0, sizeof *r);
     r->pressure = r->exit = r->theta_m = r->tread = r->base_shear = r->pneumatic = r->math =
-        r->braking = r->lateral_shear = r->bulldozing = -1;
+        r->braking = r->lateral_shear = r->bulldozing = r->slip_sinkage = -1;
     const size_t slots = (size_t)argc + 1;
     r->sets = calloc(slots, sizeof *r->sets);
     r->tyre = calloc(slots, sizeof *r->tyre);

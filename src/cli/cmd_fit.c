@@ -39,7 +39,7 @@ static const char synopsis[] =
 
 enum {
     OPT_DATA = 1, OPT_FIT, OPT_COLUMNS, OPT_KIND, OPT_INPUT, OPT_TARGETS, OPT_SIGMA, OPT_LOSS,
-    OPT_LOSS_SCALE, OPT_STARTS, OPT_SEED, OPT_ITERATIONS, OPT_ABSOLUTE, OPT_BOOTSTRAP, OPT_CROSS,
+    OPT_LOSS_SCALE, OPT_STARTS, OPT_SEED, OPT_ITERATIONS, OPT_ABSOLUTE, OPT_BOOTSTRAP, OPT_CROSS, OPT_CROSS_BY,
     OPT_LOWER, OPT_UPPER, OPT_NAME, OPT_DATE, OPT_RESIDUALS, OPT_PLOT
 };
 static const cli_option own_rows[] = {
@@ -77,6 +77,9 @@ static const cli_option own_rows[] = {
      "also N bootstrap refits over the rows for the standard errors", OPT_BOOTSTRAP},
     {"--cross-validate", NULL, CLI_FLAG, 0, 0, 0, CLI_NO_TABLE, NULL,
      "also leave each condition (group) out, refit and predict it", OPT_CROSS},
+    {"--cross-validate-by", "condition|slip_angle", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL,
+     "the same, leaving out each condition or each slip angle (to the degree) in turn,\n"
+     "with the RMSE of each left-out angle", OPT_CROSS_BY},
     {"--lower", "KEY=VALUE,...", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL,
      "lower bounds (SI, phi in degrees) inside the parameter table's", OPT_LOWER},
     {"--upper", "KEY=VALUE,...", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, NULL, "upper bounds, the same way", OPT_UPPER},
@@ -170,6 +173,16 @@ static int is_date(const char *s)
     return month >= 1 && month <= 12 && day >= 1 && day <= 31;
 }
 
+static int cross_validate_by(fit_options *o, const char *text)
+{
+    if (strcmp(text, "slip_angle") != 0 && strcmp(text, "condition") != 0) {
+        cli_error("--cross-validate-by '%s': leave out by condition or slip_angle", text);
+        return -1;
+    }
+    o->cross_validate = strcmp(text, "slip_angle") == 0 ? FIT_CV_SLIP_ANGLE : FIT_CV_CONDITION;
+    return 0;
+}
+
 static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
 {
     fit_options *o = ctx;
@@ -221,8 +234,10 @@ static int own_option(void *ctx, const cli_option *opt, const cli_value *v)
         o->absolute_sigma = 1;
         return 0;
     case OPT_CROSS:
-        o->cross_validate = 1;
+        o->cross_validate = FIT_CV_CONDITION;
         return 0;
+    case OPT_CROSS_BY:
+        return cross_validate_by(o, v->text);
     case OPT_NAME: /* the record's name, as the terrain readers hold it */
         if (!v->text[0] || strlen(v->text) >= sizeof ((tt_terrain_entry *)0)->name) {
             cli_error("--name '%.80s%s' is %zu characters: a terrain's name has 1 to %zu", v->text,

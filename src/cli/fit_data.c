@@ -19,10 +19,10 @@ static const char *const column_key[] = {FIT_COLUMN_LIST(FIT_COLUMN_KEY)};
 static const char *const column_aliases[] = {FIT_COLUMN_LIST(FIT_COLUMN_ALIASES)};
 
 /* the value column and the _std column of each target */
-static const fit_column target_column[TT_TARGET_COUNT] = {COL_DP, COL_TORQUE, COL_SINKAGE,
-                                                         COL_LOAD, COL_PRESSURE, COL_SHEAR};
+static const fit_column target_column[TT_TARGET_COUNT] = {COL_DP, COL_TORQUE, COL_SINKAGE, COL_LOAD,
+                                                         COL_PRESSURE, COL_SHEAR, COL_FY};
 static const fit_column target_std_column[TT_TARGET_COUNT] = {
-    COL_DP_STD, COL_TORQUE_STD, COL_SINKAGE_STD, COL_LOAD_STD, COL_PRESSURE_STD, COL_SHEAR_STD};
+    COL_DP_STD, COL_TORQUE_STD, COL_SINKAGE_STD, COL_LOAD_STD, COL_PRESSURE_STD, COL_SHEAR_STD, COL_FY_STD};
 
 fit_data_request fit_data_request_default(void)
 {
@@ -240,6 +240,52 @@ static int check_plate_curve(const tt_fit_row *prev, const tt_fit_row *row, cons
     return 0;
 }
 
+/* A wheel row's slip angle (degrees in the file) and, with the travel and
+ * rim speeds, its wheel-frame slip from them (tt_fit_wheel_frame_slip):
+ * a slip column of such data is formed from the total travel speed. */
+static int wheel_slip_angle(reader *r, char **header, tt_fit_row *row)
+{
+    if (r->col[COL_SLIP_ANGLE] < 0)
+        return 0;
+    double deg, travel, rim;
+    if (number_at(r, header, COL_SLIP_ANGLE, &deg) != 0)
+        return -1;
+    if (!(fabs(deg) <= TT_SLIP_ANGLE_MAX_DEG)) {
+        cli_error("%s:%d: %s = %g deg is outside [-%g, %g] deg (a wheel sliding at 90 deg or more has no "
+                  "heading to roll along)", r->path, r->line, header[r->col[COL_SLIP_ANGLE]], deg,
+                  TT_SLIP_ANGLE_MAX_DEG, TT_SLIP_ANGLE_MAX_DEG);
+        return -1;
+    }
+    row->slip_angle = tt_fit_slip_angle_rad(deg);
+    if (r->col[COL_TRAVEL_SPEED] < 0 || r->col[COL_RIM_SPEED] < 0)
+        return 0;
+    if (number_at(r, header, COL_TRAVEL_SPEED, &travel) != 0 || number_at(r, header, COL_RIM_SPEED, &rim) != 0)
+        return -1;
+    if (!(travel > 0.0) || !(rim >= 0.0)) {
+        cli_error("%s:%d: travel speed %g m/s and rim speed %g m/s: the travel speed must be positive and the rim "
+                  "speed >= 0 to form the wheel-frame slip", r->path, r->line, travel, rim);
+        return -1;
+    }
+    row->slip = tt_fit_wheel_frame_slip(travel, rim, row->slip_angle);
+    return 0;
+}
+
+/* The condition of a row: the group column, else the inputs but the load
+ * and sinkage a testbed only roughly repeats. */
+static void condition_key(const reader *r, const tt_fit_row *row, int file_index, char *key, size_t size)
+{
+    if (r->col[COL_GROUP] >= 0)
+        snprintf(key, size, "%d|%.256s", file_index, r->fields[r->col[COL_GROUP]]);
+    else if (row->kind == TT_FIT_WHEEL && r->col[COL_SLIP_ANGLE] >= 0)
+        snprintf(key, size, "%d|slip %.2f angle %.0f", file_index, row->slip, row->slip_angle * 180.0 / M_PI);
+    else if (row->kind == TT_FIT_WHEEL)
+        snprintf(key, size, "%d|slip %.2f", file_index, row->slip);
+    else if (row->kind == TT_FIT_PLATE)
+        snprintf(key, size, "%d|width %.4g", file_index, row->width);
+    else
+        snprintf(key, size, "%d|normal %.3g", file_index, row->normal);
+}
+
 /* One data line into a row; -1 (said). */
 static int read_row(fit_data *d, reader *r, char **header, int kind, int input_sinkage, const int *targets,
                     int file_index)
@@ -266,6 +312,8 @@ static int read_row(fit_data *d, reader *r, char **header, int kind, int input_s
         row.slip = v[0];
         row.load = v[1];
         row.sinkage = v[2];
+        if (wheel_slip_angle(r, header, &row) != 0)
+            return -1;
     } else if (kind == TT_FIT_PLATE) {
         row.width = v[0];
         row.sinkage = v[1];
@@ -290,17 +338,8 @@ static int read_row(fit_data *d, reader *r, char **header, int kind, int input_s
             }
         }
     }
-    /* the condition: the group column, else the inputs but the load and
-     * sinkage a testbed only roughly repeats */
     char key[320];
-    if (r->col[COL_GROUP] >= 0)
-        snprintf(key, sizeof key, "%d|%.256s", file_index, r->fields[r->col[COL_GROUP]]);
-    else if (kind == TT_FIT_WHEEL)
-        snprintf(key, sizeof key, "%d|slip %.2f", file_index, row.slip);
-    else if (kind == TT_FIT_PLATE)
-        snprintf(key, sizeof key, "%d|width %.4g", file_index, row.width);
-    else
-        snprintf(key, sizeof key, "%d|normal %.3g", file_index, row.normal);
+    condition_key(r, &row, file_index, key, sizeof key);
     row.group = fit_groups_find(&d->groups, key);
     if (row.group < 0) {
         cli_error("out of memory");
@@ -377,6 +416,18 @@ static int read_header(reader *r, char **header, int header_count, const fit_dat
     return 0;
 }
 
+/* Slip angles that all stay below 1.6 (and are not all 0) look like
+ * radians in a column that is read in degrees. */
+static void warn_radians(const fit_data *d, size_t first_row, const char *path, const char *column)
+{
+    double largest = 0.0;
+    for (size_t i = first_row; i < d->count; ++i)
+        largest = fmax(largest, fabs(d->rows[i].slip_angle) * 180.0 / M_PI);
+    if (largest > 0.0 && largest < 1.6)
+        fprintf(stderr, "terratyre fit: warning: %s: every %s is below 1.6 (largest %.4g): the column is read in "
+                        "degrees; if these are radians, convert them (x 57.2958)\n", path, column, largest);
+}
+
 int fit_data_read(fit_data *d, const char *path, const fit_data_request *req)
 {
     char *text;
@@ -433,6 +484,8 @@ int fit_data_parse(fit_data *d, char *text, const char *path, const fit_data_req
         if (read_row(d, &r, header, kind, input_sinkage, targets, file_index) != 0)
             goto done;
     }
+    if (header_line && r.col[COL_SLIP_ANGLE] >= 0)
+        warn_radians(d, first_row, path, header[r.col[COL_SLIP_ANGLE]]);
     if (!header_line)
         cli_error("%s: no header line (the column names) and no rows", path);
     else if (d->count == first_row)

@@ -7,6 +7,9 @@
 
 #define FIT_MAX_BOUNDS 32
 
+/* --cross-validate (leave one condition out) and --cross-validate-by slip_angle */
+enum { FIT_CV_NONE, FIT_CV_CONDITION, FIT_CV_SLIP_ANGLE };
+
 typedef struct fit_options {
     const char *files[16];
     int file_count;
@@ -16,7 +19,7 @@ typedef struct fit_options {
     fit_data data;
     int loss;
     double loss_scale;
-    int starts, max_iterations, bootstrap, cross_validate, absolute_sigma;
+    int starts, max_iterations, bootstrap, cross_validate /* FIT_CV_* */, absolute_sigma;
     unsigned long long seed;
     struct {
         const tt_param_info *info;

@@ -1,6 +1,7 @@
 /* terratyre fit: run the fit and give back the report, the record, the
  * residual table and the figure. */
 #include "fit_report.h"
+#include "fit_rmse.h"
 #include "run_header.h"
 
 #include <math.h>
@@ -114,17 +115,6 @@ static void print_values(FILE *f, const tt_fit_problem *p, const tt_fit_result *
                            "each\n", p->params[j], p->params[k], rho);
         }
     fprintf(f, "condition number of the scaled normal matrix: %.3g\n", r->condition);
-}
-
-static void print_rmse(FILE *f, const char *what, const double *rmse, const int *used)
-{
-    fprintf(f, "%s", what);
-    for (int t = 0; t < TT_TARGET_COUNT; ++t)
-        if (used[t]) {
-            static const char *const unit[TT_TARGET_COUNT] = {"N", "N m", "m", "N", "Pa", "Pa"};
-            fprintf(f, "  %s %.4g %s", tt_fit_target_name((tt_fit_target)t), rmse[t], unit[t]);
-        }
-    fprintf(f, "\n");
 }
 
 static void put_number(FILE *f, double v)
@@ -314,6 +304,42 @@ static void print_warnings(FILE *rep, const tt_fit_problem *problem, const tt_fi
     }
 }
 
+/* --cross-validate(-by): *cv gets the left-out predictions (freed by the
+ * caller); the RMSE lines to rep.  -1 (said, nothing held). */
+static int cross_validate(FILE *rep, const fit_options *o, const tt_fit_problem *problem, const tt_fit_result *res,
+                          double **cv_out)
+{
+    double *cv = malloc(sizeof(double) * problem->row_count * TT_TARGET_COUNT);
+    if (!cv) {
+        cli_error("cross-validation: out of memory");
+        return -1;
+    }
+    if (o->cross_validate == FIT_CV_SLIP_ANGLE) {
+        if (fit_cross_validate_by_angle(rep, problem, res, cv) != 0) {
+            free(cv);
+            return -1;
+        }
+        *cv_out = cv;
+        return 0;
+    }
+    double cv_rmse[TT_TARGET_COUNT];
+    int unpredicted = 0;
+    tt_error err;
+    if (tt_fit_cross_validate(problem, res, cv, cv_rmse, &unpredicted, &err) != TT_OK) {
+        cli_error("cross-validation: %s", err.message);
+        free(cv);
+        return -1;
+    }
+    char what[96];
+    snprintf(what, sizeof what, "RMSE leaving each of %d conditions out:", o->data.groups.count);
+    print_rmse(rep, what, cv_rmse, res->target_rows);
+    if (unpredicted)
+        fprintf(rep, "  (%d left-out rows not predicted: the refit without them immobilises the wheel there)\n",
+                unpredicted);
+    *cv_out = cv;
+    return 0;
+}
+
 int fit_report_run(const fit_options *o, const cli *c, const tt_fit_problem *problem)
 {
     const int record_to_stdout = c->output && strcmp(c->output, "-") == 0;
@@ -350,22 +376,8 @@ int fit_report_run(const fit_options *o, const cli *c, const tt_fit_problem *pro
     fprintf(rep, "\n");
     print_rmse(rep, "RMSE of the fit:                    ", res.rmse, res.target_rows);
     double *cv = NULL;
-    if (o->cross_validate) {
-        double cv_rmse[TT_TARGET_COUNT];
-        cv = malloc(sizeof(double) * problem->row_count * TT_TARGET_COUNT);
-        int unpredicted = 0;
-        if (!cv || tt_fit_cross_validate(problem, &res, cv, cv_rmse, &unpredicted, &err) != TT_OK) {
-            cli_error("cross-validation: %s", cv ? err.message : "out of memory");
-            free(cv);
-            return EXIT_MODEL;
-        }
-        char what[96];
-        snprintf(what, sizeof what, "RMSE leaving each of %d conditions out:", o->data.groups.count);
-        print_rmse(rep, what, cv_rmse, res.target_rows);
-        if (unpredicted)
-            fprintf(rep, "  (%d left-out rows not predicted: the refit without them immobilises the wheel there)\n",
-                    unpredicted);
-    }
+    if (o->cross_validate && cross_validate(rep, o, problem, &res, &cv) != 0)
+        return EXIT_MODEL;
     int rc = EXIT_OK;
     if (!res.converged) {
         cli_error("the fit did not converge (%s); the best point found is reported above%s", res.message,

@@ -17,7 +17,8 @@ static axis target_axis(int t)
     static const axis axes[TT_TARGET_COUNT] = {
         {"DP", "drawbar pull DP [N]", 1.0},    {"torque", "torque M [N m]", 1.0},
         {"sinkage", "hub sinkage z_0 [mm]", 1e3}, {"load", "vertical load W [N]", 1.0},
-        {"pressure", "pressure p [kPa]", 1e-3}, {"shear", "shear stress {/Symbol t} [kPa]", 1e-3}};
+        {"pressure", "pressure p [kPa]", 1e-3}, {"shear", "shear stress {/Symbol t} [kPa]", 1e-3},
+        {"Fy", "lateral force F_y [N]", 1.0}};
     return axes[t];
 }
 

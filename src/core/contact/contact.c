@@ -7,19 +7,10 @@
 
 #include "base/error.h"
 #include "contact/pneumatic.h"
+#include "contact/slip.h"
 #include "contact/side_wall.h"
 #include "contact/stress.h"
 #include "numerics/vector_math.h"
-
-double tt_slip_speed_ratio(double slip)
-{
-    return slip >= 0.0 ? 1.0 - slip : 1.0 / (1.0 + slip);
-}
-
-double tt_slip_from_skid(double skid)
-{
-    return -skid / (1.0 + skid);
-}
 
 /* Wong & Reece 1967 Part II: at theta_m the absolute velocity of the rim
  * leans from the rim's normal by the angle of the passive failure plane,
@@ -124,8 +115,19 @@ static double exit_angle(const tt_model *model, double z0, tt_shape *s)
     return fmin(theta_r, s->theta_f);
 }
 
+/* The sinkage exponent at slip (and what follows from it). */
+static void set_exponent(tt_shape *s, const tt_terrain *soil, double slip)
+{
+    s->n = tt_terrain_exponent(soil, slip);
+    s->lug_pressure_factor = pow((s->r + s->t) / s->r, s->n);
+    /* node grading u^beta at an edge where p ~ x^n: the integrand then
+     * behaves like u^(beta (n+1) - 1); beta = 4 keeps that smooth for the
+     * small exponents of the clays */
+    s->grading = s->n < 0.45 ? 4 : 3;
+}
+
 static tt_status shape_setup(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
-                             const tt_terrain_state *state, double z0, double slip, tt_shape *s,
+                             const tt_terrain_state *state, double z0, double slip, double n_slip, tt_shape *s,
                              tt_error *err)
 {
     tt_status st = check_inputs(soil, tyre, model, z0, slip, err);
@@ -139,7 +141,6 @@ static tt_status shape_setup(const tt_terrain *soil, const tt_tyre *tyre, const 
         return st;
     s->model = model;
     s->vm = tt_vm_for(model->math);
-    s->n = tt_terrain_exponent(soil, slip);
     s->c = soil->c;
     s->tan_phi = tan(soil->phi);
     s->K = soil->K;
@@ -151,11 +152,7 @@ static tt_status shape_setup(const tt_terrain *soil, const tt_tyre *tyre, const 
     s->t = model->tread ? tyre->lug_height : 0.0;
     s->a = tyre->lug_fraction;
     s->mu = tyre->lug_friction;
-    s->lug_pressure_factor = pow((s->r + s->t) / s->r, s->n);
-    /* node grading u^beta at an edge where p ~ x^n: the integrand then
-     * behaves like u^(beta (n+1) - 1); beta = 4 keeps that smooth for the
-     * small exponents of the clays */
-    s->grading = s->n < 0.45 ? 4 : 3;
+    set_exponent(s, soil, n_slip);
     s->locked = slip <= -1.0;
     s->kappa = s->locked ? INFINITY : tt_slip_speed_ratio(slip);
     s->z0 = z0;
@@ -225,13 +222,14 @@ static tt_status evaluate(const tt_terrain *soil, const tt_tyre *tyre, const tt_
         tt_error_set(err, "lateral slip v_y / (r omega) = %g must be finite", kin->lateral_slip);
         return TT_ERR_INVALID;
     }
-    tt_status st = shape_setup(soil, tyre, model, kin->terrain_state, z0, slip, s, err);
+    tt_status st = shape_setup(soil, tyre, model, kin->terrain_state, z0, slip, tt_exponent_slip(model, kin), s, err);
     if (st == TT_OK)
         st = set_slip_angle(soil, model, kin->slip_angle, s, err);
     s->lateral_given = kin->has_lateral_slip;
     s->lateral_rate = kin->lateral_slip;
     if (st != TT_OK)
         return st;
+
     tt_resultants res;
     tt_pneumatic_answer answer = {0, 1, 0.0, s->r};
     if (model->pneumatic)

@@ -20,6 +20,8 @@ TT_CHOICE_TABLE(tt_choice_braking, TT_BRAKING_LIST, "braking", "negative slip wi
 TT_CHOICE_TABLE(tt_choice_lateral_shear, TT_LATERAL_SHEAR_LIST, "lateral_shear",
                 "shear under combined slip (slip angle)")
 TT_CHOICE_TABLE(tt_choice_bulldozing, TT_BULLDOZING_LIST, "bulldozing", "side-wall bulldozing under a slip angle")
+TT_CHOICE_TABLE(tt_choice_slip_sinkage, TT_SLIP_SINKAGE_LIST, "slip_sinkage",
+                "the slip of a slip-dependent sinkage exponent under a slip angle")
 
 #define FIELD(name) offsetof(tt_model, name)
 #define DEG (180.0 / TT_PI)
@@ -57,6 +59,7 @@ static const tt_model_switch switches[] = {
     {TT_CHOICE_THETA_M, FIELD(theta_m)},       {TT_CHOICE_BASE_SHEAR, FIELD(base_shear)},
     {TT_CHOICE_BRAKING, FIELD(braking)},       {TT_CHOICE_MATH, FIELD(math)},
     {TT_CHOICE_LATERAL_SHEAR, FIELD(lateral_shear)}, {TT_CHOICE_BULLDOZING, FIELD(bulldozing)},
+    {TT_CHOICE_SLIP_SINKAGE, FIELD(slip_sinkage)},
 };
 
 const tt_model_switch *tt_model_switches(size_t *count)
@@ -90,6 +93,7 @@ tt_model tt_model_stage(tt_stage stage)
     m.max_stress_angle = 0.0;
     m.lateral_shear = TT_LATERAL_SHEAR_ISOTROPIC;
     m.bulldozing = TT_BULLDOZING_MOBILISED;
+    m.slip_sinkage = TT_SLIP_SINKAGE_LONGITUDINAL;
     switch (stage) {
     case TT_STAGE_FRONT:
         m.pressure = TT_PRESSURE_BEKKER_FRONT;
@@ -165,6 +169,11 @@ const char *tt_lateral_shear_name(tt_lateral_shear s)
 const char *tt_bulldozing_name(tt_bulldozing b)
 {
     return tt_choice_name(&tt_choice_bulldozing, (int)b);
+}
+
+const char *tt_slip_sinkage_name(tt_slip_sinkage s)
+{
+    return tt_choice_name(&tt_choice_slip_sinkage, (int)s);
 }
 
 void tt_model_settle_implied(tt_model *m, int exit_given, int theta_m_given)
@@ -247,9 +256,9 @@ tt_status tt_model_validate(const tt_model *m, tt_error *err)
     if ((unsigned)m->pressure >= TT_PRESSURE_COUNT || (unsigned)m->exit >= TT_EXIT_COUNT ||
         (unsigned)m->theta_m >= TT_THETA_M_COUNT || (unsigned)m->base_shear >= TT_BASE_SHEAR_COUNT ||
         (unsigned)m->braking >= TT_BRAKING_COUNT || (unsigned)m->lateral_shear >= TT_LATERAL_SHEAR_COUNT ||
-        (unsigned)m->bulldozing >= TT_BULLDOZING_COUNT) {
+        (unsigned)m->bulldozing >= TT_BULLDOZING_COUNT || (unsigned)m->slip_sinkage >= TT_SLIP_SINKAGE_COUNT) {
         tt_error_set(err, "model has an unknown pressure distribution, exit angle, theta_m "
-                          "reference, base shear, braking, lateral shear or bulldozing setting");
+                          "reference, base shear, braking, lateral shear, bulldozing or slip_sinkage setting");
         return TT_ERR_INVALID;
     }
     if ((unsigned)m->math >= TT_MATH_COUNT || !tt_vm_for(m->math)) {

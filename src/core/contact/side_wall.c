@@ -8,8 +8,10 @@
  *   R_b(h) = D1 (c h + D2 gamma h^2 / 2),
  *   D1 = cot X_c + tan(X_c + phi),  D2 = cot X_c + cot^2 X_c / cot phi,
  *   X_c = pi/4 - phi/2 (the failure angle of the soil wedge).
- * Ishigami applies it in full at any beta != 0 (bulldozing = full), so F_y
- * jumps at beta = 0.  A passive resistance needs the wall to move before it
+ * Ishigami et al. apply it in full at any beta != 0 over the weight
+ * (r - h cos theta) dtheta (bulldozing = full, their published integral),
+ * so F_y jumps at beta = 0; full-horizontal applies it in full over the
+ * strips' horizontal width.  A passive resistance needs the wall to move before it
  * is mobilised: bulldozing = mobilised scales each strip by 1 - exp(-|j_y| /
  * K_b) of its lateral displacement on the rim, with the lateral shear's
  * modulus K_b (K isotropic, Ky independent); that is continuous through
@@ -59,16 +61,32 @@ void tt_side_wall_nodes(const tt_shape *s, int n, tt_nodes *q)
         return;
     }
     double m[TT_STRESS_CAP], ay[TT_STRESS_CAP];
-    for (int i = 0; i < n; ++i) {
-        m[i] = 1.0;
-        ay[i] = s->locked          ? 0.0 /* the lateral arc */
-                : s->lateral_given ? (s->theta_f - q->theta[i]) * s->lateral_rate
-                                   : s->kappa * (s->theta_f - q->theta[i]) * s->tan_beta;
+    if (s->side_wall == TT_BULLDOZING_WALL_TRAVEL) {
+        /* the soil at the strip met the wheel's front r sin theta_f - R sin
+         * theta ago along the heading; the wall has moved into it by that
+         * times v_y / v_x since, whether the wheel rolls or is locked (v_x
+         * = 0 while sliding: without end, in full) */
+        const double lateral_per_advance = s->lateral_given ? s->lateral_rate / s->kappa : s->tan_beta;
+        const double front = s->r * sin(s->theta_f), modulus = s->isotropic ? s->K : s->Ky;
+        for (int i = 0; i < n; ++i) {
+            const double travel = fabs((front - q->R[i] * q->sn[i]) * lateral_per_advance);
+            m[i] = isnan(travel) ? 0.0 : isfinite(travel) ? -expm1(-travel / modulus) : 1.0;
+        }
+    } else {
+        for (int i = 0; i < n; ++i) {
+            m[i] = 1.0;
+            ay[i] = s->locked          ? 0.0 /* the lateral arc */
+                    : s->lateral_given ? (s->theta_f - q->theta[i]) * s->lateral_rate
+                                       : s->kappa * (s->theta_f - q->theta[i]) * s->tan_beta;
+        }
+        if (s->side_wall == TT_BULLDOZING_MOBILISED)
+            tt_janosi_factors(s, ay, s->isotropic ? s->K : s->Ky, m, NULL, n); /* the lateral shear's; 1 when locked */
     }
-    if (s->side_wall == TT_BULLDOZING_MOBILISED)
-        tt_janosi_factors(s, ay, s->isotropic ? s->K : s->Ky, m, NULL, n); /* the lateral shear's; 1 when locked */
+    const int published = s->side_wall == TT_BULLDOZING_FULL;
     for (int i = 0; i < n; ++i) {
         const double h = q->z[i] > 0.0 ? q->z[i] : 0.0;
-        q->side[i] = m[i] * h * (s->bd_c + s->bd_g * h) * strip_width(s, q->R[i], q->sn[i], q->cs[i]);
+        /* Ishigami's weight on the loaded radius R (r on the rigid rim) */
+        const double width = published ? q->R[i] - h * q->cs[i] : strip_width(s, q->R[i], q->sn[i], q->cs[i]);
+        q->side[i] = m[i] * h * (s->bd_c + s->bd_g * h) * width;
     }
 }

@@ -10,6 +10,7 @@
 #include "terratyre/sinkage.h"
 
 #include "base/choice_table.h"
+#include "base/constants.h"
 #include "base/error.h"
 #include "fit/fit_choices.h"
 
@@ -38,6 +39,7 @@ tt_fit_row tt_fit_row_empty(tt_fit_kind kind)
     memset(&row, 0, sizeof row);
     row.kind = kind;
     row.slip = row.load = row.sinkage = row.width = row.unload_from = NAN;
+    row.slip_angle = 0.0;
     row.normal = row.displacement = NAN;
     for (int t = 0; t < TT_TARGET_COUNT; ++t) {
         row.measured[t] = NAN;
@@ -50,7 +52,7 @@ int tt_fit_row_has_target(const tt_fit_row *row, tt_fit_target t)
 {
     switch (row->kind) {
     case TT_FIT_WHEEL:
-        return t == TT_TARGET_DP || t == TT_TARGET_TORQUE ||
+        return t == TT_TARGET_DP || t == TT_TARGET_TORQUE || t == TT_TARGET_FY ||
                (t == TT_TARGET_SINKAGE && isfinite(row->load)) ||
                (t == TT_TARGET_LOAD && !isfinite(row->load));
     case TT_FIT_PLATE:
@@ -78,6 +80,11 @@ tt_status tt_fit_row_check(const tt_fit_row *row, tt_error *err)
     case TT_FIT_WHEEL:
         if (!(row->slip >= -1.0 && row->slip <= 1.0)) {
             snprintf(what, sizeof what, "slip = %g is outside [-1, 1]", row->slip);
+            return row_error(err, what);
+        }
+        if (!(fabs(row->slip_angle) <= TT_SLIP_ANGLE_MAX_RAD)) {
+            snprintf(what, sizeof what, "slip angle = %g deg is outside [-%g, %g] deg",
+                     row->slip_angle * 180.0 / TT_PI, TT_SLIP_ANGLE_MAX_DEG, TT_SLIP_ANGLE_MAX_DEG);
             return row_error(err, what);
         }
         if (isfinite(row->load) == isfinite(row->sinkage))
@@ -138,10 +145,11 @@ tt_status tt_fit_predict(const tt_fit_problem *problem, const tt_terrain *soil, 
     switch (row->kind) {
     case TT_FIT_WHEEL: {
         tt_contact contact;
+        tt_kinematics kin = tt_kinematics_at(isfinite(row->load) ? 0.0 : row->sinkage, row->slip);
+        kin.slip_angle = row->slip_angle;
         if (isfinite(row->load)) {
             tt_sinkage sink;
-            st = tt_sinkage_solve(soil, &problem->tyre, &problem->model, row->load, row->slip, 0.0, &sink,
-                                  err);
+            st = tt_sinkage_solve_kin(soil, &problem->tyre, &problem->model, &kin, row->load, 0.0, &sink, err);
             if (st == TT_IMMOBILISED) {
                 tt_error_set(err, "the wheel is immobilised: %.4g N is more than the %.4g N the soil carries "
                                   "within the sinkage limit",
@@ -151,14 +159,14 @@ tt_status tt_fit_predict(const tt_fit_problem *problem, const tt_terrain *soil, 
             contact = sink.contact;
             prediction[TT_TARGET_SINKAGE] = sink.z0;
         } else {
-            st = tt_contact_eval(soil, &problem->tyre, &problem->model, row->sinkage, row->slip, &contact,
-                                 err);
+            st = tt_contact_evaluate(soil, &problem->tyre, &problem->model, &kin, &contact, err);
             prediction[TT_TARGET_LOAD] = contact.W;
         }
         if (st < 0)
             return st;
         prediction[TT_TARGET_DP] = contact.DP;
         prediction[TT_TARGET_TORQUE] = contact.M;
+        prediction[TT_TARGET_FY] = contact.Fy;
         break;
     }
     case TT_FIT_PLATE: {
@@ -191,6 +199,19 @@ tt_status tt_fit_predict(const tt_fit_problem *problem, const tt_terrain *soil, 
             return TT_ERR_NONFINITE;
         }
     return TT_OK;
+}
+
+double tt_fit_wheel_frame_slip(double travel_speed, double rim_speed, double slip_angle)
+{
+    const double along = travel_speed * cos(slip_angle);
+    if (rim_speed >= along)
+        return rim_speed > 0.0 ? 1.0 - along / rim_speed : 0.0;
+    return rim_speed / along - 1.0;
+}
+
+double tt_fit_slip_angle_rad(double degrees)
+{
+    return degrees * TT_PI / 180.0; /* the CLI's --slip-angle conversion */
 }
 
 #define COLUMN_ENTRY(name, key, aliases) {key, aliases},

@@ -181,21 +181,29 @@ static void steering_costs(const tt_terrain_library *lib)
         tt_lateral_shear shear;
         tt_bulldozing side;
         int solve, calls;
+        tt_slip_sinkage slip_sinkage;
     } cases[] = {
         {"rigid full, isotropic, side wall", TT_STAGE_TREAD, TT_LATERAL_SHEAR_ISOTROPIC,
-         TT_BULLDOZING_MOBILISED, 0, 2000},
+         TT_BULLDOZING_MOBILISED, 0, 2000, TT_SLIP_SINKAGE_LONGITUDINAL},
         {"rigid full, independent shear", TT_STAGE_TREAD, TT_LATERAL_SHEAR_INDEPENDENT, TT_BULLDOZING_MOBILISED, 0,
-         2000},
+         2000, TT_SLIP_SINKAGE_LONGITUDINAL},
         {"pneumatic full, isotropic, side wall", TT_STAGE_PNEUMATIC, TT_LATERAL_SHEAR_ISOTROPIC,
-         TT_BULLDOZING_MOBILISED, 0, 200},
-        {"pneumatic full, no side wall", TT_STAGE_PNEUMATIC, TT_LATERAL_SHEAR_ISOTROPIC, TT_BULLDOZING_NONE, 0, 200},
+         TT_BULLDOZING_MOBILISED, 0, 200, TT_SLIP_SINKAGE_LONGITUDINAL},
+        {"pneumatic full, no side wall", TT_STAGE_PNEUMATIC, TT_LATERAL_SHEAR_ISOTROPIC, TT_BULLDOZING_NONE, 0, 200,
+         TT_SLIP_SINKAGE_LONGITUDINAL},
         {"load balance 3 kN, pneumatic full", TT_STAGE_PNEUMATIC, TT_LATERAL_SHEAR_ISOTROPIC,
-         TT_BULLDOZING_MOBILISED, 1, 23},
+         TT_BULLDOZING_MOBILISED, 1, 23, TT_SLIP_SINKAGE_LONGITUDINAL},
+        /* the structure fitted to the measured wheels (docs/steering.md) */
+        {"rigid W-R, total slip, wall-travel", TT_STAGE_WONG_REECE, TT_LATERAL_SHEAR_ISOTROPIC,
+         TT_BULLDOZING_WALL_TRAVEL, 0, 2000, TT_SLIP_SINKAGE_TOTAL},
+        {"rigid W-R, isotropic, side wall", TT_STAGE_WONG_REECE,
+         TT_LATERAL_SHEAR_ISOTROPIC, TT_BULLDOZING_MOBILISED, 0, 2000, TT_SLIP_SINKAGE_LONGITUDINAL},
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
         job j = {lib, tt_tyre_default(), tt_model_stage(cases[i].stage), cases[i].solve, -1, 0.0};
         j.model.lateral_shear = cases[i].shear;
         j.model.bulldozing = cases[i].side;
+        j.model.slip_sinkage = cases[i].slip_sinkage;
         const double straight = 1e6 * median_time(&j, cases[i].calls);
         j.slip_angle = 10.0 * M_PI / 180.0;
         const double steered = 1e6 * median_time(&j, cases[i].calls);

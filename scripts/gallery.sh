@@ -50,4 +50,9 @@ run distribution --terrain "LETE sand" --sinkage 0.04 --slip 0,0.3 --slip-angle 
 /usr/bin/python3 scripts/steering_figures.py "$tt" "$out"
 # Ishigami et al. (2007)'s wheel and soil (the terratyre package scripts/setup.sh installs)
 /usr/bin/python3 scripts/ishigami_comparison.py "$out"
+# the measured smooth wheel under slip angle, one fitted record (its example)
+cal=$(mktemp -d)
+bash examples/calibrate_slip_angle.sh "$cal" "$(dirname "$tt")" >/dev/null
+cp "$cal/slip_angle_validation.png" "$out/slip_angle_validation.png"
+rm -rf "$cal"
 echo "figures in $out/"

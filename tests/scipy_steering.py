@@ -53,14 +53,15 @@ def integral(f, cuts):
 class Wheel:
     """One contact: terrain, hub sinkage z0, slip, slip angle beta [rad]."""
 
-    def __init__(self, terrain, z0, slip, beta, shear="isotropic", side="mobilised", ky=None, lugs=True):
+    def __init__(self, terrain, z0, slip, beta, shear="isotropic", side="mobilised", ky=None, lugs=True,
+                 wall_friction="none"):
         law, n, m1, m2, c, phi_deg, K, c1, c2, gamma = TERRAINS[terrain]
         self.k = (m1 / B + m2) if law == "bekker" else (m1 + B * m2) / B**n
         self.n, self.c, self.K, self.Ky = n, c, K, ky if ky else K
         self.phi = math.radians(phi_deg)
         self.tan_phi = math.tan(self.phi)
         self.t = T if lugs else 0.0
-        self.lugs, self.shear, self.side = lugs, shear, side
+        self.lugs, self.shear, self.side, self.wall_friction = lugs, shear, side, wall_friction
         self.z0, self.slip, self.beta = z0, slip, beta
         self.kappa = 1 - slip if slip >= 0 else 1 / (1 + slip)
         self.tf = math.acos(1 - z0 / R)
@@ -148,8 +149,12 @@ class Wheel:
         W, DP, M, Fy, Mz = (B * v for v in (W, DP, M, Fy, Mz))
         if self.beta != 0 and self.side != "none":
             sign = -math.copysign(1.0, self.beta)
-            Fy += sign * integral(self.wall, cuts)
+            Fb = integral(self.wall, cuts)
+            Fy += sign * Fb
             Mz += sign * integral(lambda t: self.wall(t) * self.rho(t) * math.sin(t), cuts)
+            if self.wall_friction == "soil":  # tan(phi) F_b along -x at y = +-b/2, the leading side
+                DP -= self.tan_phi * Fb
+                Mz += math.copysign(1.0, self.beta) * 0.5 * B * self.tan_phi * Fb
         return W, DP, M, Fy, Mz
 
     def set_circle(self, rs):
@@ -206,6 +211,8 @@ def run(tool, case):
         args += ["--set", f"Ky={opts['ky']}"]
     if opts.get("side"):
         args += ["--bulldozing", opts["side"]]
+    if opts.get("wall_friction"):
+        args += ["--wall-friction", opts["wall_friction"]]
     done = subprocess.run(args, capture_output=True, text=True)
     if done.returncode != 0:
         raise RuntimeError(f"{' '.join(args)}: exit {done.returncode}: {done.stderr.strip()}")
@@ -231,6 +238,8 @@ def cases():
         out.append(("contact", terrain, 0.03, 0.3, 20.0, {"side": "wall-travel"}))
         out.append(("contact", terrain, 0.03, -0.95, 10.0, {"side": "wall-travel"}))
         out.append(("contact", terrain, 0.03, -0.4, 3.0, {"side": "wall-travel", "full": True}))
+        out.append(("contact", terrain, 0.03, 0.3, 20.0, {"side": "wall-travel", "wall_friction": "soil"}))
+        out.append(("contact", terrain, 0.03, -0.6, -35.0, {"wall_friction": "soil"}))
         out.append(("contact", terrain, 0.03, 0.3, 20.0, {"side": "full", "full": True}))
     return out
 

@@ -96,6 +96,46 @@ static void odd_and_even_in_beta(void **state)
     tt_terrain_library_free(&lib);
 }
 
+/* The same symmetry with the options fitted to measured wheels: bulldozing
+ * full (published), full-horizontal and wall-travel, friction on the wall,
+ * the exponent of the total slip (on a bekker-slip soil). */
+static void odd_and_even_with_the_measured_options(void **state)
+{
+    (void)state;
+    tt_terrain_library lib = test_library();
+    const double betas[] = {3.0 * DEG, 30.0 * DEG, 70.0 * DEG};
+    const tt_bulldozing walls[] = {TT_BULLDOZING_FULL, TT_BULLDOZING_FULL_HORIZONTAL, TT_BULLDOZING_WALL_TRAVEL};
+    int compared = 0;
+    for (size_t t = 0; t < lib.count; ++t) {
+        tt_terrain soil = lib.entries[t].soil;
+        if (soil.law == TT_LAW_BEKKER) { /* the exponent grows with slip: slip_sinkage reads it */
+            soil.law = TT_LAW_BEKKER_SLIP;
+            soil.n1 = 0.1;
+            soil.n2 = 0.4;
+        }
+        for (size_t w = 0; w < sizeof walls / sizeof walls[0]; ++w)
+            for (size_t k = 0; k < sizeof slips / sizeof slips[0]; ++k)
+                for (size_t j = 0; j < sizeof betas / sizeof betas[0]; ++j) {
+                    tt_model m = model_of(TT_STAGE_TREAD, TT_LATERAL_SHEAR_ISOTROPIC, walls[w]);
+                    m.wall_friction = TT_WALL_FRICTION_SOIL;
+                    m.slip_sinkage = TT_SLIP_SINKAGE_TOTAL;
+                    tt_contact p, n;
+                    if (eval(&soil, &m, 0.03, slips[k], betas[j], &p) < 0)
+                        continue;
+                    assert_true(eval(&soil, &m, 0.03, slips[k], -betas[j], &n) >= 0);
+                    const double s = scale(&p) + fabs(p.Fy);
+                    assert_true(fabs(p.W - n.W) <= 1e-13 * s && fabs(p.DP - n.DP) <= 1e-13 * s);
+                    assert_true(fabs(p.M - n.M) <= 1e-13 * s * 0.4);
+                    assert_true(fabs(p.Fy + n.Fy) <= 1e-13 * s && fabs(p.Mz + n.Mz) <= 1e-13 * s * 0.4);
+                    assert_true(p.Fy < 0.0 && p.bulldozing <= 0.0);
+                    ++compared;
+                }
+    }
+    print_message("  +beta against -beta, measured options: %d pairs\n", compared);
+    assert_true(compared > 500);
+    tt_terrain_library_free(&lib);
+}
+
 /* Isotropic shear: |tau| <= c + p tan(phi) on the base and min(mu p_lug,
  * c + p_lug tan(phi)) on the lug tips, at every point. */
 static void isotropic_shear_within_strength(void **state)
@@ -227,6 +267,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(straight_ahead_limit),
         cmocka_unit_test(odd_and_even_in_beta),
+        cmocka_unit_test(odd_and_even_with_the_measured_options),
         cmocka_unit_test(isotropic_shear_within_strength),
         cmocka_unit_test(load_balance_under_a_slip_angle),
         cmocka_unit_test(lateral_force_rises_and_saturates),

@@ -41,6 +41,7 @@ typedef enum tt_choice_id {
     TT_CHOICE_LATERAL_SHEAR, /* tt_lateral_shear, "lateral_shear" */
     TT_CHOICE_BULLDOZING,   /* tt_bulldozing, "bulldozing" */
     TT_CHOICE_SLIP_SINKAGE, /* tt_slip_sinkage, "slip_sinkage" */
+    TT_CHOICE_WALL_FRICTION, /* tt_wall_friction, "wall_friction" */
     TT_CHOICE_COUNT
 } tt_choice_id;
 

@@ -63,6 +63,11 @@ extern "C" {
     X(TT_SLIP_SINKAGE_LONGITUDINAL, "longitudinal", "the slip along the heading alone")     \
     X(TT_SLIP_SINKAGE_TOTAL, "total", "the slip of the hub's whole velocity against the rim (Pavlov & Johnson)")
 
+/* Friction on the side wall as it bulldozes (docs/steering.md). */
+#define TT_WALL_FRICTION_LIST(X)                                                             \
+    X(TT_WALL_FRICTION_NONE, "none", "the bulldozing force is normal to the wall")          \
+    X(TT_WALL_FRICTION_SOIL, "soil", "the soil wedge slides along the wall with tan(phi): tan(phi) F_b against the travel")
+
 /* The report's stages, cumulative. */
 #define TT_STAGE_LIST(X)                                                                     \
     X(TT_STAGE_FRONT, "front", "Bekker, front only")                                         \
@@ -87,6 +92,8 @@ typedef enum tt_lateral_shear { TT_LATERAL_SHEAR_LIST(TT_CHOICE_ENUM) } tt_later
 typedef enum tt_bulldozing { TT_BULLDOZING_LIST(TT_CHOICE_ENUM) } tt_bulldozing;
 #define TT_BULLDOZING_COUNT TT_CHOICE_COUNT_OF(TT_BULLDOZING_LIST)
 typedef enum tt_slip_sinkage { TT_SLIP_SINKAGE_LIST(TT_CHOICE_ENUM) } tt_slip_sinkage;
+typedef enum tt_wall_friction { TT_WALL_FRICTION_LIST(TT_CHOICE_ENUM) } tt_wall_friction;
+#define TT_WALL_FRICTION_COUNT TT_CHOICE_COUNT_OF(TT_WALL_FRICTION_LIST)
 #define TT_SLIP_SINKAGE_COUNT TT_CHOICE_COUNT_OF(TT_SLIP_SINKAGE_LIST)
 #define TT_STAGE_COUNT TT_CHOICE_COUNT_OF(TT_STAGE_LIST)
 
@@ -111,6 +118,7 @@ typedef struct tt_model {
     tt_lateral_shear lateral_shear; /* shear under combined slip (read when beta != 0) */
     tt_bulldozing bulldozing;       /* side-wall bulldozing (read when beta != 0) */
     tt_slip_sinkage slip_sinkage;   /* the slip of a slip-dependent exponent (read when beta != 0) */
+    tt_wall_friction wall_friction; /* friction on the bulldozing side wall (read when beta != 0) */
 } tt_model;
 
 
@@ -130,12 +138,13 @@ TT_API const char *tt_braking_name(tt_braking b);
 TT_API const char *tt_lateral_shear_name(tt_lateral_shear s);
 TT_API const char *tt_bulldozing_name(tt_bulldozing b);
 TT_API const char *tt_slip_sinkage_name(tt_slip_sinkage s);
+TT_API const char *tt_wall_friction_name(tt_wall_friction f);
 
 /* Numeric fields of tt_model with ranges (enums and switches are not in it). */
 TT_API const tt_param_info *tt_model_params(size_t *count);
 
 /* The named switches of tt_model (pressure, exit, theta_m, base_shear,
- * braking, math, lateral_shear, bulldozing, slip_sinkage): each an int-sized enum at
+ * braking, math, lateral_shear, bulldozing, slip_sinkage, wall_friction): each an int-sized enum at
  * offset, named by tt_choice(id); tread and pneumatic are the two flags. */
 typedef struct tt_model_switch {
     tt_choice_id id;

@@ -152,7 +152,7 @@ class Tyre:
 
 
 _SWITCHES = ("pressure", "exit", "theta_m", "base_shear", "braking", "math", "lateral_shear", "bulldozing",
-             "slip_sinkage", "tread", "pneumatic")
+             "slip_sinkage", "wall_friction", "tread", "pneumatic")
 
 
 class Model:

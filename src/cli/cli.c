@@ -75,7 +75,7 @@ enum {
     OPT_TERRAIN = 1, OPT_TERRAIN_FILE, OPT_SET, OPT_TYRE, OPT_MODEL, OPT_STAGE, OPT_PRESSURE, OPT_EXIT,
     OPT_LAMBDA, OPT_THETA_M, OPT_TREAD, OPT_BASE_SHEAR, OPT_PNEUMATIC, OPT_PASSES, OPT_NODES,
     OPT_SINKAGE_LIMIT, OPT_MATH, OPT_OUTPUT, OPT_CSV, OPT_ALLOW_LARGE, OPT_THETA_R, OPT_BRAKING,
-    OPT_LATERAL_SHEAR, OPT_BULLDOZING, OPT_FITTED, OPT_SLIP_SINKAGE
+    OPT_LATERAL_SHEAR, OPT_BULLDOZING, OPT_FITTED, OPT_SLIP_SINKAGE, OPT_WALL_FRICTION
 };
 
 /* A row for the numeric setting --theta-m DEG reads (the option itself
@@ -123,6 +123,9 @@ static const cli_option common_rows[] = {
     {"--slip-sinkage", NULL, CLI_CHOICE, 0, 0, TT_CHOICE_SLIP_SINKAGE, CLI_NO_TABLE, NULL,
      "the slip a slip-dependent exponent (bekker-slip) reads under a slip angle:\n"
      "longitudinal (the default) or total (the hub's whole velocity against the rim)", OPT_SLIP_SINKAGE},
+    {"--wall-friction", NULL, CLI_CHOICE, 0, 0, TT_CHOICE_WALL_FRICTION, CLI_NO_TABLE, NULL,
+     "friction on the bulldozing side wall: none (the default) or soil (tan(phi) of the\n"
+     "bulldozing force, against the travel)", OPT_WALL_FRICTION},
     {"--passes", "N", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, "pneumatic_passes",
      "pneumatic passes: 0 converges, 3 is the report's loop", OPT_PASSES},
     {"--nodes", "N", CLI_TEXT, 0, 0, 0, CLI_NO_TABLE, "nodes", "Gauss-Legendre nodes per contact segment", OPT_NODES},
@@ -178,6 +181,7 @@ static int take_common(void *ctx, const cli_option *o, const cli_value *v)
     case OPT_LATERAL_SHEAR: r->lateral_shear = v->choice; break;
     case OPT_BULLDOZING: r->bulldozing = v->choice; break;
     case OPT_SLIP_SINKAGE: r->slip_sinkage = v->choice; break;
+    case OPT_WALL_FRICTION: r->wall_friction = v->choice; break;
     case OPT_BASE_SHEAR: r->base_shear = v->choice; break;
     case OPT_MATH: r->math = v->choice; break;
     case OPT_TREAD: r->tread = v->choice; break;
@@ -315,6 +319,8 @@ static int build_models(cli *c, const cli_raw *r, const cli_spec *spec, const cl
             m->bulldozing = (tt_bulldozing)r->bulldozing;
         if (r->slip_sinkage >= 0)
             m->slip_sinkage = (tt_slip_sinkage)r->slip_sinkage;
+        if (r->wall_friction >= 0)
+            m->wall_friction = (tt_wall_friction)r->wall_friction;
         if (r->math >= 0)
             m->math = (tt_math)r->math;
         if (r->tread >= 0)
@@ -348,7 +354,7 @@ int cli_read(cli *c, cli_raw *r, int argc, char **argv, const cli_spec *spec, co
 {
     memset(r, 0, sizeof *r);
     r->pressure = r->exit = r->theta_m = r->tread = r->base_shear = r->pneumatic = r->math =
-        r->braking = r->lateral_shear = r->bulldozing = r->slip_sinkage = -1;
+        r->braking = r->lateral_shear = r->bulldozing = r->slip_sinkage = r->wall_friction = -1;
     const size_t slots = (size_t)argc + 1;
     r->sets = calloc(slots, sizeof *r->sets);
     r->tyre = calloc(slots, sizeof *r->tyre);

@@ -65,7 +65,8 @@ typedef struct cli_raw {
     const char **sets, **tyre, **model_sets;
     int set_count, tyre_count, model_set_count;
     /* switches applied to every stage's model, -1 when not given */
-    int pressure, exit, theta_m, tread, base_shear, pneumatic, math, braking, lateral_shear, bulldozing, slip_sinkage;
+    int pressure, exit, theta_m, tread, base_shear, pneumatic, math, braking, lateral_shear, bulldozing, slip_sinkage,
+        wall_friction;
     /* --lambda, --nodes, ...: model settings whose row names the key */
     struct cli_setting {
         const cli_option *option;

@@ -111,9 +111,10 @@ void cli_write_header(FILE *f, const cli *c, const char *what)
         cli_model_summary(&c->models[k], buf, sizeof buf);
         fprintf(f, "# model %s: %s\n", c->model_labels[k], buf);
         if (c->lateral)
-            fprintf(f, "# model %s under a slip angle: lateral_shear=%s bulldozing=%s slip_sinkage=%s\n",
-                    c->model_labels[k], tt_lateral_shear_name(c->models[k].lateral_shear),
-                    tt_bulldozing_name(c->models[k].bulldozing), tt_slip_sinkage_name(c->models[k].slip_sinkage));
+            fprintf(f, "# model %s under a slip angle: lateral_shear=%s bulldozing=%s slip_sinkage=%s "
+                       "wall_friction=%s\n", c->model_labels[k], tt_lateral_shear_name(c->models[k].lateral_shear),
+                    tt_bulldozing_name(c->models[k].bulldozing), tt_slip_sinkage_name(c->models[k].slip_sinkage),
+                    tt_wall_friction_name(c->models[k].wall_friction));
     }
 }
 
@@ -128,9 +129,9 @@ static void write_single_track(FILE *f, const tt_scenario *sc)
             v->mass, v->yaw_inertia, v->cg_to_front, v->cg_to_rear, v->wheel_inertia, v->tyres_per_axle,
             v->gravity, v->slip_speed, v->torque_front, v->torque_rear, v->steer * deg, v->steer_amplitude * deg,
             v->steer_period, v->steer_start);
-    fprintf(f, "# model under a slip angle: lateral_shear=%s bulldozing=%s slip_sinkage=%s\n",
+    fprintf(f, "# model under a slip angle: lateral_shear=%s bulldozing=%s slip_sinkage=%s wall_friction=%s\n",
             tt_lateral_shear_name(sc->model.lateral_shear), tt_bulldozing_name(sc->model.bulldozing),
-            tt_slip_sinkage_name(sc->model.slip_sinkage));
+            tt_slip_sinkage_name(sc->model.slip_sinkage), tt_wall_friction_name(sc->model.wall_friction));
     fprintf(f, "# run: u0=%g m/s omega0=%g rad/s end_time=%g s output_interval=%g s integrator=adaptive rtol=%g\n",
             sc->speed0, sc->omega0, sc->end_time, sc->output_interval, sc->rtol);
 }

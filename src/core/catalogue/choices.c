@@ -29,6 +29,7 @@ static const tt_choice_info *const table[TT_CHOICE_COUNT] = {
     [TT_CHOICE_LATERAL_SHEAR] = &tt_choice_lateral_shear,
     [TT_CHOICE_BULLDOZING] = &tt_choice_bulldozing,
     [TT_CHOICE_SLIP_SINKAGE] = &tt_choice_slip_sinkage,
+    [TT_CHOICE_WALL_FRICTION] = &tt_choice_wall_friction,
 };
 
 const tt_choice_info *const *tt_choices(size_t *count)

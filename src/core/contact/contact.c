@@ -252,6 +252,14 @@ static tt_status evaluate(const tt_terrain *soil, const tt_tyre *tyre, const tt_
         c.bulldozing = side * res.side_F;
         c.Fy = s->b * res.Fy + c.bulldozing;
         c.Mz = s->b * res.Mz + side * res.side_M;
+        if (model->wall_friction == TT_WALL_FRICTION_SOIL) {
+            /* the wedge slides along the wall (at y = b/2 on the leading
+             * side) against the wheel's travel along its heading */
+            const double friction = s->tan_phi * res.side_F;
+            c.DP -= friction;
+            c.compaction += friction;
+            c.Mz -= side * 0.5 * s->b * friction;
+        }
     }
     c.contact_area = s->b * res.area;
     c.theta_f = s->theta_f;

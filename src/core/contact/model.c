@@ -22,6 +22,8 @@ TT_CHOICE_TABLE(tt_choice_lateral_shear, TT_LATERAL_SHEAR_LIST, "lateral_shear",
 TT_CHOICE_TABLE(tt_choice_bulldozing, TT_BULLDOZING_LIST, "bulldozing", "side-wall bulldozing under a slip angle")
 TT_CHOICE_TABLE(tt_choice_slip_sinkage, TT_SLIP_SINKAGE_LIST, "slip_sinkage",
                 "the slip of a slip-dependent sinkage exponent under a slip angle")
+TT_CHOICE_TABLE(tt_choice_wall_friction, TT_WALL_FRICTION_LIST, "wall_friction",
+                "friction on the bulldozing side wall under a slip angle")
 
 #define FIELD(name) offsetof(tt_model, name)
 #define DEG (180.0 / TT_PI)
@@ -59,7 +61,7 @@ static const tt_model_switch switches[] = {
     {TT_CHOICE_THETA_M, FIELD(theta_m)},       {TT_CHOICE_BASE_SHEAR, FIELD(base_shear)},
     {TT_CHOICE_BRAKING, FIELD(braking)},       {TT_CHOICE_MATH, FIELD(math)},
     {TT_CHOICE_LATERAL_SHEAR, FIELD(lateral_shear)}, {TT_CHOICE_BULLDOZING, FIELD(bulldozing)},
-    {TT_CHOICE_SLIP_SINKAGE, FIELD(slip_sinkage)},
+    {TT_CHOICE_SLIP_SINKAGE, FIELD(slip_sinkage)},    {TT_CHOICE_WALL_FRICTION, FIELD(wall_friction)},
 };
 
 const tt_model_switch *tt_model_switches(size_t *count)
@@ -94,6 +96,7 @@ tt_model tt_model_stage(tt_stage stage)
     m.lateral_shear = TT_LATERAL_SHEAR_ISOTROPIC;
     m.bulldozing = TT_BULLDOZING_MOBILISED;
     m.slip_sinkage = TT_SLIP_SINKAGE_LONGITUDINAL;
+    m.wall_friction = TT_WALL_FRICTION_NONE;
     switch (stage) {
     case TT_STAGE_FRONT:
         m.pressure = TT_PRESSURE_BEKKER_FRONT;
@@ -176,6 +179,11 @@ const char *tt_slip_sinkage_name(tt_slip_sinkage s)
     return tt_choice_name(&tt_choice_slip_sinkage, (int)s);
 }
 
+const char *tt_wall_friction_name(tt_wall_friction f)
+{
+    return tt_choice_name(&tt_choice_wall_friction, (int)f);
+}
+
 void tt_model_settle_implied(tt_model *m, int exit_given, int theta_m_given)
 {
     if (!exit_given) {
@@ -256,9 +264,11 @@ tt_status tt_model_validate(const tt_model *m, tt_error *err)
     if ((unsigned)m->pressure >= TT_PRESSURE_COUNT || (unsigned)m->exit >= TT_EXIT_COUNT ||
         (unsigned)m->theta_m >= TT_THETA_M_COUNT || (unsigned)m->base_shear >= TT_BASE_SHEAR_COUNT ||
         (unsigned)m->braking >= TT_BRAKING_COUNT || (unsigned)m->lateral_shear >= TT_LATERAL_SHEAR_COUNT ||
-        (unsigned)m->bulldozing >= TT_BULLDOZING_COUNT || (unsigned)m->slip_sinkage >= TT_SLIP_SINKAGE_COUNT) {
+        (unsigned)m->bulldozing >= TT_BULLDOZING_COUNT || (unsigned)m->slip_sinkage >= TT_SLIP_SINKAGE_COUNT ||
+        (unsigned)m->wall_friction >= TT_WALL_FRICTION_COUNT) {
         tt_error_set(err, "model has an unknown pressure distribution, exit angle, theta_m "
-                          "reference, base shear, braking, lateral shear, bulldozing or slip_sinkage setting");
+                          "reference, base shear, braking, lateral shear, bulldozing, slip_sinkage or wall_friction "
+                          "setting");
         return TT_ERR_INVALID;
     }
     if ((unsigned)m->math >= TT_MATH_COUNT || !tt_vm_for(m->math)) {

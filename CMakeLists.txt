@@ -42,7 +42,7 @@ set(TT_CORE_NUMERICS roots.c ode_common.c ode.c rosenbrock.c ode_adaptive.c symm
   vector_math.c vector_math_scalar.c vector_math_baseline.c)
 set(TT_CORE_SOIL pressure_law.c terrain.c)
 set(TT_CORE_CONTACT tyre.c model.c shape.c stress.c janosi.c stress_combined.c side_wall.c contact_segments.c
-  contact_quadrature.c contact.c slip.c pneumatic.c sinkage.c contact_row.c)
+  contact_quadrature.c contact.c slip.c max_stress_angle.c pneumatic.c sinkage.c contact_row.c)
 set(TT_CORE_STUDIES gradeability.c map_cell.c multipass.c)
 set(TT_CORE_VEHICLE vehicle.c torque_input.c path.c path_clearance.c quarter_car.c quarter_car_run.c quarter_car_row.c warm_predictor.c
   single_track.c single_track_run.c)

@@ -2,8 +2,10 @@
 # Calibration under slip angle: the 162 smooth-wheel trials of
 # data/measured/ (slip angles 0-75 deg, slip -1 to 0.9) fitted as one
 # record for all slip angles, with the structure docs/steering.md found
-# best (the exponent reads the total slip, the side wall is mobilised by its
-# travel into the soil), cross-validated leaving each slip angle out; then
+# best (the exponent reads the total slip and grows with the lateral slip,
+# ny; the maximum-stress coefficients grow with the slip angle, c1b and c2b;
+# the side wall is mobilised by its travel into the soil and the wedge it
+# pushes slides along it), cross-validated leaving each slip angle out; then
 # the validation figure: F_x, F_y and sinkage against the wheel-frame slip,
 # one column of panels per slip angle, the measured trials against the
 # model at the mean load.
@@ -17,12 +19,12 @@ data=$here/data/measured/single_wheel_smooth_sand_slip_angle.csv
 start=$here/data/measured/smooth_sand_start.toml
 # the testbed's wheel (r 58 mm, b 50 mm, smooth, rigid, Wong-Reece stresses);
 # gamma from the authors' measured density, 1330 kg/m^3 x 9.81 m/s^2
-setup=(--terrain-file "$start" --terrain "Smooth sand hand-tuned" --set gamma=13047
+setup=(--terrain-file "$start" --terrain "Smooth sand hand-tuned" --set gamma=13047 --set ny=0.1 --set c1b=0 --set c2b=0
        --tyre radius=0.058 --tyre width=0.05 --tyre lug_height=0 --stage wong-reece --sinkage-limit 1
-       --slip-sinkage total --bulldozing wall-travel)
+       --slip-sinkage total --bulldozing wall-travel --wall-friction soil)
 record=$out/fitted_slip_angle.toml
 echo "== one record for all slip angles: F_x (as DP), F_y and sinkage, sigmas from the repeats"
-"$tt" fit --data "$data" "${setup[@]}" --columns DP_std=,Fy_std= --fit n1,n2,kphi,c,K \
+"$tt" fit --data "$data" "${setup[@]}" --columns DP_std=,Fy_std= --fit n1,n2,ny,c1b,c2b,kphi,c,K \
     --cross-validate-by slip_angle --name "Smooth sand fitted, slip angle" -o "$record" | tee "$out/fit_slip_angle.txt"
 
 echo "== the model at each slip angle's mean load, against the wheel-frame slip"

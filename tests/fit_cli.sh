@@ -103,17 +103,18 @@ else
     bad "the calibration example: $(tail -5 "$dir/cal.log")"
 fi
 # under slip angle: the 162 trials through their example, one record for all
-# angles (docs/steering.md: today F_y 2.63 N, DP 5.27 N, sinkage 6.8 mm;
-# the issue's aim is 3 N, 3 N and 4 mm), left out angle by angle, its
+# angles (docs/steering.md: today F_y 2.98 N, DP 4.75 N, sinkage 3.6 mm,
+# leaving each angle out F_y 3.17 N and sinkage 5.1 mm; the issue's aim is
+# 3 N, 3 N and 4 mm, left out 4.5 N and 6 mm), left out angle by angle, its
 # figure, and the record predicting another wheel (5 mm lugs) with --fitted
 if bash "$src/examples/calibrate_slip_angle.sh" "$dir/angle" "$(dirname "$tt")" >"$dir/angle.log" 2>&1; then
     rmse=($(grep "^RMSE of the fit" "$dir/angle.log" | sed -E 's/.*DP ([0-9.e+-]+) N  sinkage ([0-9.e+-]+) m  Fy ([0-9.e+-]+) N.*/\1 \2 \3/'))
-    cvfy=$(grep "^RMSE leaving each of 6 slip angles out" "$dir/angle.log" | sed -E 's/.*Fy ([0-9.e+-]+) N.*/\1/')
-    echo "   slip angles 0-75: DP ${rmse[0]} N, sinkage ${rmse[1]} m, F_y ${rmse[2]} N; leaving each angle out F_y $cvfy N"
-    if /usr/bin/python3 -c "import sys; r=[float(v) for v in sys.argv[1:]]; sys.exit(not (r[2] < 3.0 and r[0] < 5.6 and r[1] < 0.0072 and r[3] < 3.2))" \
-        "${rmse[@]}" "$cvfy" && [ "$(grep -c 'left out .* deg' "$dir/angle.log")" -eq 6 ] && [ -s "$dir/angle/slip_angle_validation.png" ] &&
+    cv=($(grep "^RMSE leaving each of 6 slip angles out" "$dir/angle.log" | sed -E 's/.*sinkage ([0-9.e+-]+) m  Fy ([0-9.e+-]+) N.*/\1 \2/'))
+    echo "   slip angles 0-75: DP ${rmse[0]} N, sinkage ${rmse[1]} m, F_y ${rmse[2]} N; leaving each angle out sinkage ${cv[0]} m, F_y ${cv[1]} N"
+    if /usr/bin/python3 -c "import sys; r=[float(v) for v in sys.argv[1:]]; sys.exit(not (r[0] < 5.0 and r[1] < 0.004 and r[2] < 3.0 and r[3] < 0.006 and r[4] < 4.5))" \
+        "${rmse[@]}" "${cv[@]}" && [ "$(grep -c 'left out .* deg' "$dir/angle.log")" -eq 6 ] && [ -s "$dir/angle/slip_angle_validation.png" ] &&
         [ "$(grep -vc '^angle' "$dir/angle/slip_angle_model.csv")" -gt 200 ]; then
-        ok "measured wheel under slip angle: F_y within 3 N over 0-75 deg from one record, each angle left out in turn, figure drawn"
+        ok "measured wheel under slip angle: one record for 0-75 deg within 3 N of F_y and 4 mm of sinkage, each angle left out within 4.5 N and 6 mm, figure drawn"
     else
         bad "slip-angle fit: $(grep -E 'RMSE|left out' "$dir/angle.log")"
     fi

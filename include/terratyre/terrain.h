@@ -57,6 +57,10 @@ typedef struct tt_terrain {
                         * (bekker-slip law; NaN: n1 on both sides) */
     double Ky;         /* lateral Janosi modulus [m] (lateral_shear = independent);
                         * 0 or NaN: the same as K */
+    double ny;         /* growth of the exponent with the lateral slip |v_y| / max(r omega,
+                        * |v|) under a slip angle [-] (bekker-slip; NaN: not given, none) */
+    double c1b;        /* growth of c1 with |beta| [1/rad] under a slip angle (NaN: none) */
+    double c2b;        /* growth of c2 with |beta| [1/rad] under a slip angle (NaN: none) */
 } tt_terrain;
 
 /* The numeric fields of tt_terrain with units and ranges. */

@@ -397,6 +397,54 @@ def test_total_slip_drives_the_exponent_under_a_slip_angle():
             assert tt.contact(soil, model=plain, sinkage=0.04, slip=slip, slip_angle=beta)["W_N"] != a["W_N"]
 
 
+def test_lateral_slip_grows_the_exponent_by_ny():
+    """ny: under a slip angle the bekker-slip exponent grows by ny |v_y| /
+    max(r w, |v|) (docs/steering.md), |v_y| / (r w) = kappa tan(beta): the
+    contact equals that of the fixed exponent formed from the formula; a
+    terrain without ny, or straight ahead, is unchanged bit for bit."""
+    soil = tt.Terrain.library("LETE sand").with_values(law="bekker-slip", n1=0.2, n2=0.6, gamma=15000.0)
+    digging = soil.with_values(ny=0.3)
+    model = tt.Model("wong-reece", slip_sinkage="total", bulldozing="wall-travel", wall_friction="soil")
+    plain = tt.Model("wong-reece", bulldozing="wall-travel", wall_friction="soil")
+    for slip, deg in ((0.3, 40.0), (0.0, 30.0), (-0.4, 60.0), (0.6, 75.0), (-1.0, 20.0)):
+        beta = math.radians(deg)
+        a = tt.contact(digging, model=model, sinkage=0.04, slip=slip, slip_angle=beta)
+        if slip <= -1.0:
+            s_total, s_lateral = -1.0, abs(math.sin(beta))
+        else:
+            kappa = 1 - slip if slip >= 0 else 1 / (1 + slip)
+            q = kappa / math.cos(beta)
+            s_total = 1 - q if q <= 1 else 1 / q - 1
+            s_lateral = kappa * math.tan(beta) / max(1.0, q)
+        n = soil.values["n"] + (0.6 if s_total < 0 else 0.2) * abs(s_total) + 0.3 * s_lateral
+        b = tt.contact(soil.with_values(law="bekker", n=n), model=plain, sinkage=0.04, slip=slip, slip_angle=beta)
+        for k in ("W_N", "DP_N", "M_Nm", "Fy_N", "Mz_Nm"):
+            assert a[k] == pytest.approx(b[k], rel=1e-12, abs=1e-12), (slip, deg, k)
+        without = tt.contact(soil, model=model, sinkage=0.04, slip=slip, slip_angle=beta)
+        assert without["W_N"] != a["W_N"]
+    straight = [tt.contact(t, model=model, sinkage=0.04, slip=0.3)["W_N"] for t in (soil, digging)]
+    assert straight[0] == straight[1]
+
+
+def test_theta_m_coefficients_linear_in_the_slip_angle():
+    """c1b, c2b: under a slip angle theta_m = (c1 + c1b |beta| + (c2 + c2b
+    |beta|) i) (theta_f + theta_r) - theta_r: the contact equals that of a
+    terrain with those c1, c2 (docs/steering.md); straight ahead unchanged."""
+    soil = tt.Terrain.library("LETE sand")
+    tilted = soil.with_values(c1b=-0.35, c2b=0.4)
+    model = tt.Model("wong-reece", bulldozing="wall-travel")
+    for slip, deg in ((0.3, 40.0), (-0.4, -60.0), (0.7, 10.0)):
+        beta = math.radians(deg)
+        a = tt.contact(tilted, model=model, sinkage=0.04, slip=slip, slip_angle=beta)
+        same = soil.with_values(c1=soil.values["c1"] - 0.35 * abs(beta), c2=soil.values["c2"] + 0.4 * abs(beta))
+        b = tt.contact(same, model=model, sinkage=0.04, slip=slip, slip_angle=beta)
+        for k in ("W_N", "DP_N", "M_Nm", "Fy_N", "Mz_Nm", "theta_m_deg"):
+            assert a[k] == pytest.approx(b[k], rel=1e-12, abs=1e-12), (slip, deg, k)
+        assert a["theta_m_deg"] != tt.contact(soil, model=model, sinkage=0.04, slip=slip, slip_angle=beta)["theta_m_deg"]
+    straight = [tt.contact(t, model=model, sinkage=0.04, slip=0.3) for t in (soil, tilted)]
+    assert straight[0]["W_N"] == straight[1]["W_N"] and straight[0]["theta_m_deg"] == straight[1]["theta_m_deg"]
+
+
 def test_fit_under_a_slip_angle_recovers_its_soil(tmp_path):
     """Rows made by the model itself at known values, under slip angles, with
     the speeds a testbed logs (the slip column from the total speed, as the

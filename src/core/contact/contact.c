@@ -7,20 +7,11 @@
 
 #include "base/error.h"
 #include "contact/pneumatic.h"
+#include "contact/max_stress_angle.h"
 #include "contact/slip.h"
 #include "contact/side_wall.h"
 #include "contact/stress.h"
 #include "numerics/vector_math.h"
-
-/* Wong & Reece 1967 Part II: at theta_m the absolute velocity of the rim
- * leans from the rim's normal by the angle of the passive failure plane,
- * pi/4 - phi/2: tan(pi/4 - phi/2) = (cos theta_m - 1/kappa) / sin theta_m,
- * whose root is acos(cos(d) / kappa) - d with d = pi/4 - phi/2. */
-double tt_towed_theta_m(double phi, double kappa)
-{
-    const double d = TT_PI / 4 - phi / 2;
-    return acos(cos(d) / kappa) - d;
-}
 
 static tt_status check_inputs(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
                               double z0, double slip, tt_error *err)
@@ -115,10 +106,12 @@ static double exit_angle(const tt_model *model, double z0, tt_shape *s)
     return fmin(theta_r, s->theta_f);
 }
 
-/* The sinkage exponent at slip (and what follows from it). */
-static void set_exponent(tt_shape *s, const tt_terrain *soil, double slip)
+/* The sinkage exponent at slip and lateral slip (and what follows from it). */
+static void set_exponent(tt_shape *s, const tt_terrain *soil, double slip, double lateral)
 {
     s->n = tt_terrain_exponent(soil, slip);
+    if (soil->law == TT_LAW_BEKKER_SLIP && lateral > 0.0 && !isnan(soil->ny))
+        s->n += soil->ny * lateral; /* the wheel digs in as it slides sideways */
     s->lug_pressure_factor = pow((s->r + s->t) / s->r, s->n);
     /* node grading u^beta at an edge where p ~ x^n: the integrand then
      * behaves like u^(beta (n+1) - 1); beta = 4 keeps that smooth for the
@@ -127,8 +120,8 @@ static void set_exponent(tt_shape *s, const tt_terrain *soil, double slip)
 }
 
 static tt_status shape_setup(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
-                             const tt_terrain_state *state, double z0, double slip, double n_slip, tt_shape *s,
-                             tt_error *err)
+                             const tt_terrain_state *state, double z0, double slip, double beta, double n_slip,
+                             double n_lateral, tt_shape *s, tt_error *err)
 {
     tt_status st = check_inputs(soil, tyre, model, z0, slip, err);
     if (st != TT_OK)
@@ -152,7 +145,7 @@ static tt_status shape_setup(const tt_terrain *soil, const tt_tyre *tyre, const 
     s->t = model->tread ? tyre->lug_height : 0.0;
     s->a = tyre->lug_fraction;
     s->mu = tyre->lug_friction;
-    set_exponent(s, soil, n_slip);
+    set_exponent(s, soil, n_slip, n_lateral);
     s->locked = slip <= -1.0;
     s->kappa = s->locked ? INFINITY : tt_slip_speed_ratio(slip);
     s->z0 = z0;
@@ -164,24 +157,8 @@ static tt_status shape_setup(const tt_terrain *soil, const tt_tyre *tyre, const 
     const double theta_r = exit_angle(model, z0, s);
     s->theta_r = theta_r;
     s->lo = -theta_r;
-    if (model->pressure == TT_PRESSURE_WONG_REECE) {
-        s->towed = model->braking == TT_BRAKING_TOWED && slip < 0.0;
-        double tm;
-        if (model->theta_m == TT_THETA_M_FIXED)
-            tm = model->max_stress_angle;
-        else if (s->towed)
-            tm = tt_towed_theta_m(soil->phi, s->kappa);
-        else if (model->theta_m == TT_THETA_M_TOTAL)
-            tm = (soil->c1 + soil->c2 * slip) * (s->theta_f + theta_r) - theta_r;
-        else
-            tm = (soil->c1 + soil->c2 * slip) * s->theta_f;
-        s->theta_m = fmin(fmax(tm, -theta_r), s->theta_f);
-        s->sin_m = sin(s->theta_m);
-        /* Part II's front region: the soil wedge moves with the rim so that
-         * the slip vanishes at the entry and at theta_m */
-        const double span = s->theta_f - s->theta_m;
-        s->towed_rate = span > 1e-12 ? (s->sin_f - s->sin_m) / span : cos(s->theta_f);
-    }
+    if (model->pressure == TT_PRESSURE_WONG_REECE)
+        tt_shape_set_theta_m(s, soil, model, slip, beta);
     tt_shape_update_return(s);
     return TT_OK;
 }
@@ -205,6 +182,23 @@ static tt_status set_slip_angle(const tt_terrain *soil, const tt_model *model, d
     return tt_side_wall_setup(s, soil, err);
 }
 
+/* F_y, M_z and the side wall's share: its bulldozing pushed against the
+ * lateral motion and, with wall_friction, the wedge sliding along the wall
+ * (at y = b/2 on the leading side) against the travel along the heading. */
+static void add_lateral(const tt_shape *s, const tt_model *model, const tt_resultants *res, tt_contact *c)
+{
+    const double side = s->tan_beta > 0.0 ? -1.0 : 1.0;
+    c->bulldozing = side * res->side_F;
+    c->Fy = s->b * res->Fy + c->bulldozing;
+    c->Mz = s->b * res->Mz + side * res->side_M;
+    if (model->wall_friction == TT_WALL_FRICTION_SOIL) {
+        const double friction = s->tan_phi * res->side_F;
+        c->DP -= friction;
+        c->compaction += friction;
+        c->Mz -= side * 0.5 * s->b * friction;
+    }
+}
+
 static tt_status evaluate(const tt_terrain *soil, const tt_tyre *tyre, const tt_model *model,
                           const tt_kinematics *kin, tt_shape *s, tt_contact *out, tt_error *err)
 {
@@ -222,7 +216,8 @@ static tt_status evaluate(const tt_terrain *soil, const tt_tyre *tyre, const tt_
         tt_error_set(err, "lateral slip v_y / (r omega) = %g must be finite", kin->lateral_slip);
         return TT_ERR_INVALID;
     }
-    tt_status st = shape_setup(soil, tyre, model, kin->terrain_state, z0, slip, tt_exponent_slip(model, kin), s, err);
+    tt_status st = shape_setup(soil, tyre, model, kin->terrain_state, z0, slip, kin->slip_angle,
+                               tt_exponent_slip(model, kin), tt_lateral_slip_ratio(kin), s, err);
     if (st == TT_OK)
         st = set_slip_angle(soil, model, kin->slip_angle, s, err);
     s->lateral_given = kin->has_lateral_slip;
@@ -247,20 +242,8 @@ static tt_status evaluate(const tt_terrain *soil, const tt_tyre *tyre, const tt_
     c.M = s->b * res.M;
     c.thrust = s->b * res.thrust;
     c.compaction = s->b * res.compaction;
-    if (s->lateral) { /* the side wall is pushed against the lateral motion */
-        const double side = s->tan_beta > 0.0 ? -1.0 : 1.0;
-        c.bulldozing = side * res.side_F;
-        c.Fy = s->b * res.Fy + c.bulldozing;
-        c.Mz = s->b * res.Mz + side * res.side_M;
-        if (model->wall_friction == TT_WALL_FRICTION_SOIL) {
-            /* the wedge slides along the wall (at y = b/2 on the leading
-             * side) against the wheel's travel along its heading */
-            const double friction = s->tan_phi * res.side_F;
-            c.DP -= friction;
-            c.compaction += friction;
-            c.Mz -= side * 0.5 * s->b * friction;
-        }
-    }
+    if (s->lateral)
+        add_lateral(s, model, &res, &c);
     c.contact_area = s->b * res.area;
     c.theta_f = s->theta_f;
     c.theta_r = s->theta_r;

@@ -24,3 +24,14 @@ double tt_exponent_slip(const tt_model *model, const tt_kinematics *kin)
     const double q = hypot(kappa, kin->has_lateral_slip ? kin->lateral_slip : kappa * tan(kin->slip_angle));
     return q <= 1.0 ? 1.0 - q : 1.0 / q - 1.0;
 }
+
+double tt_lateral_slip_ratio(const tt_kinematics *kin)
+{
+    if (kin->slip_angle == 0.0 && !kin->has_lateral_slip)
+        return 0.0;
+    if (kin->slip <= -1.0)
+        return fabs(sin(kin->slip_angle));
+    const double kappa = tt_slip_speed_ratio(kin->slip);
+    const double lateral = kin->has_lateral_slip ? kin->lateral_slip : kappa * tan(kin->slip_angle);
+    return fabs(lateral) / fmax(1.0, hypot(kappa, lateral));
+}

@@ -14,4 +14,9 @@
  * checks them before it uses the answer). */
 double tt_exponent_slip(const tt_model *model, const tt_kinematics *kin);
 
+/* The lateral slip |v_y| / max(r omega, |v|) in [0, 1] under a slip angle
+ * (0 straight ahead; |sin beta| on a locked wheel): the bekker-slip law's
+ * exponent grows by ny times it. */
+double tt_lateral_slip_ratio(const tt_kinematics *kin);
+
 #endif

@@ -44,7 +44,7 @@ static const tt_law_row rows[TT_LAW_COUNT] = {
     [TT_LAW_BEKKER] = {{FIELD(kc), FIELD(kphi), 0}, bekker, fixed_exponent},
     [TT_LAW_WONG_REECE] = {{FIELD(k1), FIELD(k2), 0}, wong_reece, fixed_exponent},
     [TT_LAW_REECE] = {{FIELD(kc_prime), FIELD(kphi_prime), 0}, reece, fixed_exponent},
-    [TT_LAW_BEKKER_SLIP] = {{FIELD(kc), FIELD(kphi), FIELD(n1), FIELD(n2), 0}, bekker, slip_exponent},
+    [TT_LAW_BEKKER_SLIP] = {{FIELD(kc), FIELD(kphi), FIELD(n1), FIELD(n2), FIELD(ny), 0}, bekker, slip_exponent},
 };
 
 const tt_law_row *tt_law_row_of(tt_pressure_law law)

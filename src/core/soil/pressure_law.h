@@ -11,7 +11,7 @@
 extern const tt_choice_info tt_choice_law;
 
 typedef struct tt_law_row {
-    size_t reads[5]; /* offsets in tt_terrain of the law's own fields, 0-terminated */
+    size_t reads[6]; /* offsets in tt_terrain of the law's own fields, 0-terminated */
     double (*coefficient)(const tt_terrain *soil, double width); /* k [N/m^(n+2)] */
     double (*exponent)(const tt_terrain *soil, double slip);     /* n [-] */
 } tt_law_row;

@@ -39,6 +39,13 @@ static const tt_param_info params[] = {
      "growth of the sinkage exponent with |slip| under skid (bekker-slip; not given: n1)", NULL, 0},
     {"Ky", "m", FIELD(Ky), 0.0, INFINITY, TT_PARAM_OPTIONAL,
      "lateral Janosi shear modulus (read by lateral_shear = independent; 0 or not given: K)", NULL, 0},
+    {"ny", "-", FIELD(ny), -1.0, 5.0, TT_PARAM_OPTIONAL,
+     "growth of the sinkage exponent with the lateral slip under a slip angle (bekker-slip; not given: none)",
+     NULL, 0},
+    {"c1b", "1/rad", FIELD(c1b), -5.0, 5.0, TT_PARAM_OPTIONAL,
+     "growth of c1 with |slip angle| (read by theta_m = total, entry under a slip angle; not given: none)", NULL, 0},
+    {"c2b", "1/rad", FIELD(c2b), -5.0, 5.0, TT_PARAM_OPTIONAL,
+     "growth of c2 with |slip angle| (read by theta_m = total, entry under a slip angle; not given: none)", NULL, 0},
 };
 
 _Static_assert(sizeof params / sizeof params[0] <= TT_TERRAIN_PARAM_MAX,

@@ -7,25 +7,8 @@
 set -u
 tt=$1
 src=$2
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-fail=0
-pass=0
-ok() { pass=$((pass + 1)); echo "ok: $1"; }
-bad() { fail=$((fail + 1)); echo "FAIL: $1"; }
-
-# expect_error NAME PATTERN ARGS...: exit status non-zero, stderr matches
-expect_error() {
-    local name=$1 pattern=$2
-    shift 2
-    if "$tt" "$@" >"$dir/out" 2>"$dir/err"; then
-        bad "$name: exit status 0"
-    elif grep -qE -- "$pattern" "$dir/err"; then
-        ok "$name: $(head -c 200 "$dir/err")"
-    else
-        bad "$name: message '$(cat "$dir/err")' lacks /$pattern/"
-    fi
-}
+source "$(dirname "$0")/checks.sh"
+dir=$tmp
 
 shear=$dir/shear.csv
 {
@@ -183,5 +166,4 @@ expect_error "F_y asked of a file without it" "nofy.csv: --targets Fy: no such c
     "${wheelrows[@]}" --data "$dir/nofy.csv" --targets Fy,DP
 expect_error "an unknown cross-validation" "--cross-validate-by 'angle': leave out by condition or slip_angle" \
     "${wheelrows[@]}" --data "$angled" --cross-validate-by angle
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish fit_cli

@@ -8,12 +8,8 @@
 set -u
 tt=$1
 src=$2
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-fail=0
-pass=0
-ok() { pass=$((pass + 1)); echo "ok: $1"; }
-bad() { fail=$((fail + 1)); echo "FAIL: $1"; }
+source "$(dirname "$0")/checks.sh"
+dir=$tmp
 rows() { grep -v '^#' "$1"; }
 
 # same NAME ARGS_A -- ARGS_B: the two commands' result rows are identical
@@ -28,18 +24,6 @@ same() {
         ok "$name"
     else
         bad "$name: $(cat "$dir/a.err" "$dir/b.err" | head -c 300); $(diff <(rows "$dir/a") <(rows "$dir/b") | head -4)"
-    fi
-}
-
-expect_error() {
-    local name=$1 pattern=$2
-    shift 2
-    if "$tt" "$@" >"$dir/out" 2>"$dir/err"; then
-        bad "$name: exit status 0"
-    elif grep -qE -- "$pattern" "$dir/err"; then
-        ok "$name: $(head -c 200 "$dir/err")"
-    else
-        bad "$name: message '$(cat "$dir/err")' lacks /$pattern/"
     fi
 }
 
@@ -110,5 +94,4 @@ expect_error "--fitted with --terrain-file" "--fitted .* and --terrain-file .* b
     contact --fitted "$record" --terrain-file "$record" --sinkage 0.01
 expect_error "a missing record" "nothing.toml" contact --fitted "$dir/nothing.toml" --sinkage 0.01
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish fitted_record

@@ -66,8 +66,24 @@ static void straight_ahead_limit(void **state)
     tt_terrain_library_free(&lib);
 }
 
-/* Mirror symmetry: F_y, M_z odd in beta, F_x, F_z, M_y even; and the soil
- * pushes the wheel against its lateral motion. */
+/* Mirror symmetry at one (slip, beta): F_y, M_z odd in beta, F_x, F_z, M_y
+ * even; and the soil pushes the wheel against its lateral motion.  1 when
+ * compared, 0 when the soil does not suit the sinkage. */
+static int mirrored(const tt_terrain *soil, const tt_model *m, double slip, double beta)
+{
+    tt_contact p, n;
+    if (eval(soil, m, 0.03, slip, beta, &p) < 0)
+        return 0;
+    assert_true(eval(soil, m, 0.03, slip, -beta, &n) >= 0);
+    const double s = scale(&p) + fabs(p.Fy);
+    assert_true(fabs(p.W - n.W) <= 1e-13 * s && fabs(p.DP - n.DP) <= 1e-13 * s);
+    assert_true(fabs(p.M - n.M) <= 1e-13 * s * 0.4);
+    assert_true(fabs(p.Fy + n.Fy) <= 1e-13 * s && fabs(p.Mz + n.Mz) <= 1e-13 * s * 0.4);
+    assert_true(p.Fy < 0.0 && p.bulldozing <= 0.0);
+    return 1;
+}
+
+/* Mirror symmetry over terrains, stages, shears, slips and slip angles. */
 static void odd_and_even_in_beta(void **state)
 {
     (void)state;
@@ -80,16 +96,7 @@ static void odd_and_even_in_beta(void **state)
                 for (size_t k = 0; k < sizeof slips / sizeof slips[0]; ++k)
                     for (size_t j = 0; j < sizeof betas / sizeof betas[0]; ++j) {
                         const tt_model m = model_of(stage, (tt_lateral_shear)shear, TT_BULLDOZING_MOBILISED);
-                        tt_contact p, n;
-                        if (eval(&lib.entries[t].soil, &m, 0.03, slips[k], betas[j], &p) < 0)
-                            continue;
-                        assert_true(eval(&lib.entries[t].soil, &m, 0.03, slips[k], -betas[j], &n) >= 0);
-                        const double s = scale(&p) + fabs(p.Fy);
-                        assert_true(fabs(p.W - n.W) <= 1e-13 * s && fabs(p.DP - n.DP) <= 1e-13 * s);
-                        assert_true(fabs(p.M - n.M) <= 1e-13 * s * 0.4);
-                        assert_true(fabs(p.Fy + n.Fy) <= 1e-13 * s && fabs(p.Mz + n.Mz) <= 1e-13 * s * 0.4);
-                        assert_true(p.Fy < 0.0 && p.bulldozing <= 0.0);
-                        ++compared;
+                        compared += mirrored(&lib.entries[t].soil, &m, slips[k], betas[j]);
                     }
     print_message("  +beta against -beta: %d pairs\n", compared);
     assert_true(compared > 1000);
@@ -119,16 +126,7 @@ static void odd_and_even_with_the_measured_options(void **state)
                     tt_model m = model_of(TT_STAGE_TREAD, TT_LATERAL_SHEAR_ISOTROPIC, walls[w]);
                     m.wall_friction = TT_WALL_FRICTION_SOIL;
                     m.slip_sinkage = TT_SLIP_SINKAGE_TOTAL;
-                    tt_contact p, n;
-                    if (eval(&soil, &m, 0.03, slips[k], betas[j], &p) < 0)
-                        continue;
-                    assert_true(eval(&soil, &m, 0.03, slips[k], -betas[j], &n) >= 0);
-                    const double s = scale(&p) + fabs(p.Fy);
-                    assert_true(fabs(p.W - n.W) <= 1e-13 * s && fabs(p.DP - n.DP) <= 1e-13 * s);
-                    assert_true(fabs(p.M - n.M) <= 1e-13 * s * 0.4);
-                    assert_true(fabs(p.Fy + n.Fy) <= 1e-13 * s && fabs(p.Mz + n.Mz) <= 1e-13 * s * 0.4);
-                    assert_true(p.Fy < 0.0 && p.bulldozing <= 0.0);
-                    ++compared;
+                    compared += mirrored(&soil, &m, slips[k], betas[j]);
                 }
     }
     print_message("  +beta against -beta, measured options: %d pairs\n", compared);

@@ -77,15 +77,27 @@ static const char *flags_at(const void *ctx, size_t k)
     return tt_contact_flags_text((unsigned)((const double *)ctx)[k]);
 }
 
+/* A call's terrain (prhs[0]) and its name-value arguments names[0..count),
+ * the last two 'tyre' and 'model': v gets the values, s the set-up. */
+static void read_call(const char *command, int nrhs, const mxArray **prhs, const char *const *names, int count,
+                      const mxArray **v, gw_setup *s)
+{
+    if (nrhs < 1)
+        gw_input_error("terratyre.%s needs a terrain", command);
+    gw_name_values(command, nrhs - 1, prhs + 1, names, count, v);
+    gw_terrain_of(prhs[0], &s->soil);
+    gw_tyre_of(v[count - 2], &s->tyre);
+    gw_model_of(v[count - 1], &s->model);
+}
+
 /* contact and sinkage: the columns of terratyre/contact_row.h over the
  * expanded inputs, status and flags as cellstr. */
 static void evaluate(const char *command, int load_balance, mxArray **plhs, int nrhs, const mxArray **prhs)
 {
-    if (nrhs < 1)
-        gw_input_error("terratyre.%s needs a terrain", command);
     static const char *const names[] = {"sinkage", "load", "slip", "slipAngle", "tyre", "model"};
     const mxArray *v[6];
-    gw_name_values(command, nrhs - 1, prhs + 1, names, 6, v);
+    gw_setup s;
+    read_call(command, nrhs, prhs, names, 6, v, &s);
     const char *first = load_balance ? "load" : "sinkage";
     if (!v[load_balance])
         gw_input_error("terratyre.%s needs '%s' (%s)", command, first, load_balance ? "the vertical load [N]"
@@ -93,10 +105,6 @@ static void evaluate(const char *command, int load_balance, mxArray **plhs, int 
     if (v[1 - load_balance])
         gw_input_error("terratyre.%s takes '%s', not '%s' (terratyre.%s takes that)", command, first,
                        names[1 - load_balance], load_balance ? "contact" : "sinkage");
-    gw_setup s;
-    gw_terrain_of(prhs[0], &s.soil);
-    gw_tyre_of(v[4], &s.tyre);
-    gw_model_of(v[5], &s.model);
     mxArray *zero = mxCreateDoubleScalar(0.0);
     const mxArray *in[3] = {v[load_balance], v[2] ? v[2] : zero, v[3] ? v[3] : zero};
     const char *in_names[3] = {first, "slip", "slipAngle"};
@@ -172,17 +180,12 @@ void gw_sinkage(int nlhs, mxArray **plhs, int nrhs, const mxArray **prhs)
 void gw_distribution(int nlhs, mxArray **plhs, int nrhs, const mxArray **prhs)
 {
     (void)nlhs;
-    if (nrhs < 1)
-        gw_input_error("terratyre.distribution needs a terrain");
     static const char *const names[] = {"sinkage", "slip", "slipAngle", "points", "tyre", "model"};
     const mxArray *v[6];
-    gw_name_values("distribution", nrhs - 1, prhs + 1, names, 6, v);
+    gw_setup s;
+    read_call("distribution", nrhs, prhs, names, 6, v, &s);
     if (!v[0])
         gw_input_error("terratyre.distribution needs 'sinkage' (the hub sinkage [m])");
-    gw_setup s;
-    gw_terrain_of(prhs[0], &s.soil);
-    gw_tyre_of(v[4], &s.tyre);
-    gw_model_of(v[5], &s.model);
     const double z0 = gw_scalar(v[0], "sinkage"), slip = v[1] ? gw_scalar(v[1], "slip") : 0.0;
     const double deg = v[2] ? gw_scalar(v[2], "slipAngle") : 0.0, points = v[3] ? gw_scalar(v[3], "points") : 181;
     if (!(points >= 2 && points <= 1e6 && points == floor(points)))
@@ -237,17 +240,12 @@ void gw_distribution(int nlhs, mxArray **plhs, int nrhs, const mxArray **prhs)
 void gw_gradeability(int nlhs, mxArray **plhs, int nrhs, const mxArray **prhs)
 {
     (void)nlhs;
-    if (nrhs < 1)
-        gw_input_error("terratyre.gradeability needs a terrain");
     static const char *const names[] = {"weight", "slipMax", "tyre", "model"};
     const mxArray *v[4];
-    gw_name_values("gradeability", nrhs - 1, prhs + 1, names, 4, v);
+    gw_setup s;
+    read_call("gradeability", nrhs, prhs, names, 4, v, &s);
     if (!v[0])
         gw_input_error("terratyre.gradeability needs 'weight' (the weight on the wheel [N])");
-    gw_setup s;
-    gw_terrain_of(prhs[0], &s.soil);
-    gw_tyre_of(v[2], &s.tyre);
-    gw_model_of(v[3], &s.model);
     const double weight = gw_scalar(v[0], "weight"), slip_max = v[1] ? gw_scalar(v[1], "slipMax") : 0.9;
     tt_gradeability g;
     tt_error err;

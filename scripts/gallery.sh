@@ -1,11 +1,15 @@
 #!/usr/bin/env bash
 # Regenerates every figure of docs/figures.md from the built-in defaults and
-# the example scenarios.  Usage: bash scripts/gallery.sh [BUILD_DIR]
+# the example scenarios into OUT_DIR (default docs/figures).
+# Usage: bash scripts/gallery.sh [OUT_DIR] [BUILD_DIR]
 set -eu
-cd "$(dirname "$0")/.."
-tt=${1:-build}/terratyre
-out=docs/figures
+here=$(cd "$(dirname "$0")/.." && pwd)
+out=${1:-$here/docs/figures}
 mkdir -p "$out"
+out=$(cd "$out" && pwd) # the folder as given, before the cd below
+build=${2:-$here/build}
+tt=$(cd "$build" && pwd)/terratyre
+cd "$here"
 run() { echo "+ terratyre $* --figure-size paper"; "$tt" "$@" --figure-size paper; }
 
 # the report's Figures 2 and 3: W and DP against slip, with and without return

@@ -23,7 +23,7 @@ def sweep(tool, terrain, slips, angles):
     args = [tool, "sweep", "--terrain", terrain, "--load", repr(LOAD), "--slip", slips, "--slip-angle", angles]
     done = subprocess.run(args, capture_output=True, text=True, check=True)
     rows = [line for line in done.stdout.splitlines() if not line.startswith("#")]
-    return [{k: (v if k in ("terrain", "stage", "status") else float(v)) for k, v in r.items()}
+    return [{k: (v if k in ("terrain", "stage", "status", "flags") else float(v)) for k, v in r.items()}
             for r in csv.DictReader(io.StringIO("\n".join(rows)))]
 
 

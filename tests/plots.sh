@@ -6,6 +6,7 @@
 set -u
 tt=$(realpath "$1")
 source "$(dirname "$(realpath "$0")")/checks.sh"
+data=$(dirname "$(realpath "$0")")/../data/measured
 
 is_png() { [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] && [ "$(stat -c %s "$1")" -gt 20000 ]; }
 is_pdf() { [ "$(head -c 5 "$1")" = "%PDF-" ] && [ "$(stat -c %s "$1")" -gt 10000 ]; }
@@ -56,6 +57,26 @@ rc=$?
 [ "$rc" -eq 0 ] && [ -s n.csv ] && [ -s n.gp ] && [ ! -e n.png ] && grep -q "gnuplot is not installed" err && ok ||
     { bad "missing gnuplot (exit $rc)"; cat err; }
 
+# every terrain named in the key and drawn apart from the others in colour,
+# dash and marker (issue 35: 23 terrains once shared 8 colours and lost 3
+# names); a band has its key entry
+"$tt" sweep --terrain all --load 5493.6 --slip 0:0.9:0.1 --plot all.png 2>err && is_png all.png &&
+    /usr/bin/python3 - all.gp <<'PY' && ok "23 terrains: 23 titled series, each style its own" || { bad "--terrain all --plot"; cat err; }
+import re, sys
+text = open(sys.argv[1]).read().split("\nplot ")[-1]  # the panel with the key
+series = re.findall(r"with linespoints lw 2 (lc \d+ dt \d+ pt \d+) pi -12 ps 0.7 title '([^']+)'", text)
+names = [n for _, n in series]
+assert len(series) == 23 and len(set(names)) == 23 and "LETE sand" in names, (len(series), names)
+assert len({s for s, _ in series}) == 23, "two series share colour, dash and marker"
+keys = re.search(r"set key .* maxcols (\d+) maxrows (\d+)", open(sys.argv[1]).read())
+assert keys and int(keys.group(1)) * int(keys.group(2)) >= 23, "the key has fewer places than series"
+PY
+"$tt" fit --data "$data/single_wheel_smooth_sand.csv" --terrain-file "$data/smooth_sand_start.toml" \
+    --terrain "Smooth sand hand-tuned" --tyre radius=0.058 --tyre width=0.05 --tyre lug_height=0 --stage wong-reece \
+    --sinkage-limit 1 --fit kphi,c -o fitted.toml >fit.log 2>&1
+"$tt" sweep --fitted fitted.toml --load 20 --slip 0:0.9:0.1 --uncertainty linear --plot band.png -o band.csv 2>err &&
+    grep -q "title '95 % band'" band.gp && [ "$(grep -c "title '95 % band'" band.gp)" -eq 2 ] &&
+    ok "the band has its key entry, once a panel" || { bad "band key entry"; cat err fit.log | tail -3; }
 # a figure type gnuplot cannot make from the name
 "$tt" sweep --plot fig.jpg 2>err
 [ $? -eq 2 ] && grep -q "must end in .png, .svg or .pdf" err && ok || bad "bad extension"

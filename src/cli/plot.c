@@ -189,6 +189,17 @@ FILE *plot_begin(plot_request *req, const char *made_by)
     return f;
 }
 
+int plot_series_colour(int k)
+{
+    return 1 + k % 8;
+}
+
+void plot_series_style(char *buf, size_t size, int k)
+{
+    static const int markers[7] = {7, 5, 9, 11, 13, 4, 6}; /* filled circle, square, triangles, diamond, ... */
+    snprintf(buf, size, "lc %d dt %d pt %d pi -12 ps 0.7", plot_series_colour(k), 1 + k % 5, markers[k % 7]);
+}
+
 /* gnuplot on PATH? */
 static int find_gnuplot(void)
 {

@@ -56,6 +56,14 @@ typedef struct sweep_plot {
 } sweep_plot;
 void plot_sweep_script(FILE *f, const sweep_plot *p);
 
+/* How series k of a figure is drawn, one place for every figure: a colour
+ * of the 8 (Okabe & Ito), a dash pattern of 5 and a marker of 7, periods
+ * with no common factor, so that the first 280 series differ in all three
+ * and read apart in grey by dash and marker: "lc N dt N pt N pi N ps 0.7"
+ * into buf. */
+int plot_series_colour(int k);
+void plot_series_style(char *buf, size_t size, int k);
+
 typedef struct distribution_series {
     const char *terrain;
     double slip, z0, W, theta_f, theta_r, theta_m, r_star; /* angles [rad] */

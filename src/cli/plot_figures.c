@@ -21,27 +21,76 @@ static const char *describe_stage(const char *label)
     return stage >= 0 ? stages->descriptions[stage] : label;
 }
 
+/* What tells a sweep's series apart: the terrain, the stage and the load
+ * or sinkage, each only where the figure has more than one (the rest goes
+ * into the subtitle); a single series keeps its terrain's name. */
+static void series_title(FILE *f, const sweep_plot *p, int t, int m, int v)
+{
+    const cli *c = p->c;
+    char title[256];
+    size_t n = 0;
+    title[0] = '\0';
+    if (c->terrain_count > 1 || (c->model_count == 1 && p->value_count == 1))
+        n += (size_t)snprintf(title + n, sizeof title - n, "%s", c->terrains[t].name);
+    if (c->model_count > 1 && n < sizeof title)
+        n += (size_t)snprintf(title + n, sizeof title - n, "%s%s", n ? ", " : "", describe_stage(c->model_labels[m]));
+    if (p->value_count > 1 && n < sizeof title)
+        snprintf(title + n, sizeof title - n, "%s%s %g %s", n ? ", " : "", p->by_sinkage ? "z_0 =" : "W =",
+                 p->values[v], p->by_sinkage ? "m" : "N");
+    escape_gnuplot(f, title);
+}
+
+/* The parts common to every series, a subtitle line of their own (a
+ * double-quoted gnuplot string: names with a double quote are refused
+ * before plotting); 1 when it wrote one. */
+static int common_caption(FILE *f, const sweep_plot *p)
+{
+    const cli *c = p->c;
+    const char *sep = "";
+    if (c->terrain_count == 1 && !(c->model_count == 1 && p->value_count == 1)) {
+        for (const char *q = c->terrains[0].name; *q; ++q)
+            fputs(*q == '\\' ? "\\\\" : (char[]){*q, 0}, f);
+        sep = ", ";
+    }
+    if (c->model_count == 1) {
+        fprintf(f, "%s%s", sep, describe_stage(c->model_labels[0]));
+        sep = ", ";
+    }
+    if (p->value_count == 1) {
+        fprintf(f, "%s%s %g %s", sep, p->by_sinkage ? "z_0 =" : "W =", p->values[0], p->by_sinkage ? "m" : "N");
+        sep = ", ";
+    }
+    return sep[0] != '\0';
+}
+
 void plot_sweep_script(FILE *f, const sweep_plot *p)
 {
     const cli *c = p->c;
     const int series_count = c->terrain_count * c->model_count * p->value_count;
     const double sx = plot_text_scale_x(), sy = plot_text_scale_y();
-    const int key_cols = sx > 1.2 ? 1 : 2; /* a narrow figure: one entry a line */
+    /* the key under both panels, in as many columns as its rows need to fit
+     * in a fifth of the figure (at most 4), every series named */
+    const int fit_rows = (int)(0.18 / (0.026 * sy));
+    int key_cols = (series_count + fit_rows - 1) / (fit_rows > 0 ? fit_rows : 1);
+    key_cols = key_cols < 1 ? 1 : key_cols > 4 ? 4 : key_cols;
     const int key_rows = (series_count + key_cols - 1) / key_cols;
-    const double bottom = (0.12 + 0.025 * key_rows) * sy; /* room for the key under both panels */
-    fprintf(f, "set multiplot layout 1,2 margins %.3f,0.97,%.3f,%.3f spacing %.3f title \"",
-            key_cols == 1 ? 0.09 * sx : 0.07, bottom, 1.0 - 0.12 * sy, 0.085 * sx);
+    const double bottom = (0.135 + 0.026 * key_rows) * sy;
+    /* the title's lines: the heading, the common parts (when there are
+     * some), the tyre, the settings' note */
+    const int common = c->model_count == 1 || p->value_count == 1 || c->terrain_count == 1;
+    const double top = 1.0 - (0.12 + (common ? 0.04 : 0.0)) * sy;
+    fprintf(f, "set multiplot layout 1,2 margins %.3f,0.97,%.3f,%.3f spacing %.3f title \"", 0.09 * sx, bottom,
+            top, 0.085 * sx);
     fprintf(f, p->by_sinkage ? "Vertical load and drawbar pull against slip at a given hub sinkage"
                              : "Load-balanced hub sinkage and drawbar pull against slip");
     fprintf(f, "\\n{/*0.8 ");
+    if (common_caption(f, p))
+        fprintf(f, "}\\n{/*0.8 ");
     caption_tyre(f, &c->tyre);
     fprintf(f, "}\\n{/*0.7 model settings in the CSV header}\" font F14\n");
-    if (key_cols == 1)
-        fprintf(f, "set xlabel 'slip i [-]'\nset key at screen 0.5,%.3f center top vertical maxrows %d Left "
-                   "reverse width 1 font F10 spacing 1.1\n", bottom - 0.07 * sy, key_rows);
-    else
-        fprintf(f, "set xlabel 'slip i [-]'\nset key at screen 0.5,%.3f center top horizontal maxcols 2 "
-                   "width 2 font F10 spacing 1.1\n", bottom - 0.07 * sy);
+    fprintf(f, "set xlabel 'slip i [-]'\nset key at screen 0.5,%.3f center top vertical maxcols %d maxrows %d "
+               "width 1 font F10 spacing 1.1 samplen 3\n",
+            bottom - 0.085 * sy, key_cols, key_rows);
     for (int panel = 0; panel < 2; ++panel) {
         const char *column = panel == 1 ? "DP_N" : p->by_sinkage ? "W_N" : "z0_m";
         fprintf(f, "set ylabel '%s'\n", panel == 1 ? "drawbar pull DP [N]"
@@ -54,22 +103,21 @@ void plot_sweep_script(FILE *f, const sweep_plot *p)
                 for (int v = 0; v < p->value_count; ++v, ++series) {
                     if (series)
                         fprintf(f, ", \\\n     ");
-                    if (p->band) { /* the 95 % band under the line */
+                    if (p->band) { /* the 95 % band under the line, in the key once */
                         const char *stem = panel == 1 ? "DP_N" : p->by_sinkage ? "W_N" : "z0_m";
                         fprintf(f, "data every ::%ld::%ld using (column('slip')):(column('%s_lo')):"
                                    "(column('%s_hi')) with filledcurves fs transparent solid 0.2 noborder "
-                                   "lc %d notitle, \\\n     ",
+                                   "lc %d title '%s', \\\n     ",
                                 (long)series * p->slip_count, (long)(series + 1) * p->slip_count - 1, stem, stem,
-                                1 + series % 8);
+                                plot_series_colour(series), series ? "" : "95 % band");
                     }
                     /* the series' rows by position: names never take part in selection */
+                    char style[64];
+                    plot_series_style(style, sizeof style, series);
                     fprintf(f, "data every ::%ld::%ld using (column('slip')):(strcol('status') eq 'ok' ? "
-                               "column('%s') : NaN) with lines lw 2 lc %d dt %d title ",
-                            (long)series * p->slip_count, (long)(series + 1) * p->slip_count - 1, column,
-                            1 + series % 8, 1 + series % 5); /* colour and dash both tell series apart */
-                    escape_gnuplot(f, c->terrains[t].name);
-                    fprintf(f, " . ', %s, %s %g %s'", describe_stage(c->model_labels[m]),
-                            p->by_sinkage ? "z_0 =" : "W =", p->values[v], p->by_sinkage ? "m" : "N");
+                               "column('%s') : NaN) with linespoints lw 2 %s title ",
+                            (long)series * p->slip_count, (long)(series + 1) * p->slip_count - 1, column, style);
+                    series_title(f, p, t, m, v);
                 }
         fprintf(f, "\n");
     }

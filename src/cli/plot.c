@@ -189,6 +189,47 @@ FILE *plot_begin(plot_request *req, const char *made_by)
     return f;
 }
 
+/* one subtitle line at 0.8 of the text size (an enhanced-text group ends
+ * at a line break, so each line has its own) */
+static void emit_line(FILE *f, const char *line, int index)
+{
+    if (!f)
+        return;
+    fprintf(f, "%s\"{/*0.8 \" . ", index ? " . \"\\n\" . " : "");
+    escape_gnuplot(f, line);
+    fputs(" . \"}\"", f);
+}
+
+int plot_title_lines(FILE *f, const char *text, int max_chars)
+{
+    char line[1024];
+    size_t used = 0;
+    int lines = 0;
+    const char *p = text;
+    while (*p) {
+        const char *end = strstr(p, "; ");
+        const size_t len = end ? (size_t)(end - p) : strlen(p);
+        /* a break before this part when it would overrun the line */
+        if (used > 0 && (int)(used + 2 + len) > max_chars) {
+            line[used] = '\0';
+            emit_line(f, line, lines);
+            ++lines;
+            used = 0;
+        }
+        if (used > 0 && used + 2 < sizeof line) {
+            memcpy(line + used, "; ", 2);
+            used += 2;
+        }
+        const size_t room = sizeof line - 1 - used, take = len < room ? len : room;
+        memcpy(line + used, p, take);
+        used += take;
+        p += len + (end ? 2 : 0);
+    }
+    line[used] = '\0';
+    emit_line(f, line, lines);
+    return lines + 1;
+}
+
 int plot_series_colour(int k)
 {
     return 1 + k % 8;

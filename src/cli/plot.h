@@ -62,6 +62,11 @@ void plot_sweep_script(FILE *f, const sweep_plot *p);
  * and read apart in grey by dash and marker: "lc N dt N pt N pi N ps 0.7"
  * into buf. */
 int plot_series_colour(int k);
+
+/* A subtitle as a gnuplot string expression at 0.8 of the text size,
+ * broken at "; " into lines of at most max_chars (a part longer than that
+ * keeps a line of its own); the number of lines.  f NULL: only counts. */
+int plot_title_lines(FILE *f, const char *text, int max_chars);
 void plot_series_style(char *buf, size_t size, int k);
 
 typedef struct distribution_series {

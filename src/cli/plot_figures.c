@@ -8,6 +8,10 @@
 
 #define DEG (180.0 / M_PI)
 
+/* the characters of a subtitle line (at 0.8 of the text size) that the
+ * stacked figures hold: about 135 at the screen size */
+#define TITLE_CHARS(sx) ((int)(135.0 / (sx)))
+
 static void caption_tyre(FILE *f, const tt_tyre *t)
 {
     fprintf(f, "tyre r = %g m, b = %g m, lugs %g m over %g of the contact, k_t = %g kN/m", t->radius,
@@ -292,11 +296,13 @@ void plot_profile_script(FILE *f, const cli *c, const distribution_series *s)
 void plot_simulate_script(FILE *f, const char *title, double radius)
 {
     const double sx = plot_text_scale_x(), sy = plot_text_scale_y();
-    fprintf(f, "set multiplot layout 5,1 margins %.3f,%.3f,%.3f,%.3f spacing 0,%.3f title \"Quarter car over time\\n{/*0.8 \" . ",
-            0.09 * sx, 1.0 - 0.17 * sx, 0.06 * sy, 1.0 - 0.09 * sy, 0.015 * sy);
-    escape_gnuplot(f, title);
-    fprintf(f, " . \"}\" font F14\n");
-    fprintf(f, "set key outside right top font F10\nset format x ''\nset lmargin 12\n");
+    const int lines = plot_title_lines(NULL, title, TITLE_CHARS(sx));
+    fprintf(f, "set multiplot layout 5,1 margins %.3f,%.3f,%.3f,%.3f spacing 0,%.3f title \"Quarter car over time\\n\" . ",
+            0.09 * sx, 1.0 - 0.17 * sx, 0.06 * sy, 1.0 - (0.09 + 0.022 * (lines - 1)) * sy, 0.015 * sy);
+    plot_title_lines(f, title, TITLE_CHARS(sx));
+    fprintf(f, " font F14\n");
+    /* the layout's margins alone place every panel: their plot areas line up */
+    fprintf(f, "set key outside right top font F10\nset format x ''\n");
     fprintf(f, "r = %.10g\nset autoscale xfix\n", radius);
     fprintf(f, "set ylabel 'speed [m/s]'\nplot data using (column('t_s')):(column('v_mps')) with lines lw 2 title 'v', "
                "data using (column('t_s')):(r * column('omega_radps')) with lines lw 2 dt 2 title 'r {/Symbol w}'\n");
@@ -313,10 +319,11 @@ void plot_simulate_script(FILE *f, const char *title, double radius)
 void plot_single_track_script(FILE *f, const char *title)
 {
     const double sx = plot_text_scale_x(), sy = plot_text_scale_y();
+    const int lines = plot_title_lines(NULL, title, TITLE_CHARS(sx));
     fprintf(f, "set multiplot layout 3,1 margins %.3f,%.3f,%.3f,%.3f spacing 0,%.3f title \"Single-track vehicle\\n"
-               "{/*0.8 \" . ", 0.09 * sx, 1.0 - 0.17 * sx, 0.07 * sy, 1.0 - 0.1 * sy, 0.06 * sy);
-    escape_gnuplot(f, title);
-    fprintf(f, " . \"}\" font F14\nset key outside right top font F10\nset lmargin 12\n");
+               "\" . ", 0.09 * sx, 1.0 - 0.17 * sx, 0.07 * sy, 1.0 - (0.1 + 0.022 * (lines - 1)) * sy, 0.06 * sy);
+    plot_title_lines(f, title, TITLE_CHARS(sx));
+    fprintf(f, " font F14\nset key outside right top font F10\n");
     fprintf(f, "set xlabel 'X [m]'\nset ylabel 'Y [m]'\n"
                "plot data using (column('X_m')):(column('Y_m')) with lines lw 2 lc 1 title 'path of the centre of mass'\n");
     fprintf(f, "set autoscale xfix\nset xlabel 't [s]'\nset ylabel 'yaw rate [rad/s]'\nset y2label 'steer [deg]'\n"
@@ -332,10 +339,12 @@ void plot_single_track_script(FILE *f, const char *title)
 void plot_path_script(FILE *f, const char *title, double radius)
 {
     const double sx = plot_text_scale_x(), sy = plot_text_scale_y();
+    const int lines = plot_title_lines(NULL, title, TITLE_CHARS(sx));
     fprintf(f, "set multiplot layout 2,1 margins %.3f,%.3f,%.3f,%.3f spacing 0,%.3f title \"The path under the "
-               "wheel\\n{/*0.8 \" . ", 0.09 * sx, 1.0 - 0.17 * sx, 0.08 * sy, 1.0 - 0.1 * sy, 0.03 * sy);
-    escape_gnuplot(f, title);
-    fprintf(f, " . \"}\" font F14\nset key outside right top font F10\nset lmargin 12\nr = %.10g\n"
+               "wheel\\n\" . ", 0.09 * sx, 1.0 - 0.17 * sx, 0.08 * sy, 1.0 - (0.1 + 0.022 * (lines - 1)) * sy,
+            0.03 * sy);
+    plot_title_lines(f, title, TITLE_CHARS(sx));
+    fprintf(f, " font F14\nset key outside right top font F10\nr = %.10g\n"
                "set autoscale xfix\nset format x ''\n", radius);
     /* ground, the rim's lowest point (the hub sinkage below it) and the rut left */
     fprintf(f, "set ylabel 'height [m]'\n"

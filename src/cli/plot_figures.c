@@ -156,10 +156,9 @@ static void mark_angles(FILE *f, const distribution_series *s, int count, const 
             if (a < 2 && k == 0)
                 fprintf(f, "set label %d \"%s\" at %g,%g center font F10\n", arrow, names[a],
                         1.08 * R * sin(angles[a]), -1.08 * R * cos(angles[a]));
-            else if (a == 2)
-                fprintf(f, "set label %d \"%s\" at %g,%g center font F9 tc lt %d\n", arrow,
-                        names[a], (1.22 + 0.06 * k) * R * sin(angles[a]),
-                        -(1.22 + 0.06 * k) * R * cos(angles[a]), lc);
+            else if (a == 2 && k == 0) /* one label: the slips' theta_m lie close together, by colour */
+                fprintf(f, "set label %d \"%s\" at %g,%g center font F9\n", arrow, names[a],
+                        1.25 * R * sin(angles[a]), -1.25 * R * cos(angles[a]));
         }
         ++k;
     }
@@ -182,8 +181,9 @@ static void polar_panel(FILE *f, const cli *c, const distribution_series *s, int
     fprintf(f, "reset\nset datafile separator ','\nset datafile columnheaders\nunset grid\n");
     fputs("set title ", f);
     escape_gnuplot(f, terrain);
-    fprintf(f, " . \", hub sinkage %.4g m\\n{/*0.85 normal stress solid, shear dashed%s, out from the rim}\"\n",
-            z0, c->lateral ? ", |lateral shear| dotted" : "");
+    /* the second line short enough for one of two panels at the paper size */
+    fprintf(f, " . \", hub sinkage %.4g m\\n{/*0.85 normal solid, shear dashed%s}\"\n", z0,
+            c->lateral ? ", |lateral| dotted" : "");
     fprintf(f, "set size ratio -1\nset xrange [%g:%g]\nset yrange [%g:%g]\n", -1.7 * r, 1.7 * r,
             -2.0 * r, 1.1 * r);
     fprintf(f, "set xlabel 'x [m] (direction of travel ->)'\nset ylabel 'y [m]'\n");
@@ -197,10 +197,10 @@ static void polar_panel(FILE *f, const cli *c, const distribution_series *s, int
     /* the stress scale: a bar as long as a round stress near half the largest */
     const double step = pow(10.0, floor(log10(p_max)));
     const double nice = p_max >= 5 * step ? 5 * step : p_max >= 2 * step ? 2 * step : step;
-    const double bar = scale * nice / p_max, bx = 1.6 * r - bar, by = -1.88 * r; /* bottom right */
+    const double bar = scale * nice / p_max, bx = -1.6 * r, by = -1.88 * r; /* bottom left, clear of the angles */
     fprintf(f, "set arrow from %g,%g to %g,%g heads size screen 0.006,90 lw 2 lc rgb 'black'\n", bx, by,
             bx + bar, by);
-    fprintf(f, "set label 'scale: %g kPa' at %g,%g right font F9\n", nice / 1e3, 1.6 * r, by + 0.09 * r);
+    fprintf(f, "set label 'scale: %g kPa' at %g,%g left font F9\n", nice / 1e3, bx, by + 0.09 * r);
     fprintf(f, "px(t, R, p) = (R + sc * p / pmax) * sin(t * pi / 180)\n");
     fprintf(f, "py(t, R, p) = -(R + sc * p / pmax) * cos(t * pi / 180)\n");
     mark_angles(f, s, count, terrain, r);
